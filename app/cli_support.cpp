@@ -7,6 +7,7 @@
 #include "hycar/core/input_error.h"
 #include "hycar/core/progress.h"
 #include "hycar/core/version.h"
+#include "hycar/localizer/localizer_options.h"
 #include "hycar/localizer/sonar_model_options.h"
 #include "hycar/maps/environment.h"
 #include "hycar/maps/map_outputs.h"
@@ -69,6 +70,7 @@ config::SchemaRegistry all_sections() {
   config::SchemaRegistry registry;
   simrob3d::Scenario::register_sections(registry);
   registry.add(localizer::SonarModelOptions::schema());
+  registry.add(localizer::LocalizerOptions::schema());
   return registry;
 }
 

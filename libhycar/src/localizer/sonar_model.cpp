@@ -17,6 +17,46 @@ double phi(double x) {
   return 0.5 * std::erfc(-x / std::numbers::sqrt2);
 }
 
+// Phi through a cubic Hermite table of Phi and its derivative (the normal density) on [-8, 8]:
+// the distance filter evaluates it for every particle and reading, where erfc would dominate
+// the update. Error below 1e-8; beyond the table Phi is 0 or 1 to within 7e-16.
+class FastPhi {
+ public:
+  FastPhi() {
+    for (int i = 0; i <= kSteps; ++i) {
+      const double z = -kLimit + i * kStep;
+      value_[i] = phi(z);
+      slope_[i] = std::exp(-0.5 * z * z) / std::sqrt(2 * std::numbers::pi);
+    }
+  }
+  double operator()(double z) const {
+    if (!(z > -kLimit))
+      return z <= -kLimit ? 0.0 : 0.5;  // NaN gives 0.5: nothing known either way
+    if (z >= kLimit)
+      return 1.0;
+    const double u = (z + kLimit) / kStep;
+    const int i = std::min(static_cast<int>(u), kSteps - 1);
+    const double t = u - i;
+    const double t2 = t * t, t3 = t2 * t;
+    return (2 * t3 - 3 * t2 + 1) * value_[i] + (t3 - 2 * t2 + t) * kStep * slope_[i] +
+           (-2 * t3 + 3 * t2) * value_[i + 1] + (t3 - t2) * kStep * slope_[i + 1];
+  }
+
+ private:
+  static constexpr double kLimit = 8.0;
+  static constexpr int kSteps = 512;
+  static constexpr double kStep = 2 * kLimit / kSteps;
+  double value_[kSteps + 1];
+  double slope_[kSteps + 1];
+};
+
+const FastPhi& fast_phi() {
+  static const FastPhi table;
+  return table;
+}
+
+constexpr int kNormSteps = 4096;
+
 }  // namespace
 
 SonarModel::SonarModel(const SonarModelOptions& options, double min_range, double max_range)
@@ -31,6 +71,31 @@ SonarModel::SonarModel(const SonarModelOptions& options, double min_range, doubl
                      "sigma_hit + sigma_hit_relative * min_range must be > 0 (min_range = " +
                          std::to_string(min_range_) + " m)");
   weight_sum_ = options_.z_hit + options_.z_short + options_.z_max + options_.z_rand;
+  norm_step_ = (max_range_ - min_range_) / kNormSteps;
+  norm_table_.reserve(kNormSteps + 1);
+  for (int i = 0; i <= kNormSteps; ++i)
+    norm_table_.push_back(exact_norms(min_range_ + i * norm_step_));
+}
+
+SonarModel::Norms SonarModel::exact_norms(double e) const {
+  const double s = options_.sigma(e);
+  // Truncated to what the sensor can report, so the hit part integrates to 1 over the interval.
+  const double mass = phi((max_range_ - e) / s) - phi((min_range_ - e) / s);
+  const double lambda = options_.lambda_short;
+  // Normalised over [min_range, expected] rather than Thrun's [0, expected] so the part still
+  // integrates to 1 when min_range > 0; the two agree for min_range = 0.
+  const double short_mass = std::exp(-lambda * min_range_) - std::exp(-lambda * e);
+  return {mass > 0 ? 1.0 / (s * std::sqrt(2 * std::numbers::pi) * mass) : 0.0,
+          short_mass > 0 ? 1.0 / short_mass : 0.0};
+}
+
+SonarModel::Norms SonarModel::norms(double e) const {
+  const double u = (e - min_range_) / norm_step_;
+  const int i = std::clamp(static_cast<int>(u), 0, kNormSteps - 1);
+  const double t = u - i;
+  const Norms& a = norm_table_[i];
+  const Norms& b = norm_table_[i + 1];
+  return {a.hit + t * (b.hit - a.hit), a.short_ + t * (b.short_ - a.short_)};
 }
 
 double SonarModel::clamp(double range) const {
@@ -44,12 +109,8 @@ bool SonarModel::is_max_reading(double reading) const {
 double SonarModel::p_hit(double reading, double expected) const {
   const double r = clamp(reading);
   const double e = clamp(expected);
-  const double s = options_.sigma(e);
-  // Truncated to what the sensor can report, so the part integrates to 1 over the interval.
-  const double mass = phi((max_range_ - e) / s) - phi((min_range_ - e) / s);
-  const double z = (r - e) / s;
-  const double density = std::exp(-0.5 * z * z) / (s * std::sqrt(2 * std::numbers::pi));
-  return mass > 0 ? density / mass : 0.0;
+  const double z = (r - e) / options_.sigma(e);
+  return norms(e).hit * std::exp(-0.5 * z * z);
 }
 
 double SonarModel::p_short(double reading, double expected) const {
@@ -58,18 +119,29 @@ double SonarModel::p_short(double reading, double expected) const {
   if (r > e || e <= min_range_)
     return 0.0;
   const double lambda = options_.lambda_short;
-  // Normalised over [min_range, expected] rather than Thrun's [0, expected] so the part still
-  // integrates to 1 when min_range > 0; the two agree for min_range = 0.
-  const double mass = std::exp(-lambda * min_range_) - std::exp(-lambda * e);
-  return mass > 0 ? lambda * std::exp(-lambda * r) / mass : 0.0;
+  return lambda * std::exp(-lambda * r) * norms(e).short_;
+}
+
+SonarModel::Reading SonarModel::prepare(double reading) const {
+  const double r = clamp(reading);
+  const double lambda = options_.lambda_short;
+  return {r, options_.z_short * lambda * std::exp(-lambda * r),
+          is_max_reading(reading) ? options_.z_max : 0.0};
+}
+
+double SonarModel::likelihood(const Reading& reading, double expected) const {
+  const double e = clamp(expected);
+  const Norms n = norms(e);
+  const double z = (reading.range - e) / options_.sigma(e);
+  double sum = options_.z_hit * n.hit * std::exp(-0.5 * z * z) + reading.max_term +
+               options_.z_rand * p_rand();
+  if (reading.range <= e && e > min_range_)
+    sum += reading.short_term * n.short_;
+  return sum / weight_sum_;
 }
 
 double SonarModel::likelihood(double reading, double expected) const {
-  const double p_max = is_max_reading(reading) ? 1.0 : 0.0;
-  const double sum = options_.z_hit * p_hit(reading, expected) +
-                     options_.z_short * p_short(reading, expected) + options_.z_max * p_max +
-                     options_.z_rand * p_rand();
-  return sum / weight_sum_;
+  return likelihood(prepare(reading), expected);
 }
 
 double SonarModel::log_likelihood(double reading, double expected) const {
@@ -79,7 +151,7 @@ double SonarModel::log_likelihood(double reading, double expected) const {
 double SonarModel::prob_shorter(double reading, double expected) const {
   const double e = clamp(expected);
   // 1 - Phi(x) written as Phi(-x): no cancellation when the reading is far shorter than expected.
-  return phi((e - reading) / options_.sigma(e));
+  return fast_phi()((e - reading) / options_.sigma(e));
 }
 
 }  // namespace hycar::localizer

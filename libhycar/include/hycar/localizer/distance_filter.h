@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "hycar/localizer/sonar_model.h"
@@ -28,5 +29,11 @@ FilterDecision distance_filter(const std::vector<double>& readings,
                                const std::vector<std::vector<double>>& expected,
                                const std::vector<double>& weights, const SonarModel& model,
                                double gamma);
+
+// The same on the particle filter's flat layout: expected[k * readings.size() + i], weights
+// normalised or not, no size checks beyond the ones above.
+FilterDecision distance_filter(const std::vector<double>& readings, const float* expected,
+                               const double* weights, std::size_t particles,
+                               const std::vector<const SonarModel*>& models, double gamma);
 
 }  // namespace hycar::localizer

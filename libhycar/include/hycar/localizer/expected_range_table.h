@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "hycar/localizer/range_oracle.h"
+
 namespace hycar::maps {
 class GridMap;
 }
@@ -27,7 +29,7 @@ namespace hycar::localizer {
 // When the full table does not fit in max_bytes it is built at a coarser stride: only every
 // stride-th cell in x and y is sampled and a query answers from the nearest free sample, which
 // moves the sensor by up to stride / 2 cells along each axis.
-class ExpectedRangeTable {
+class ExpectedRangeTable final : public RangeOracle {
  public:
   // Throws InputError for out-of-range parameters and when no stride up to kMaxStride fits the
   // table in max_bytes.
@@ -37,7 +39,7 @@ class ExpectedRangeTable {
   // The stored reading for the nearest stored heading (no interpolation: the cone minimum is not
   // linear in the heading, and interpolating would blur edges the filter wants sharp). 0 for a
   // point in an occupied cell, outside the grid, or non-finite input.
-  double expected(double x, double y, double heading) const;
+  double expected(double x, double y, double heading) const override;
 
   int stride() const { return stride_; }
   int headings() const { return headings_; }

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <vector>
+
 #include "hycar/localizer/sonar_model_options.h"
 
 namespace hycar::localizer {
@@ -20,8 +22,18 @@ class SonarModel {
   // Validates the options (InputError) and the range limits (std::invalid_argument).
   SonarModel(const SonarModelOptions& options, double min_range, double max_range);
 
+  // What a reading contributes independently of the expected range, computed once per reading
+  // so that the particle loop evaluates a single exponential per particle.
+  struct Reading {
+    double range;       // clamped to [min_range, max_range]
+    double short_term;  // z_short * lambda * exp(-lambda * range)
+    double max_term;    // z_max when a max reading, else 0
+  };
+  Reading prepare(double reading) const;
+
   // p(reading | expected): the z-weighted sum of the four parts divided by the weights' sum.
   double likelihood(double reading, double expected) const;
+  double likelihood(const Reading& reading, double expected) const;
   // log of the above; -infinity when the likelihood is 0 (possible only with z_rand = 0).
   double log_likelihood(double reading, double expected) const;
 
@@ -43,6 +55,16 @@ class SonarModel {
 
  private:
   double clamp(double range) const;
+  // Normalisers that depend only on the expected range, tabulated over [min_range, max_range]
+  // and interpolated linearly (relative error below 1e-6 at the default 4096 steps).
+  struct Norms {
+    double hit;     // 1 / (sigma * sqrt(2 pi) * truncated mass)
+    double short_;  // 1 / (exp(-lambda min) - exp(-lambda expected)), 0 where empty
+  };
+  Norms norms(double expected) const;
+  Norms exact_norms(double expected) const;
+  std::vector<Norms> norm_table_;
+  double norm_step_ = 0;
 
   SonarModelOptions options_;
   double min_range_;

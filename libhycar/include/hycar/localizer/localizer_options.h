@@ -1,0 +1,80 @@
+#pragma once
+
+#include <string>
+
+#include "hycar/config/section_schema.h"
+
+namespace hycar::localizer {
+
+// [localizer]: Monte Carlo localization on MRPT's particle filter. Distances in m, angles in
+// degrees where the key says so.
+struct LocalizerOptions {
+  bool enabled = false;
+  int particles = 1000;
+
+  // Initialisation.
+  std::string init = "local";  // local | global
+  std::string init_pose = "";  // "x y theta_deg", for init = local
+  double init_sigma_xy = 0.02;
+  double init_sigma_theta_deg = 5.0;
+
+  // Sampled odometry motion model (Thrun's, as MRPT's CActionRobotMovement2D mmThrun).
+  double alpha_rot_rot = 0.1;
+  double alpha_rot_trans_deg_per_m = 5.0;
+  double alpha_trans_trans = 0.1;
+  double alpha_trans_rot_m_per_deg = 0.0001;
+  double extra_sigma_xy = 0.001;
+  double extra_sigma_theta_deg = 0.2;
+
+  // MRPT's particle filter.
+  std::string resampling = "systematic";  // multinomial | residual | stratified | systematic
+  double resample_ess = 0.5;
+  bool kld = false;
+  int kld_min_particles = 250;
+  int kld_max_particles = 20000;
+  double kld_bin_xy = 0.05;
+  double kld_bin_theta_deg = 10.0;
+  double kld_delta = 0.02;
+  double kld_epsilon = 0.05;
+
+  // Samples renewal while not localized.
+  std::string renewal = "fixed";  // none | fixed | augmented
+  double renewal_fraction = 0.05;
+  double alpha_slow = 0.001;
+  double alpha_fast = 0.1;
+
+  // Status and estimate.
+  double cluster_radius = 0.10;
+  double certainty_radius = 0.05;
+  double certainty_heading_deg = 15.0;
+  double grouped_radius = 0.05;
+  double match_sigmas = 3.0;
+  double localized_certainty = 0.5;
+  double localized_dispersion = 0.05;
+  double localized_match = 0.6;
+  int relocalize_after = 10;
+
+  // Expected-range tables.
+  int table_headings = 72;
+  double table_max_memory_mib = 1024;
+
+  // Scoring against ground truth (only the experiment harness reads these).
+  double correct_xy = 0.05;
+  double correct_heading_deg = 10.0;
+  int found_cycles = 10;
+
+  // Checks across keys, and the per-key ones again for options built in code; InputError naming
+  // [localizer] and the key.
+  void validate() const;
+
+  struct Pose {
+    double x, y, theta;  // m, m, rad
+  };
+  // init_pose parsed; InputError naming the key when it is not three numbers.
+  Pose initial_pose() const;
+
+  static constexpr int kMaxParticles = 1000000;
+  static const config::SectionSchema<LocalizerOptions>& schema();
+};
+
+}  // namespace hycar::localizer

@@ -1,0 +1,59 @@
+#pragma once
+
+#include <mrpt/slam/CMonteCarloLocalization2D.h>
+
+#include <vector>
+
+#include "hycar/localizer/observation_model.h"
+#include "hycar/localizer/range_sensor_mount.h"
+
+namespace hycar::localizer {
+
+// MRPT's 2-D Monte Carlo localization with our observation update. MRPT keeps the particles,
+// draws the motion (fixed sample size, or Fox's KLD adaptive size), normalises and resamples
+// (CParticleFilter::executeOn); the update stage here scores range readings with the beam
+// mixture against expected ranges from the observation model and leaves out what Fox's distance
+// filter calls short.
+//
+// MRPT draws from its thread-local generator; callers that need reproducible runs seed it (the
+// Localizer swaps its own generator in for every update).
+class SonarMcl : public mrpt::slam::CMonteCarloLocalization2D {
+ public:
+  explicit SonarMcl(const ObservationModel& model);
+
+  // Readings for the next update; unknown sensor ids are ignored. With run_filter the distance
+  // filter decides, at threshold gamma, which readings enter the weights.
+  void set_readings(const std::vector<RangeReading>& readings, bool run_filter, double gamma);
+
+  // What the last update did with its readings.
+  struct UpdateReport {
+    std::vector<int> mounts;      // mount index per reading used
+    std::vector<double> ranges;   // the readings, in that order
+    std::vector<bool> keep;       // entered the weights
+    std::vector<double> p_short;  // distance filter's P_short (0 when it did not run)
+    bool filtered = false;        // the distance filter ran
+    // Prior-weighted mean over particles of the per-reading geometric mean likelihood; the
+    // augmented-MCL renewal averages it.
+    double mean_likelihood = 0;
+  };
+  const UpdateReport& last_update() const { return report_; }
+
+  void prediction_and_update_pfStandardProposal(
+      const mrpt::obs::CActionCollection* action, const mrpt::obs::CSensoryFrame* observation,
+      const mrpt::bayes::CParticleFilter::TParticleFilterOptions& options) override;
+
+ private:
+  void update_weights();
+
+  const ObservationModel& model_;
+  std::vector<RangeReading> pending_;
+  bool run_filter_ = false;
+  double gamma_ = 0.99;
+  UpdateReport report_;
+  // Scratch kept between updates so the hot loop does not allocate: expected[k * n + i].
+  std::vector<float> expected_;
+  std::vector<double> prior_;
+  std::vector<SonarModel::Reading> prepared_;
+};
+
+}  // namespace hycar::localizer

@@ -1,0 +1,305 @@
+#include "hycar/localizer/localizer.h"
+
+#include <mrpt/obs/CActionCollection.h>
+#include <mrpt/obs/CActionRobotMovement2D.h>
+#include <mrpt/poses/CPose2D.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "hycar/core/input_error.h"
+#include "hycar/localizer/expected_range_table.h"
+#include "hycar/maps/grid_map.h"
+
+namespace hycar::localizer {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+
+// MRPT's particle filter draws from the calling thread's generator. Swapping our own in for
+// the duration of a call gives this localizer a generator of its own: its draws depend only on
+// its seed, whatever else runs in the thread.
+class GeneratorScope {
+ public:
+  explicit GeneratorScope(mrpt::random::CRandomGenerator& own) : own_(own) {
+    std::swap(own_, mrpt::random::getRandomGenerator());
+  }
+  ~GeneratorScope() { std::swap(own_, mrpt::random::getRandomGenerator()); }
+  GeneratorScope(const GeneratorScope&) = delete;
+  GeneratorScope& operator=(const GeneratorScope&) = delete;
+
+ private:
+  mrpt::random::CRandomGenerator& own_;
+};
+
+int count_kinds(const std::vector<RangeSensorMount>& sensors) {
+  int kinds = 0;
+  for (std::size_t i = 0; i < sensors.size(); ++i) {
+    bool seen = false;
+    for (std::size_t j = 0; j < i && !seen; ++j) {
+      seen = sensors[j].aperture == sensors[i].aperture &&
+             sensors[j].min_range == sensors[i].min_range &&
+             sensors[j].max_range == sensors[i].max_range;
+    }
+    kinds += seen ? 0 : 1;
+  }
+  return std::max(kinds, 1);
+}
+
+ObservationModel::OracleFactory table_factory(const LocalizerOptions& o, const maps::GridMap& grid,
+                                              int kinds) {
+  const auto cap =
+      static_cast<std::size_t>(o.table_max_memory_mib * 1048576.0 / static_cast<double>(kinds));
+  const int headings = o.table_headings;
+  return [&grid, cap, headings](double aperture, double, double max_range) {
+    return std::make_shared<const ExpectedRangeTable>(
+        ExpectedRangeTable::build(grid, aperture, max_range, headings, cap));
+  };
+}
+
+mrpt::bayes::CParticleFilter::TParticleResamplingAlgorithm resampling_of(const std::string& s) {
+  using PF = mrpt::bayes::CParticleFilter;
+  if (s == "multinomial")
+    return PF::prMultinomial;
+  if (s == "residual")
+    return PF::prResidual;
+  if (s == "stratified")
+    return PF::prStratified;
+  return PF::prSystematic;
+}
+
+std::uint32_t fold_seed(std::uint64_t seed) {
+  return static_cast<std::uint32_t>(seed ^ (seed >> 32));
+}
+
+}  // namespace
+
+Localizer::Localizer(const LocalizerOptions& options, const SonarModelOptions& model_options,
+                     const maps::GridMap& grid, std::vector<RangeSensorMount> sensors,
+                     std::uint64_t seed)
+    : Localizer(options, model_options, grid, sensors, seed,
+                table_factory(options, grid, count_kinds(sensors))) {}
+
+Localizer::Localizer(const LocalizerOptions& options, const SonarModelOptions& model_options,
+                     const maps::GridMap& grid, std::vector<RangeSensorMount> sensors,
+                     std::uint64_t seed, const ObservationModel::OracleFactory& oracles)
+    : options_(options), model_options_(model_options), grid_(grid), rng_(fold_seed(seed)) {
+  options_.validate();
+  model_options.validate();
+  if (sensors.empty())
+    throw InputError({.section = "localizer"}, "the robot has no range sensor to localize with");
+  for (int cy = 0; cy < grid.height(); ++cy) {
+    for (int cx = 0; cx < grid.width(); ++cx) {
+      if (grid.is_cspace_free(cx, cy))
+        free_cells_.push_back(static_cast<std::uint32_t>(grid.index(cx, cy)));
+    }
+  }
+  if (free_cells_.empty())
+    throw InputError({.section = "localizer"},
+                     "the map has no free cell the robot fits in: nowhere to localize");
+  model_ = std::make_unique<ObservationModel>(std::move(sensors), model_options, oracles);
+  pdf_ = std::make_unique<SonarMcl>(*model_);
+
+  auto& pf = filter_.m_options;
+  pf.PF_algorithm = mrpt::bayes::CParticleFilter::pfStandardProposal;
+  pf.resamplingMethod = resampling_of(options_.resampling);
+  pf.BETA = options_.resample_ess;
+  pf.adaptiveSampleSize = options_.kld;
+  auto& kld = pdf_->options.KLD_params;
+  kld.KLD_binSize_XY = options_.kld_bin_xy;
+  kld.KLD_binSize_PHI = options_.kld_bin_theta_deg * kDeg;
+  kld.KLD_delta = options_.kld_delta;
+  kld.KLD_epsilon = options_.kld_epsilon;
+  kld.KLD_minSampleSize = static_cast<unsigned>(options_.kld_min_particles);
+  kld.KLD_maxSampleSize = static_cast<unsigned>(options_.kld_max_particles);
+
+  if (options_.init == "global")
+    initialize_global();
+  else
+    initialize_local(options_.initial_pose());
+}
+
+void Localizer::initialize_global() {
+  GeneratorScope generator(rng_);
+  draw_global();
+}
+
+void Localizer::initialize_local(const LocalizerOptions::Pose& pose) {
+  GeneratorScope generator(rng_);
+  draw_local(pose);
+}
+
+Localizer::~Localizer() = default;
+
+mrpt::math::TPose2D Localizer::uniform_free_pose() {
+  auto& rng = mrpt::random::getRandomGenerator();
+  const std::uint32_t cell =
+      free_cells_[rng.drawUniform32bit() % static_cast<std::uint32_t>(free_cells_.size())];
+  const int cx = static_cast<int>(cell % static_cast<std::uint32_t>(grid_.width()));
+  const int cy = static_cast<int>(cell / static_cast<std::uint32_t>(grid_.width()));
+  const double r = grid_.resolution();
+  return {grid_.x_min() + (cx + rng.drawUniform(0.0, 1.0)) * r,
+          grid_.y_min() + (cy + rng.drawUniform(0.0, 1.0)) * r,
+          rng.drawUniform(-std::numbers::pi, std::numbers::pi)};
+}
+
+void Localizer::draw_global() {
+  auto& particles = pdf_->m_particles;
+  particles.resize(static_cast<std::size_t>(options_.particles));
+  for (auto& p : particles) {
+    p.d = uniform_free_pose();
+    p.log_w = 0;
+  }
+  trusted_ = false;
+  bad_streak_ = 0;
+  w_slow_ = w_fast_ = 0;
+}
+
+void Localizer::draw_local(const LocalizerOptions::Pose& pose) {
+  const int cx = grid_.cell_x(pose.x), cy = grid_.cell_y(pose.y);
+  std::ostringstream where;
+  where << "(" << pose.x << ", " << pose.y << ")";
+  if (cx < 0 || cy < 0 || cx >= grid_.width() || cy >= grid_.height())
+    throw InputError({.section = "localizer", .key = "init_pose"},
+                     "initial position " + where.str() + " is outside the map");
+  if (!grid_.is_free(cx, cy))
+    throw InputError({.section = "localizer", .key = "init_pose"},
+                     "initial position " + where.str() + " is inside an obstacle or wall");
+  auto& rng = mrpt::random::getRandomGenerator();
+  auto& particles = pdf_->m_particles;
+  particles.resize(static_cast<std::size_t>(options_.particles));
+  for (auto& p : particles) {
+    p.d = {pose.x + options_.init_sigma_xy * rng.drawGaussian1D_normalized(),
+           pose.y + options_.init_sigma_xy * rng.drawGaussian1D_normalized(),
+           mrpt::math::wrapToPi(pose.theta + options_.init_sigma_theta_deg * kDeg *
+                                                 rng.drawGaussian1D_normalized())};
+    p.log_w = 0;
+  }
+  // Told where it is: a pose that the readings then contradict is a wrong pose to recover from.
+  trusted_ = true;
+  bad_streak_ = 0;
+  w_slow_ = w_fast_ = 0;
+}
+
+void Localizer::renew(int count) {
+  auto& particles = pdf_->m_particles;
+  if (count <= 0 || particles.empty())
+    return;
+  double mean_w = 0;
+  for (const auto& p : particles)
+    mean_w += std::exp(p.log_w);
+  const double log_w = std::log(mean_w / static_cast<double>(particles.size()));
+  auto& rng = mrpt::random::getRandomGenerator();
+  const auto n = static_cast<std::uint32_t>(particles.size());
+  for (int j = 0; j < count; ++j) {
+    auto& p = particles[rng.drawUniform32bit() % n];
+    p.d = uniform_free_pose();
+    p.log_w = log_w;
+  }
+  state_.renewed = count;
+}
+
+const LocalizerState& Localizer::update(const Odometry& odometry,
+                                        const std::vector<RangeReading>& readings) {
+  GeneratorScope generator(rng_);
+  mrpt::obs::CActionRobotMovement2D::TMotionModelOptions mm;
+  mm.modelSelection = mrpt::obs::CActionRobotMovement2D::mmThrun;
+  auto& thrun = mm.thrunModel;
+  thrun.nParticlesCount = static_cast<std::uint32_t>(std::max<std::size_t>(100, pdf_->size()));
+  thrun.alfa1_rot_rot = static_cast<float>(options_.alpha_rot_rot);
+  thrun.alfa2_rot_trans = static_cast<float>(options_.alpha_rot_trans_deg_per_m * kDeg);
+  thrun.alfa3_trans_trans = static_cast<float>(options_.alpha_trans_trans);
+  thrun.alfa4_trans_rot = static_cast<float>(options_.alpha_trans_rot_m_per_deg / kDeg);
+  thrun.additional_std_XY = static_cast<float>(options_.extra_sigma_xy);
+  thrun.additional_std_phi = static_cast<float>(options_.extra_sigma_theta_deg * kDeg);
+  mrpt::obs::CActionRobotMovement2D motion;
+  // MRPT takes the additive noise from the action's own configuration, the rest from the
+  // argument; give it both.
+  motion.motionModelConfiguration = mm;
+  motion.computeFromOdometry(mrpt::poses::CPose2D(odometry.dx, odometry.dy, odometry.dtheta), mm);
+  mrpt::obs::CActionCollection actions;
+  actions.insert(motion);
+
+  const bool run_filter = state_.localized || model_options_.filter_when == "always";
+  pdf_->set_readings(readings, run_filter, model_options_.gamma);
+  filter_.executeOn(*pdf_, &actions, nullptr);
+  const SonarMcl::UpdateReport& report = pdf_->last_update();
+  const bool scored = !report.mounts.empty();
+
+  state_.renewed = 0;
+  if (scored && options_.renewal == "augmented") {
+    const double w = report.mean_likelihood;
+    if (w_slow_ == 0) {
+      w_slow_ = w_fast_ = w;
+    } else {
+      w_slow_ += options_.alpha_slow * (w - w_slow_);
+      w_fast_ += options_.alpha_fast * (w - w_fast_);
+    }
+    const double share = w_slow_ > 0 ? std::max(0.0, 1.0 - w_fast_ / w_slow_) : 0.0;
+    renew(static_cast<int>(std::lround(share * static_cast<double>(pdf_->size()))));
+  } else if (scored && options_.renewal == "fixed" && !state_.localized) {
+    renew(static_cast<int>(
+        std::lround(options_.renewal_fraction * static_cast<double>(pdf_->size()))));
+  }
+  refresh_state(scored);
+  ++state_.update;
+  return state_;
+}
+
+void Localizer::refresh_state(bool scored) {
+  std::vector<WeightedPose> cloud;
+  cloud.reserve(pdf_->size());
+  for (const auto& p : pdf_->m_particles)
+    cloud.push_back({p.d, std::exp(p.log_w)});
+  state_.estimate =
+      estimate_pose(cloud, {.cluster_radius = options_.cluster_radius,
+                            .certainty_radius = options_.certainty_radius,
+                            .certainty_heading = options_.certainty_heading_deg * kDeg,
+                            .grouped_radius = options_.grouped_radius});
+  state_.particles = static_cast<int>(pdf_->size());
+  state_.filtered.clear();
+  const SonarMcl::UpdateReport& report = pdf_->last_update();
+  if (scored) {
+    int scored_readings = 0, matching = 0;
+    for (std::size_t i = 0; i < report.mounts.size(); ++i) {
+      const int mount = report.mounts[i];
+      const SonarModel& model = model_->model(mount);
+      const double r = report.ranges[i];
+      if (!report.keep[i]) {
+        const RangeSensorMount& s = model_->mounts()[mount];
+        const auto& e = state_.estimate.pose;
+        const double c = std::cos(e.phi), sn = std::sin(e.phi);
+        const double heading = e.phi + s.theta;
+        state_.filtered.push_back({s.id, r, report.p_short[i],
+                                   e.x + c * s.x - sn * s.y + r * std::cos(heading),
+                                   e.y + sn * s.x + c * s.y + r * std::sin(heading)});
+        continue;
+      }
+      const double expected = model_->expected(mount, state_.estimate.pose);
+      const bool both_max = model.is_max_reading(r) &&
+                            expected >= model.max_range() - model.options().max_range_tolerance;
+      const bool near =
+          std::abs(r - expected) <= options_.match_sigmas * model.options().sigma(expected);
+      ++scored_readings;
+      matching += (both_max || near) ? 1 : 0;
+    }
+    if (scored_readings > 0)
+      state_.match = static_cast<double>(matching) / scored_readings;
+  }
+  state_.localized = state_.estimate.certainty >= options_.localized_certainty &&
+                     state_.estimate.dispersion_xy <= options_.localized_dispersion &&
+                     state_.match >= options_.localized_match;
+  state_.relocalizing = false;
+  if (state_.localized) {
+    trusted_ = true;
+    bad_streak_ = 0;
+  } else if (trusted_ && scored && ++bad_streak_ >= options_.relocalize_after) {
+    draw_global();
+    state_.relocalizing = true;
+    ++state_.relocalizations;
+  }
+}
+
+}  // namespace hycar::localizer

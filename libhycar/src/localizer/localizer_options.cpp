@@ -1,0 +1,212 @@
+#include "hycar/localizer/localizer_options.h"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "hycar/core/input_error.h"
+
+namespace hycar::localizer {
+namespace {
+
+constexpr const char* kSection = "localizer";
+
+[[noreturn]] void reject(const std::string& key, const std::string& problem) {
+  throw InputError({.section = kSection, .key = key}, problem);
+}
+
+}  // namespace
+
+LocalizerOptions::Pose LocalizerOptions::initial_pose() const {
+  std::istringstream in(init_pose);
+  double x = 0, y = 0, theta_deg = 0;
+  std::string rest;
+  if (!(in >> x >> y >> theta_deg) || (in >> rest) || !std::isfinite(x) || !std::isfinite(y) ||
+      !std::isfinite(theta_deg))
+    reject("init_pose", "expected 'x y theta_deg' (three numbers), got '" + init_pose + "'");
+  return {x, y, theta_deg * std::numbers::pi / 180};
+}
+
+void LocalizerOptions::validate() const {
+  if (particles < 1 || particles > kMaxParticles)
+    reject("particles", "must be in [1, " + std::to_string(kMaxParticles) + "], got " +
+                            std::to_string(particles));
+  if (init != "local" && init != "global")
+    reject("init", "must be local or global");
+  if (init == "local") {
+    if (init_pose.empty())
+      reject("init_pose", "init = local needs the initial pose 'x y theta_deg'");
+    initial_pose();
+  }
+  const std::pair<const char*, double> positive[] = {
+      {"init_sigma_xy", init_sigma_xy},
+      {"init_sigma_theta_deg", init_sigma_theta_deg},
+      {"cluster_radius", cluster_radius},
+      {"certainty_radius", certainty_radius},
+      {"certainty_heading_deg", certainty_heading_deg},
+      {"grouped_radius", grouped_radius},
+      {"match_sigmas", match_sigmas},
+      {"kld_bin_xy", kld_bin_xy},
+      {"kld_bin_theta_deg", kld_bin_theta_deg},
+      {"table_max_memory_mib", table_max_memory_mib},
+      {"correct_xy", correct_xy},
+      {"correct_heading_deg", correct_heading_deg},
+  };
+  for (const auto& [key, v] : positive) {
+    if (!(v > 0) || !std::isfinite(v))
+      reject(key, "must be a finite number > 0");
+  }
+  const std::pair<const char*, double> non_negative[] = {
+      {"alpha_rot_rot", alpha_rot_rot},
+      {"alpha_rot_trans_deg_per_m", alpha_rot_trans_deg_per_m},
+      {"alpha_trans_trans", alpha_trans_trans},
+      {"alpha_trans_rot_m_per_deg", alpha_trans_rot_m_per_deg},
+      {"extra_sigma_xy", extra_sigma_xy},
+      {"extra_sigma_theta_deg", extra_sigma_theta_deg},
+  };
+  for (const auto& [key, v] : non_negative) {
+    if (!(v >= 0) || !std::isfinite(v))
+      reject(key, "must be a finite number >= 0");
+  }
+  if (resampling != "multinomial" && resampling != "residual" && resampling != "stratified" &&
+      resampling != "systematic")
+    reject("resampling", "must be multinomial, residual, stratified or systematic");
+  if (!(resample_ess > 0 && resample_ess <= 1))
+    reject("resample_ess", "must be in (0, 1]");
+  if (kld) {
+    if (kld_min_particles < 1 || kld_min_particles > kMaxParticles)
+      reject("kld_min_particles", "must be in [1, " + std::to_string(kMaxParticles) + "]");
+    if (kld_max_particles < kld_min_particles || kld_max_particles > kMaxParticles)
+      reject("kld_max_particles",
+             "must be in [kld_min_particles, " + std::to_string(kMaxParticles) + "]");
+    if (!(kld_delta > 0 && kld_delta < 1))
+      reject("kld_delta", "must be in (0, 1)");
+    if (!(kld_epsilon > 0 && kld_epsilon < 1))
+      reject("kld_epsilon", "must be in (0, 1)");
+  }
+  if (renewal != "none" && renewal != "fixed" && renewal != "augmented")
+    reject("renewal", "must be none, fixed or augmented");
+  if (!(renewal_fraction >= 0 && renewal_fraction <= 1))
+    reject("renewal_fraction", "must be in [0, 1]");
+  if (!(alpha_slow > 0 && alpha_slow < 1))
+    reject("alpha_slow", "must be in (0, 1)");
+  if (!(alpha_fast > alpha_slow && alpha_fast <= 1))
+    reject("alpha_fast", "must be in (alpha_slow, 1]");
+  for (const auto& [key, v] : {std::pair{"localized_certainty", localized_certainty},
+                               std::pair{"localized_match", localized_match}}) {
+    if (!(v >= 0 && v <= 1))
+      reject(key, "must be in [0, 1]");
+  }
+  if (!(localized_dispersion > 0))
+    reject("localized_dispersion", "must be > 0");
+  if (relocalize_after < 1)
+    reject("relocalize_after", "must be >= 1");
+  if (table_headings < 4 || table_headings > 3600)
+    reject("table_headings", "must be in [4, 3600]");
+  if (found_cycles < 1)
+    reject("found_cycles", "must be >= 1");
+}
+
+const config::SectionSchema<LocalizerOptions>& LocalizerOptions::schema() {
+  using config::Range;
+  using O = LocalizerOptions;
+  static const config::SectionSchema<LocalizerOptions> s{
+      "localizer",
+      "Monte Carlo localization (MRPT particle filter) from odometry and range sensors",
+      {
+          {"enabled", &O::enabled, "", {}, "run the localizer on the robot's sensor frames"},
+          {"particles", &O::particles, "", Range::between(1, kMaxParticles),
+           "number of particles (the initial number with kld)"},
+          {"init",
+           &O::init,
+           "",
+           {},
+           "local: Gaussian around init_pose; global: uniform over free "
+           "cells",
+           {"local", "global"}},
+          {"init_pose",
+           &O::init_pose,
+           "m m deg",
+           {},
+           "initial pose 'x y theta_deg' for init = local (a wrong one tests re-localization)"},
+          {"init_sigma_xy", &O::init_sigma_xy, "m", Range::above(0),
+           "standard deviation of x and y around init_pose"},
+          {"init_sigma_theta_deg", &O::init_sigma_theta_deg, "deg", Range::above(0),
+           "standard deviation of the heading around init_pose"},
+          {"alpha_rot_rot", &O::alpha_rot_rot, "rad/rad", Range::at_least(0),
+           "motion model: rotation noise per rotation"},
+          {"alpha_rot_trans_deg_per_m", &O::alpha_rot_trans_deg_per_m, "deg/m", Range::at_least(0),
+           "motion model: rotation noise per distance travelled"},
+          {"alpha_trans_trans", &O::alpha_trans_trans, "m/m", Range::at_least(0),
+           "motion model: translation noise per distance travelled"},
+          {"alpha_trans_rot_m_per_deg", &O::alpha_trans_rot_m_per_deg, "m/deg", Range::at_least(0),
+           "motion model: translation noise per rotation"},
+          {"extra_sigma_xy", &O::extra_sigma_xy, "m", Range::at_least(0),
+           "motion model: noise added to x and y every update"},
+          {"extra_sigma_theta_deg", &O::extra_sigma_theta_deg, "deg", Range::at_least(0),
+           "motion model: noise added to the heading every update"},
+          {"resampling",
+           &O::resampling,
+           "",
+           {},
+           "MRPT resampling scheme",
+           {"multinomial", "residual", "stratified", "systematic"}},
+          {"resample_ess", &O::resample_ess, "fraction", Range::between(0, 1),
+           "resample when the effective sample size falls below this share of the particles"},
+          {"kld", &O::kld, "", {}, "adapt the particle count with Fox's KLD sampling (MRPT)"},
+          {"kld_min_particles", &O::kld_min_particles, "", Range::between(1, kMaxParticles),
+           "KLD: fewest particles"},
+          {"kld_max_particles", &O::kld_max_particles, "", Range::between(1, kMaxParticles),
+           "KLD: most particles"},
+          {"kld_bin_xy", &O::kld_bin_xy, "m", Range::above(0), "KLD: bin size in x and y"},
+          {"kld_bin_theta_deg", &O::kld_bin_theta_deg, "deg", Range::above(0),
+           "KLD: bin size in heading"},
+          {"kld_delta", &O::kld_delta, "", Range::open(0, 1), "KLD: 1 - confidence"},
+          {"kld_epsilon", &O::kld_epsilon, "", Range::open(0, 1), "KLD: error bound"},
+          {"renewal",
+           &O::renewal,
+           "",
+           {},
+           "samples renewal while not localized: none, fixed (renewal_fraction, paper) or "
+           "augmented (w_slow / w_fast)",
+           {"none", "fixed", "augmented"}},
+          {"renewal_fraction", &O::renewal_fraction, "fraction", Range::between(0, 1),
+           "fixed renewal: share of particles redrawn uniformly each update while not localized"},
+          {"alpha_slow", &O::alpha_slow, "", Range::open(0, 1),
+           "augmented renewal: slow average of the observation likelihood"},
+          {"alpha_fast", &O::alpha_fast, "", Range::open(0, 1),
+           "augmented renewal: fast average of the observation likelihood"},
+          {"cluster_radius", &O::cluster_radius, "m", Range::above(0),
+           "particles within this of the densest spot form the dominant cluster"},
+          {"certainty_radius", &O::certainty_radius, "m", Range::above(0),
+           "certainty: weight within this distance of the estimate..."},
+          {"certainty_heading_deg", &O::certainty_heading_deg, "deg", Range::above(0),
+           "...and within this heading of it"},
+          {"grouped_radius", &O::grouped_radius, "m", Range::above(0),
+           "grouped: share of particles within this distance of the estimate"},
+          {"match_sigmas", &O::match_sigmas, "", Range::above(0),
+           "a reading matches the map at the estimate when within this many sigma of expected"},
+          {"localized_certainty", &O::localized_certainty, "fraction", Range::between(0, 1),
+           "localized needs at least this certainty..."},
+          {"localized_dispersion", &O::localized_dispersion, "m", Range::above(0),
+           "...at most this position dispersion..."},
+          {"localized_match", &O::localized_match, "fraction", Range::between(0, 1),
+           "...and at least this share of readings matching the map at the estimate"},
+          {"relocalize_after", &O::relocalize_after, "updates", Range::at_least(1),
+           "once localized, this many updates in a row not localized restart global "
+           "localization"},
+          {"table_headings", &O::table_headings, "", Range::between(4, 3600),
+           "headings of the expected-range tables"},
+          {"table_max_memory_mib", &O::table_max_memory_mib, "MiB", Range::above(0),
+           "memory cap for the expected-range tables; coarser tables are built to fit"},
+          {"correct_xy", &O::correct_xy, "m", Range::above(0),
+           "scoring: an estimate within this distance of the truth..."},
+          {"correct_heading_deg", &O::correct_heading_deg, "deg", Range::above(0),
+           "...and this heading is correct"},
+          {"found_cycles", &O::found_cycles, "cycles", Range::at_least(1),
+           "scoring: found = correct for at least this many cycles in a row"},
+      }};
+  return s;
+}
+
+}  // namespace hycar::localizer

@@ -1,0 +1,134 @@
+#include "hycar/localizer/sonar_mcl.h"
+
+#include <mrpt/bayes/CParticleFilterCapable.h>
+#include <mrpt/slam/PF_aux_structs.h>
+
+// MRPT's implementation header names this unqualified, as MRPT's own sources include it after
+// their using-directives.
+namespace mrpt::slam {
+using mrpt::bayes::INVALID_LIKELIHOOD_VALUE;
+}
+#include <mrpt/slam/PF_implementations.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "hycar/localizer/distance_filter.h"
+
+// Defined in MRPT for its 2-D localization; declared here so that the KLD loop instantiated
+// below uses it rather than the undefined primary template.
+namespace mrpt::slam {
+template <>
+void KLF_loadBinFromParticle(detail::TPoseBin2D& outBin, const TKLDParams& opts,
+                             const CMonteCarloLocalization2D::CParticleDataContent* current,
+                             const mrpt::math::TPose3D* new_pose);
+}  // namespace mrpt::slam
+
+namespace hycar::localizer {
+namespace {
+
+// A particle whose pose is not in free space cannot have produced any reading; scoring it as
+// if every reading were at the model's floor would let it survive next to good ones.
+constexpr double kOffMapLogLikelihood = -50.0;
+
+}  // namespace
+
+SonarMcl::SonarMcl(const ObservationModel& model) : model_(model) {}
+
+void SonarMcl::set_readings(const std::vector<RangeReading>& readings, bool run_filter,
+                            double gamma) {
+  pending_ = readings;
+  run_filter_ = run_filter;
+  gamma_ = gamma;
+}
+
+void SonarMcl::prediction_and_update_pfStandardProposal(
+    const mrpt::obs::CActionCollection* action, const mrpt::obs::CSensoryFrame*,
+    const mrpt::bayes::CParticleFilter::TParticleFilterOptions& options) {
+  // MRPT's own prediction: motion samples, and the KLD loop when the sample size adapts.
+  PF_SLAM_implementation_pfStandardProposal<mrpt::slam::detail::TPoseBin2D>(
+      action, nullptr, options, this->options.KLD_params);
+  update_weights();
+}
+
+void SonarMcl::update_weights() {
+  report_ = UpdateReport{};
+  for (const RangeReading& r : pending_) {
+    const int m = model_.mount_index(r.sensor_id);
+    if (m >= 0 && std::isfinite(r.range)) {
+      report_.mounts.push_back(m);
+      report_.ranges.push_back(r.range);
+    }
+  }
+  pending_.clear();
+  const std::size_t n = report_.mounts.size();
+  report_.keep.assign(n, true);
+  report_.p_short.assign(n, 0.0);
+  if (n == 0)
+    return;
+
+  const std::size_t count = m_particles.size();
+  expected_.resize(count * n);
+  prior_.resize(count);
+  std::vector<bool> off_map(count, false);
+  double max_log_w = -std::numeric_limits<double>::infinity();
+  for (const auto& p : m_particles)
+    max_log_w = std::max(max_log_w, p.log_w);
+  for (std::size_t k = 0; k < count; ++k) {
+    const mrpt::math::TPose2D& pose = m_particles[k].d;
+    prior_[k] = std::exp(m_particles[k].log_w - max_log_w);
+    const double c = std::cos(pose.phi), s = std::sin(pose.phi);
+    for (std::size_t i = 0; i < n; ++i) {
+      const RangeSensorMount& mount = model_.mounts()[report_.mounts[i]];
+      const double e = model_.oracle(report_.mounts[i])
+                           .expected(pose.x + c * mount.x - s * mount.y,
+                                     pose.y + s * mount.x + c * mount.y, pose.phi + mount.theta);
+      // The oracle answers 0 only outside free space; a sensor mounted off the body's centre
+      // may still stand in free space when the centre does not, so test every mount.
+      off_map[k] = off_map[k] || e <= 0;
+      expected_[k * n + i] = static_cast<float>(e);
+    }
+  }
+
+  if (run_filter_) {
+    std::vector<const SonarModel*> models(n);
+    for (std::size_t i = 0; i < n; ++i)
+      models[i] = &model_.model(report_.mounts[i]);
+    FilterDecision d =
+        distance_filter(report_.ranges, expected_.data(), prior_.data(), count, models, gamma_);
+    report_.keep = std::move(d.keep);
+    report_.p_short = std::move(d.p_short);
+    report_.filtered = true;
+  }
+
+  prepared_.resize(n);
+  std::size_t used = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    prepared_[i] = model_.model(report_.mounts[i]).prepare(report_.ranges[i]);
+    used += report_.keep[i] ? 1 : 0;
+  }
+  if (used == 0)
+    return;
+  double weighted = 0, prior_sum = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    double log_lik = kOffMapLogLikelihood;
+    if (!off_map[k]) {
+      // A product of at most a few dozen likelihoods of order 0.01..100 stays well inside double
+      // range, so one log per particle replaces one per reading.
+      double product = 1;
+      const float* e = expected_.data() + k * n;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (report_.keep[i])
+          product *= model_.model(report_.mounts[i]).likelihood(prepared_[i], e[i]);
+      }
+      log_lik = std::log(product);
+    }
+    m_particles[k].log_w += log_lik;
+    weighted += prior_[k] * std::exp(log_lik / static_cast<double>(used));
+    prior_sum += prior_[k];
+  }
+  report_.mean_likelihood = prior_sum > 0 ? weighted / prior_sum : 0.0;
+}
+
+}  // namespace hycar::localizer
