@@ -7,8 +7,6 @@
 #include "hycar/core/input_error.h"
 #include "hycar/core/progress.h"
 #include "hycar/core/version.h"
-#include "hycar/localizer/localizer_options.h"
-#include "hycar/localizer/sonar_model_options.h"
 #include "hycar/maps/environment.h"
 #include "hycar/maps/map_outputs.h"
 #include "simrob3d/scenario.h"
@@ -69,8 +67,6 @@ void add_map_options(CLI::App& app, MapOptions& options) {
 config::SchemaRegistry all_sections() {
   config::SchemaRegistry registry;
   simrob3d::Scenario::register_sections(registry);
-  registry.add(localizer::SonarModelOptions::schema());
-  registry.add(localizer::LocalizerOptions::schema());
   return registry;
 }
 

@@ -2,6 +2,8 @@
 //
 //   trinity.dxf  the Trinity College fire-fighting contest arena the paper runs on, drawn clean:
 //                every wall a closed outline, so polygon maps can be read straight off it.
+//   trinity-modified.dxf  the arena with a wall taken out and boxes put in: the world of the
+//                localization runs whose map is out of date.
 //   office.dxf   a large office floor drawn the way CAD plans really arrive (double-line walls,
 //                door swings on the wall layer, blocks, hatches, joints that do not quite meet),
 //                to exercise the importer on more than the easy case.
@@ -109,6 +111,31 @@ DxfWriter make() {
     dxf.text("LABELS", label.x, label.y, label.height, label.text);
   dxf.circle("MARKS", kHomeX, kHomeY, kHomeRadius);
   dxf.text("MARKS", kHomeX - 9, kHomeY - 2.5, 5, "Start");
+  return dxf;
+}
+
+// The world of the paper's "modified world" localization runs, which the robot's map (the
+// plain arena) does not know: the island room's top stub wall is gone, and three boxes stand
+// beside the hallways the test trajectory runs along, each clear of the robot's path.
+const Rect kRemovedWall = {171, 198, 198, 200};
+const Rect kAddedBoxes[] = {
+    {150, 92, 160, 100},   // middle hallway, against Room 3's top wall
+    {236, 150, 244, 160},  // right hallway, against the outer wall
+    {140, 232, 150, 242},  // top hallway
+};
+
+DxfWriter make_modified() {
+  DxfWriter dxf(5);
+  dxf.add_layer("WALLS", 7);
+  dxf.add_layer("DOORS", 3);
+  for (const Rect& wall : kWalls) {
+    if (wall.x0 != kRemovedWall.x0 || wall.y0 != kRemovedWall.y0)
+      add_rectangle(dxf, "WALLS", wall);
+  }
+  for (const Rect& box : kAddedBoxes)
+    add_rectangle(dxf, "WALLS", box);
+  for (const Portal& door : kDoors)
+    dxf.line("DOORS", door.x0, door.y0, door.x1, door.y1);
   return dxf;
 }
 
@@ -622,6 +649,7 @@ int main(int argc, char** argv) {
     const std::filesystem::path out = argv[1];
     hycar::ensure_writable_directory(out);
     trinity::make().save(out / "trinity.dxf");
+    trinity::make_modified().save(out / "trinity-modified.dxf");
     office::make().save(out / "office.dxf");
   } catch (const hycar::InputError& e) {
     std::cerr << "hycar-make-maps: " << e.what() << "\n";

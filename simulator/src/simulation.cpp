@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <memory>
 #include <random>
 #include <sstream>
 
@@ -14,6 +16,8 @@
 #include "hycar/core/input_error.h"
 #include "hycar/core/progress.h"
 #include "hycar/core/staged_outputs.h"
+#include "hycar/experiment/localization_score.h"
+#include "hycar/localizer/localizer.h"
 #include "hycar/maps/environment.h"
 #include "simrob3d/controller_plugin.h"
 #include "simrob3d/model_import.h"
@@ -36,7 +40,43 @@ std::uint64_t module_seed(std::uint64_t run_seed, std::uint64_t module) {
 
 namespace {
 
-enum Module : std::uint64_t { kActuators = 1, kEncoders = 2, kSensors = 3, kController = 4 };
+enum Module : std::uint64_t {
+  kActuators = 1,
+  kEncoders = 2,
+  kSensors = 3,
+  kController = 4,
+  kLocalizer = 5
+};
+
+// The localizer's view of the robot's range sensors: one mount per sonar, infrared sensor and
+// laser beam, numbered in the order the frame lists their readings.
+struct LocalizerSensors {
+  std::vector<hycar::localizer::RangeSensorMount> mounts;
+  std::map<std::pair<int, int>, int> mount_of;  // (sensor id, beam) -> mount id
+
+  explicit LocalizerSensors(const std::vector<RangeSensorSpec>& sensors) {
+    for (const auto& s : sensors) {
+      const int beams = s.kind == SR3_LASER ? s.beams : 1;
+      for (int b = 0; b < beams; ++b) {
+        double theta = s.theta;
+        if (s.kind == SR3_LASER && beams > 1)
+          theta = s.theta - s.aperture / 2 + s.aperture * b / (beams - 1);
+        const int id = static_cast<int>(mounts.size());
+        mounts.push_back({id, s.x, s.y, theta, s.kind == SR3_SONAR ? s.aperture : 0.0, s.min_range,
+                          s.max_range});
+        mount_of[{s.id, b}] = id;
+      }
+    }
+  }
+
+  std::vector<hycar::localizer::RangeReading> readings(const std::vector<SR3_Reading>& in) const {
+    std::vector<hycar::localizer::RangeReading> out;
+    out.reserve(in.size());
+    for (const auto& r : in)
+      out.push_back({mount_of.at({r.sensor_id, r.beam}), r.range});
+    return out;
+  }
+};
 
 // The world's walls from a blueprint: the free-space boundaries, plus a frame around them so that
 // "inside an odd number of rings" means solid, as for walls cut from a 3-D model.
@@ -68,6 +108,7 @@ std::string tum_line(double t, const TPose2D& p) {
 
 void draw_figure(const fs::path& path, const hycar::maps::Environment& env, const World& world,
                  const std::vector<TPose2D>& truth, const std::vector<TPose2D>& odom,
+                 const std::vector<TPose2D>& estimates,
                  const std::vector<std::vector<TPoint2D>>& obstacle_paths) {
   const auto& g = env.grid;
   const double scale = std::max(1.0, 900.0 / std::max(g.width(), g.height()));
@@ -108,13 +149,20 @@ void draw_figure(const fs::path& path, const hycar::maps::Environment& env, cons
   };
   path_of(odom, cv::Scalar(0, 180, 240));
   path_of(truth, cv::Scalar(200, 80, 0));
+  // Dots rather than a line: during global localization the estimate jumps between hypotheses.
+  for (const auto& p : estimates)
+    cv::circle(img, px({p.x, p.y}), 1, cv::Scalar(180, 0, 180), cv::FILLED, cv::LINE_AA);
   if (!truth.empty())
     cv::circle(img, px({truth.front().x, truth.front().y}), 5, cv::Scalar(0, 160, 0), cv::FILLED);
   for (const auto& c : world.collisions()) {
     const cv::Point p = px(c.where);
     cv::drawMarker(img, p, cv::Scalar(0, 0, 255), cv::MARKER_TILTED_CROSS, 12, 2);
   }
-  cv::putText(img, "true path (blue), odometry (yellow), world walls (red), obstacles (orange)",
+  cv::putText(img,
+              estimates.empty()
+                  ? "true path (blue), odometry (yellow), world walls (red), obstacles (orange)"
+                  : "true path (blue), odometry (yellow), estimate (magenta), world walls (red), "
+                    "obstacles (orange)",
               cv::Point(8, 18), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1,
               cv::LINE_AA);
   hycar::write_atomically_via_path(path, [&](const fs::path& tmp) {
@@ -183,9 +231,28 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
   std::mt19937_64 encoders(module_seed(seed, kEncoders));
   std::mt19937_64 sensing(module_seed(seed, kSensors));
 
+  // The localizer reads the frames the controller reads, and the map, never the world.
+  std::unique_ptr<hycar::localizer::Localizer> localizer;
+  std::unique_ptr<LocalizerSensors> localizer_sensors;
+  std::unique_ptr<hycar::experiment::LocalizationScore> score;
+  if (sc.localizer.enabled) {
+    localizer_sensors = std::make_unique<LocalizerSensors>(sensors);
+    localizer = std::make_unique<hycar::localizer::Localizer>(sc.localizer, sc.sonar_model,
+                                                              env.grid, localizer_sensors->mounts,
+                                                              module_seed(seed, kLocalizer));
+    score =
+        std::make_unique<hycar::experiment::LocalizationScore>(hycar::experiment::ScoringOptions{
+            sc.localizer.correct_xy, sc.localizer.correct_heading_deg * M_PI / 180,
+            sc.localizer.found_cycles});
+  }
+
   std::ostringstream csv;
   csv << "cycle,time,true_x,true_y,true_theta,odom_dx,odom_dy,odom_dtheta,cmd_speed,cmd_turn,"
          "collisions";
+  if (localizer) {
+    csv << ",est_x,est_y,est_theta,err_xy,err_theta,certainty,dispersion_xy,dispersion_theta,"
+           "grouped,match,localized,particles,filtered,renewed,relocalizing";
+  }
   for (const auto& s : sensors) {
     for (int b = 0; b < s.info().beams; ++b) {
       csv << ",r" << s.id;
@@ -194,7 +261,8 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
     }
   }
   csv << "\n";
-  std::string tum_true, tum_odom;
+  std::string tum_true, tum_odom, tum_est;
+  std::vector<TPose2D> estimates;
   std::vector<TPose2D> truth{world.robot_pose()}, odom_path{world.robot_pose()};
   std::vector<std::vector<TPoint2D>> obstacle_paths(sc.obstacles.size());
   std::vector<SR3_Reading> readings;
@@ -221,6 +289,13 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
     frame.bumped = world.collisions().size() > bumps_seen ? 1 : 0;
     bumps_seen = world.collisions().size();
     const SR3_Command command = controller->step(frame);
+    const hycar::localizer::LocalizerState* est = nullptr;
+    if (localizer) {
+      est = &localizer->update({frame.odom_dx, frame.odom_dy, frame.odom_dtheta},
+                               localizer_sensors->readings(readings));
+      score->add(cycle, *est, pose);
+      estimates.push_back(est->estimate.pose);
+    }
     if (!std::isfinite(command.speed) || !std::isfinite(command.turn)) {
       throw ControllerError(controller->name(), static_cast<uint64_t>(cycle), "non-finite command");
     }
@@ -239,6 +314,17 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
                   frame.time, pose.x, pose.y, pose.phi, frame.odom_dx, frame.odom_dy,
                   frame.odom_dtheta, command.speed, command.turn, world.collisions().size());
     csv << buf;
+    if (est) {
+      const auto& e = est->estimate;
+      std::snprintf(buf, sizeof buf,
+                    ",%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.6f,%.6f,%.4f,%.4f,%d,%d,%zu,%d,%d", e.pose.x,
+                    e.pose.y, e.pose.phi, score->last_error_xy(), score->last_error_theta(),
+                    e.certainty, e.dispersion_xy, e.dispersion_theta, e.grouped, est->match,
+                    est->localized ? 1 : 0, est->particles, est->filtered.size(), est->renewed,
+                    est->relocalizing ? 1 : 0);
+      csv << buf;
+      tum_est += tum_line(frame.time, e.pose);
+    }
     // One column per beam of every sensor; empty where the sensor did not read this cycle.
     std::size_t next = 0;
     for (const auto& s : sensors) {
@@ -272,6 +358,10 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
   m["odometry_final_error_m"] = std::hypot(end.x - odom_end.x, end.y - odom_end.y);
   m["readings_per_cycle"] = static_cast<double>(readings.size());
   m["driver_uses_ground_truth"] = ground_truth_driver ? 1.0 : 0.0;
+  if (score) {
+    for (const auto& [key, value] : score->metrics())
+      m[key] = value;
+  }
 
   nlohmann::json j;
   j["scenario"] = sc.file;
@@ -295,8 +385,10 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
     hycar::write_atomically(dir / "cycles.csv", [&](std::ostream& o) { o << csv.str(); });
     hycar::write_atomically(dir / "trajectory_true.tum", [&](std::ostream& o) { o << tum_true; });
     hycar::write_atomically(dir / "trajectory_odom.tum", [&](std::ostream& o) { o << tum_odom; });
+    if (localizer)
+      hycar::write_atomically(dir / "trajectory_est.tum", [&](std::ostream& o) { o << tum_est; });
     hycar::write_atomically(dir / "timing.json", [&](std::ostream& o) { o << timing.str(); });
-    draw_figure(dir / "figure.png", env, world, truth, odom_path, obstacle_paths);
+    draw_figure(dir / "figure.png", env, world, truth, odom_path, estimates, obstacle_paths);
     // Last, so that a run directory with metrics.json is a finished run.
     hycar::write_atomically(dir / "metrics.json", [&](std::ostream& o) { o << j.dump(1) << "\n"; });
   });

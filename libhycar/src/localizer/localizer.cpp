@@ -106,6 +106,7 @@ Localizer::Localizer(const LocalizerOptions& options, const SonarModelOptions& m
   pf.PF_algorithm = mrpt::bayes::CParticleFilter::pfStandardProposal;
   pf.resamplingMethod = resampling_of(options_.resampling);
   pf.BETA = options_.resample_ess;
+  pf.powFactor = options_.likelihood_power;
   pf.adaptiveSampleSize = options_.kld;
   auto& kld = pdf_->options.KLD_params;
   kld.KLD_binSize_XY = options_.kld_bin_xy;
@@ -204,19 +205,19 @@ void Localizer::renew(int count) {
 const LocalizerState& Localizer::update(const Odometry& odometry,
                                         const std::vector<RangeReading>& readings) {
   GeneratorScope generator(rng_);
+  // MRPT's Gaussian odometry model. Its Thrun model is not usable here: it hands the filter a
+  // particle set with unnormalised weights, from which every draw returns the first sample, so
+  // all particles would move alike.
   mrpt::obs::CActionRobotMovement2D::TMotionModelOptions mm;
-  mm.modelSelection = mrpt::obs::CActionRobotMovement2D::mmThrun;
-  auto& thrun = mm.thrunModel;
-  thrun.nParticlesCount = static_cast<std::uint32_t>(std::max<std::size_t>(100, pdf_->size()));
-  thrun.alfa1_rot_rot = static_cast<float>(options_.alpha_rot_rot);
-  thrun.alfa2_rot_trans = static_cast<float>(options_.alpha_rot_trans_deg_per_m * kDeg);
-  thrun.alfa3_trans_trans = static_cast<float>(options_.alpha_trans_trans);
-  thrun.alfa4_trans_rot = static_cast<float>(options_.alpha_trans_rot_m_per_deg / kDeg);
-  thrun.additional_std_XY = static_cast<float>(options_.extra_sigma_xy);
-  thrun.additional_std_phi = static_cast<float>(options_.extra_sigma_theta_deg * kDeg);
+  mm.modelSelection = mrpt::obs::CActionRobotMovement2D::mmGaussian;
+  auto& g = mm.gaussianModel;
+  g.a1 = options_.motion_xy_per_m;
+  g.a2 = options_.motion_xy_per_deg / kDeg;
+  g.a3 = options_.motion_theta_deg_per_m * kDeg;
+  g.a4 = options_.motion_theta_per_theta;
+  g.minStdXY = options_.motion_min_sigma_xy;
+  g.minStdPHI = options_.motion_min_sigma_theta_deg * kDeg;
   mrpt::obs::CActionRobotMovement2D motion;
-  // MRPT takes the additive noise from the action's own configuration, the rest from the
-  // argument; give it both.
   motion.motionModelConfiguration = mm;
   motion.computeFromOdometry(mrpt::poses::CPose2D(odometry.dx, odometry.dy, odometry.dtheta), mm);
   mrpt::obs::CActionCollection actions;
@@ -228,6 +229,9 @@ const LocalizerState& Localizer::update(const Odometry& odometry,
   const SonarMcl::UpdateReport& report = pdf_->last_update();
   const bool scored = !report.mounts.empty();
 
+  // The state describes the cloud the observation shaped; particles renewed after it only
+  // enter the next update, where the readings weigh them like any other.
+  refresh_state(scored);
   state_.renewed = 0;
   if (scored && options_.renewal == "augmented") {
     const double w = report.mean_likelihood;
@@ -239,11 +243,10 @@ const LocalizerState& Localizer::update(const Odometry& odometry,
     }
     const double share = w_slow_ > 0 ? std::max(0.0, 1.0 - w_fast_ / w_slow_) : 0.0;
     renew(static_cast<int>(std::lround(share * static_cast<double>(pdf_->size()))));
-  } else if (scored && options_.renewal == "fixed" && !state_.localized) {
+  } else if (scored && options_.renewal == "fixed" && !state_.localized && !state_.relocalizing) {
     renew(static_cast<int>(
         std::lround(options_.renewal_fraction * static_cast<double>(pdf_->size()))));
   }
-  refresh_state(scored);
   ++state_.update;
   return state_;
 }
@@ -275,6 +278,8 @@ void Localizer::refresh_state(bool scored) {
         state_.filtered.push_back({s.id, r, report.p_short[i],
                                    e.x + c * s.x - sn * s.y + r * std::cos(heading),
                                    e.y + sn * s.x + c * s.y + r * std::sin(heading)});
+        // Left out of the weights, but still a reading the map does not explain here.
+        ++scored_readings;
         continue;
       }
       const double expected = model_->expected(mount, state_.estimate.pose);

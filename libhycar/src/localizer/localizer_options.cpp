@@ -57,12 +57,12 @@ void LocalizerOptions::validate() const {
       reject(key, "must be a finite number > 0");
   }
   const std::pair<const char*, double> non_negative[] = {
-      {"alpha_rot_rot", alpha_rot_rot},
-      {"alpha_rot_trans_deg_per_m", alpha_rot_trans_deg_per_m},
-      {"alpha_trans_trans", alpha_trans_trans},
-      {"alpha_trans_rot_m_per_deg", alpha_trans_rot_m_per_deg},
-      {"extra_sigma_xy", extra_sigma_xy},
-      {"extra_sigma_theta_deg", extra_sigma_theta_deg},
+      {"motion_xy_per_m", motion_xy_per_m},
+      {"motion_xy_per_deg", motion_xy_per_deg},
+      {"motion_theta_deg_per_m", motion_theta_deg_per_m},
+      {"motion_theta_per_theta", motion_theta_per_theta},
+      {"motion_min_sigma_xy", motion_min_sigma_xy},
+      {"motion_min_sigma_theta_deg", motion_min_sigma_theta_deg},
   };
   for (const auto& [key, v] : non_negative) {
     if (!(v >= 0) || !std::isfinite(v))
@@ -71,6 +71,8 @@ void LocalizerOptions::validate() const {
   if (resampling != "multinomial" && resampling != "residual" && resampling != "stratified" &&
       resampling != "systematic")
     reject("resampling", "must be multinomial, residual, stratified or systematic");
+  if (!(likelihood_power > 0 && likelihood_power <= 1))
+    reject("likelihood_power", "must be in (0, 1]");
   if (!(resample_ess > 0 && resample_ess <= 1))
     reject("resample_ess", "must be in (0, 1]");
   if (kld) {
@@ -133,18 +135,21 @@ const config::SectionSchema<LocalizerOptions>& LocalizerOptions::schema() {
            "standard deviation of x and y around init_pose"},
           {"init_sigma_theta_deg", &O::init_sigma_theta_deg, "deg", Range::above(0),
            "standard deviation of the heading around init_pose"},
-          {"alpha_rot_rot", &O::alpha_rot_rot, "rad/rad", Range::at_least(0),
-           "motion model: rotation noise per rotation"},
-          {"alpha_rot_trans_deg_per_m", &O::alpha_rot_trans_deg_per_m, "deg/m", Range::at_least(0),
-           "motion model: rotation noise per distance travelled"},
-          {"alpha_trans_trans", &O::alpha_trans_trans, "m/m", Range::at_least(0),
-           "motion model: translation noise per distance travelled"},
-          {"alpha_trans_rot_m_per_deg", &O::alpha_trans_rot_m_per_deg, "m/deg", Range::at_least(0),
-           "motion model: translation noise per rotation"},
-          {"extra_sigma_xy", &O::extra_sigma_xy, "m", Range::at_least(0),
-           "motion model: noise added to x and y every update"},
-          {"extra_sigma_theta_deg", &O::extra_sigma_theta_deg, "deg", Range::at_least(0),
-           "motion model: noise added to the heading every update"},
+          {"motion_xy_per_m", &O::motion_xy_per_m, "m/m", Range::at_least(0),
+           "motion model: x and y standard deviation per metre travelled"},
+          {"motion_xy_per_deg", &O::motion_xy_per_deg, "m/deg", Range::at_least(0),
+           "motion model: x and y standard deviation per degree turned"},
+          {"motion_theta_deg_per_m", &O::motion_theta_deg_per_m, "deg/m", Range::at_least(0),
+           "motion model: heading standard deviation per metre travelled"},
+          {"motion_theta_per_theta", &O::motion_theta_per_theta, "deg/deg", Range::at_least(0),
+           "motion model: heading standard deviation per degree turned"},
+          {"motion_min_sigma_xy", &O::motion_min_sigma_xy, "m", Range::at_least(0),
+           "motion model: least x and y standard deviation of an increment"},
+          {"motion_min_sigma_theta_deg", &O::motion_min_sigma_theta_deg, "deg", Range::at_least(0),
+           "motion model: least heading standard deviation of an increment"},
+          {"likelihood_power", &O::likelihood_power, "", Range::between(0, 1),
+           "exponent on each update's observation likelihood (MRPT powFactor); below 1 tempers "
+           "readings that are not independent"},
           {"resampling",
            &O::resampling,
            "",

@@ -49,10 +49,10 @@ void SonarMcl::prediction_and_update_pfStandardProposal(
   // MRPT's own prediction: motion samples, and the KLD loop when the sample size adapts.
   PF_SLAM_implementation_pfStandardProposal<mrpt::slam::detail::TPoseBin2D>(
       action, nullptr, options, this->options.KLD_params);
-  update_weights();
+  update_weights(options.powFactor);
 }
 
-void SonarMcl::update_weights() {
+void SonarMcl::update_weights(double power) {
   report_ = UpdateReport{};
   for (const RangeReading& r : pending_) {
     const int m = model_.mount_index(r.sensor_id);
@@ -124,7 +124,7 @@ void SonarMcl::update_weights() {
       }
       log_lik = std::log(product);
     }
-    m_particles[k].log_w += log_lik;
+    m_particles[k].log_w += power * log_lik;
     weighted += prior_[k] * std::exp(log_lik / static_cast<double>(used));
     prior_sum += prior_[k];
   }

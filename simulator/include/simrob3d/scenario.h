@@ -7,6 +7,8 @@
 
 #include "hycar/config/config_file.h"
 #include "hycar/config/schema_registry.h"
+#include "hycar/localizer/localizer_options.h"
+#include "hycar/localizer/sonar_model_options.h"
 #include "hycar/maps/maps_config.h"
 #include "simrob3d/kinematics.h"
 #include "simrob3d/range_sensor.h"
@@ -132,6 +134,8 @@ struct Scenario {
   InfraredOptions infrared;
   LaserOptions laser;
   ControllerOptions controller;
+  hycar::localizer::LocalizerOptions localizer;
+  hycar::localizer::SonarModelOptions sonar_model;
   std::vector<ObstacleSpec> obstacles;
   std::vector<ObstacleEvent> events;
   std::vector<mrpt::math::TPoint2D> trajectory;  // [controller] waypoints, parsed

@@ -18,13 +18,17 @@ struct LocalizerOptions {
   double init_sigma_xy = 0.02;
   double init_sigma_theta_deg = 5.0;
 
-  // Sampled odometry motion model (Thrun's, as MRPT's CActionRobotMovement2D mmThrun).
-  double alpha_rot_rot = 0.1;
-  double alpha_rot_trans_deg_per_m = 5.0;
-  double alpha_trans_trans = 0.1;
-  double alpha_trans_rot_m_per_deg = 0.0001;
-  double extra_sigma_xy = 0.001;
-  double extra_sigma_theta_deg = 0.2;
+  // Sampled odometry motion model: MRPT's CActionRobotMovement2D Gaussian model, whose standard
+  // deviations grow with the distance and the rotation of each increment.
+  double motion_xy_per_m = 0.10;
+  double motion_xy_per_deg = 0.0001;
+  double motion_theta_deg_per_m = 2.0;
+  double motion_theta_per_theta = 0.10;
+  double motion_min_sigma_xy = 0.002;
+  double motion_min_sigma_theta_deg = 0.5;
+  // Readings of one scan are not independent; the product of their likelihoods is raised to
+  // this power (MRPT's powFactor) so that one update cannot collapse the cloud.
+  double likelihood_power = 0.25;
 
   // MRPT's particle filter.
   std::string resampling = "systematic";  // multinomial | residual | stratified | systematic

@@ -43,7 +43,8 @@ class SonarMcl : public mrpt::slam::CMonteCarloLocalization2D {
       const mrpt::bayes::CParticleFilter::TParticleFilterOptions& options) override;
 
  private:
-  void update_weights();
+  // power: MRPT's powFactor, the exponent on the observation likelihood.
+  void update_weights(double power);
 
   const ObservationModel& model_;
   std::vector<RangeReading> pending_;
