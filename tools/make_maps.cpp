@@ -116,12 +116,13 @@ DxfWriter make() {
 
 // The world of the paper's "modified world" localization runs, which the robot's map (the
 // plain arena) does not know: the island room's top stub wall is gone, and three boxes stand
-// beside the hallways the test trajectory runs along, each clear of the robot's path.
+// beside the hallways the test trajectory runs along, at least 5 cm clear of where the
+// robot really drives (it swings up to 10 cm off the waypoint lines after each turn).
 const Rect kRemovedWall = {171, 198, 198, 200};
 const Rect kAddedBoxes[] = {
-    {150, 92, 160, 100},   // middle hallway, against Room 3's top wall
+    {150, 90, 160, 96},    // middle hallway, against Room 3's top wall
     {236, 150, 244, 160},  // right hallway, against the outer wall
-    {140, 232, 150, 242},  // top hallway
+    {175, 240, 185, 246},  // top hallway, against the outer wall
 };
 
 DxfWriter make_modified() {

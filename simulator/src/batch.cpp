@@ -11,6 +11,7 @@
 
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/progress.h"
+#include "hycar/experiment/localization_report.h"
 #include "simrob3d/simulation.h"
 
 namespace simrob3d {
@@ -114,6 +115,11 @@ BatchOutcome run_batch(const Scenario& scenario, std::uint64_t base_seed, int ru
   hycar::write_atomically(out / "summary.json",
                           [&](std::ostream& o) { o << summary.dump(1) << "\n"; });
   hycar::write_atomically(out / "summary.csv", [&](std::ostream& o) { o << csv; });
+  if (values.count("loc_converged")) {
+    hycar::write_atomically(out / "REPORT.md", [&](std::ostream& o) {
+      o << hycar::experiment::localization_report(scenario.name, values, finished);
+    });
+  }
   return outcome;
 }
 

@@ -13,6 +13,7 @@
 #include <random>
 
 #include "hycar/localizer/expected_range_table.h"
+#include "hycar/localizer/localizer.h"
 #include "hycar/maps/environment.h"
 
 namespace {
@@ -91,27 +92,50 @@ TEST_CASE("expected sonar ranges: table against MRPT's sonarSimulator", "[bench]
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return std::pair{s / reps, sink};
   };
-  // Agreement, pose by pose: how many cones both call empty, and the spread where both echo.
-  int both_max = 0, table_only_max = 0, mrpt_only_max = 0, both_echo = 0;
+  // Agreement. sonarSimulator takes the minimum over the rays that echo, but starts that minimum
+  // from its first ray whether or not it echoed, so a cone whose first ray runs out of range
+  // reads 0 (and an empty cone never reads max). The comparison therefore uses MRPT's own ray
+  // caster, simulateScanRay, over the same rays sonarSimulator casts, with a ray that does not
+  // echo counting as max range. MRPT's ray takes max_range / resolution steps of
+  // RAYTRACE_STEP_SIZE_IN_CELL_UNITS (0.8) cells, so it stops at 0.8 m for a 1 m sensor; it is
+  // given the reach that makes its steps span the full metre.
+  const double reach = 1.0 / mrpt::maps::COccupancyGridMap2D::RAYTRACE_STEP_SIZE_IN_CELL_UNITS;
+  const int n_rays = static_cast<int>(std::lround(1 + kAperture / (kPi / 180)));
+  auto mrpt_cone = [&](const Pose& p, double heading) {
+    double nearest = 1.0;
+    double direction = heading - kAperture / 2;
+    for (int r = 0; r < n_rays; ++r, direction += kAperture / n_rays) {
+      float range = 0;
+      bool valid = false;
+      mrpt_grid.simulateScanRay(p.x, p.y, direction, range, valid, reach, 0.5f);
+      if (valid)
+        nearest = std::min(nearest, static_cast<double>(range));
+    }
+    return nearest;
+  };
+  int both_max = 0, table_only_max = 0, mrpt_only_max = 0, both_echo = 0, within_2cm = 0;
   double abs_diff = 0;
   for (const auto& p : poses) {
-    mrpt_grid.sonarSimulator(sonars, mrpt::poses::CPose2D(p.x, p.y, p.phi));
-    for (const auto& m : sonars.sensedData) {
-      const double t = table.expected(p.x, p.y, p.phi + 2 * kPi * m.sensorID / kSonars);
-      const bool t_max = t >= 0.999, m_max = m.sensedDistance >= 0.999f;
+    for (int i = 0; i < kSonars; ++i) {
+      const double heading = p.phi + 2 * kPi * i / kSonars;
+      const double t = table.expected(p.x, p.y, heading);
+      const double m = mrpt_cone(p, heading);
+      const bool t_max = t >= 0.999, m_max = m >= 0.999;
       both_max += t_max && m_max;
       table_only_max += t_max && !m_max;
       mrpt_only_max += m_max && !t_max;
       if (!t_max && !m_max) {
         ++both_echo;
-        abs_diff += std::abs(t - m.sensedDistance);
+        abs_diff += std::abs(t - m);
+        within_2cm += std::abs(t - m) <= 0.02 ? 1 : 0;
       }
     }
   }
   std::printf(
-      "agreement: both empty %d, only table empty %d, only MRPT empty %d; "
-      "both echo %d with mean |difference| %.4f m\n",
-      both_max, table_only_max, mrpt_only_max, both_echo, abs_diff / std::max(1, both_echo));
+      "agreement with MRPT's rays: both empty %d, only table empty %d, only MRPT empty %d; both "
+      "echo %d, mean |difference| %.4f m, %.1f %% within 2 cm\n",
+      both_max, table_only_max, mrpt_only_max, both_echo, abs_diff / std::max(1, both_echo),
+      100.0 * within_2cm / std::max(1, both_echo));
   const auto [table_s, t_sum] = time_of(table_pass, 20);
   const auto [mrpt_s, m_sum] = time_of(mrpt_pass, 3);
   std::printf(
@@ -125,5 +149,78 @@ TEST_CASE("expected sonar ranges: table against MRPT's sonarSimulator", "[bench]
   };
   BENCHMARK("MRPT sonarSimulator, 1000 poses x 16 sonars") {
     return mrpt_pass();
+  };
+}
+
+namespace {
+
+// The paper's robot: 16 sonars of 30 degrees, 1 to 100 cm, on a 4 cm ring.
+std::vector<hycar::localizer::RangeSensorMount> paper_sonars() {
+  std::vector<hycar::localizer::RangeSensorMount> mounts;
+  for (int i = 0; i < kSonars; ++i) {
+    const double a = 2 * kPi * i / kSonars;
+    mounts.push_back({i, 0.04 * std::cos(a), 0.04 * std::sin(a), a, kAperture, 0.01, 1.0});
+  }
+  return mounts;
+}
+
+// Drives a localizer along a straight line with readings the map predicts plus 5 % noise, one
+// update per call, as the simulator would feed it.
+struct Drive {
+  hycar::localizer::Localizer& localizer;
+  mrpt::math::TPose2D truth;
+  double step;
+  std::mt19937_64 rng{11};
+  int updates = 0;
+
+  std::size_t operator()() {
+    // Back and forth over a metre, so a long benchmark never leaves the corridor.
+    const double dir = (updates++ / static_cast<int>(1.0 / step)) % 2 == 0 ? 1.0 : -1.0;
+    truth.x += dir * step * std::cos(truth.phi);
+    truth.y += dir * step * std::sin(truth.phi);
+    std::normal_distribution<double> noise(0.0, 1.0);
+    std::vector<hycar::localizer::RangeReading> readings;
+    const auto& model = localizer.observation_model();
+    for (int i = 0; i < static_cast<int>(model.mounts().size()); ++i) {
+      const double e = model.expected(i, truth);
+      readings.push_back({model.mounts()[i].id, e >= 0.999 ? 1.0 : e * (1 + 0.05 * noise(rng))});
+    }
+    return localizer.update({dir * step, 0, 0}, readings).filtered.size();
+  }
+};
+
+}  // namespace
+
+TEST_CASE("localizer: one full update in the arena at 1 cm", "[bench][localizer]") {
+  const auto env = hycar::maps::Environment::build(
+      std::filesystem::path(HYCAR_SOURCE_DIR) / "maps/trinity.dxf", {}, false);
+  hycar::localizer::LocalizerOptions o;
+  o.enabled = true;
+  o.particles = 1000;
+  o.init_pose = "2.23 1.14 90";
+  // Every stage in every update: the distance filter whether localized or not, and resampling
+  // whatever the effective sample size.
+  o.resample_ess = 1.0;
+  hycar::localizer::SonarModelOptions m;
+  m.filter_when = "always";
+  hycar::localizer::Localizer localizer(o, m, env.grid, paper_sonars(), 1);
+  Drive drive{localizer, {2.23, 1.14, kPi / 2}, 0.01};
+  for (int i = 0; i < 50; ++i)
+    drive();
+  const auto start = std::chrono::steady_clock::now();
+  constexpr int kTimed = 2000;
+  for (int i = 0; i < kTimed; ++i)
+    drive();
+  const double per_update =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / kTimed;
+  std::printf("%d updates in a row: %.3f ms per update (readings made by the same loop)\n", kTimed,
+              per_update * 1e3);
+  const auto& s = localizer.state();
+  std::printf("after them: error %.4f m, localized %d, particles %d, tables %.1f MiB\n",
+              std::hypot(s.estimate.pose.x - drive.truth.x, s.estimate.pose.y - drive.truth.y),
+              s.localized ? 1 : 0, s.particles,
+              localizer.observation_model().table_bytes() / 1048576.0);
+  BENCHMARK("update: motion, 16000 expected ranges, weights, distance filter, resampling") {
+    return drive();
   };
 }

@@ -18,6 +18,7 @@ namespace {
 
 constexpr std::uint32_t kNoSlot = std::numeric_limits<std::uint32_t>::max();
 constexpr double kTwoPi = 2 * std::numbers::pi;
+constexpr double kInvTwoPi = 1 / kTwoPi;
 // Farthest a point of a cell lies from its centre, in cells.
 constexpr double kHalfDiagonal = std::numbers::sqrt2 / 2;
 
@@ -177,6 +178,8 @@ ExpectedRangeTable ExpectedRangeTable::build(const maps::GridMap& grid, double a
   table.width_ = grid.width();
   table.height_ = grid.height();
   table.resolution_ = grid.resolution();
+  table.inv_resolution_ = 1.0 / grid.resolution();
+  table.unit_ = max_range / 65535.0;
   table.x_min_ = grid.x_min();
   table.y_min_ = grid.y_min();
   table.aperture_ = aperture;
@@ -269,23 +272,38 @@ long ExpectedRangeTable::nearest_slot(int cx, int cy) const {
 }
 
 double ExpectedRangeTable::expected(double x, double y, double heading) const {
-  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(heading))
-    return 0;
-  const double fx = std::floor((x - x_min_) / resolution_);
-  const double fy = std::floor((y - y_min_) / resolution_);
-  if (!(fx >= 0 && fy >= 0 && fx < width_ && fy < height_))
+  const double fx = (x - x_min_) * inv_resolution_;
+  const double fy = (y - y_min_) * inv_resolution_;
+  // Also false for NaN.
+  if (!(fx >= 0 && fy >= 0 && fx < width_ && fy < height_) || !std::isfinite(heading))
     return 0;
   const int cx = static_cast<int>(fx);
   const int cy = static_cast<int>(fy);
-  if (!cell_free(cx, cy))
-    return 0;
-  const long slot = nearest_slot(cx, cy);
-  if (slot < 0)
-    return 0;
-  const double turns = std::remainder(heading, kTwoPi) / kTwoPi;  // in [-0.5, 0.5]
-  const long k = (std::lround(turns * headings_) % headings_ + headings_) % headings_;
-  const std::uint16_t q = ranges_[static_cast<std::size_t>(slot) * headings_ + k];
-  return q * (max_range_ / 65535.0);
+  long slot;
+  if (stride_ == 1) {
+    // The sample index already says which cells are occupied.
+    const std::uint32_t s = slots_[static_cast<std::size_t>(cy) * samples_x_ + cx];
+    if (s == kNoSlot)
+      return 0;
+    slot = s;
+  } else {
+    if (!cell_free(cx, cy))
+      return 0;
+    slot = nearest_slot(cx, cy);
+    if (slot < 0)
+      return 0;
+  }
+  // Nearest stored heading. Headings from particles stay within a few turns of 0; far outside,
+  // std::remainder brings them back first.
+  double turns = heading * kInvTwoPi;
+  if (!(std::abs(turns) < 1e6))
+    turns = std::remainder(heading, kTwoPi) * kInvTwoPi;
+  const double u = turns * headings_ + 0.5;
+  long k = static_cast<long>(u);
+  k -= u < static_cast<double>(k) ? 1 : 0;  // floor, for negative u too
+  k %= headings_;
+  k += k < 0 ? headings_ : 0;
+  return ranges_[static_cast<std::size_t>(slot) * headings_ + static_cast<std::size_t>(k)] * unit_;
 }
 
 std::size_t ExpectedRangeTable::bytes() const {

@@ -147,8 +147,10 @@ mrpt::math::TPose2D Localizer::uniform_free_pose() {
 }
 
 void Localizer::draw_global() {
+  match_fresh_ = true;
   auto& particles = pdf_->m_particles;
-  particles.resize(static_cast<std::size_t>(options_.particles));
+  particles.resize(static_cast<std::size_t>(
+      options_.global_particles > 0 ? options_.global_particles : options_.particles));
   for (auto& p : particles) {
     p.d = uniform_free_pose();
     p.log_w = 0;
@@ -159,6 +161,7 @@ void Localizer::draw_global() {
 }
 
 void Localizer::draw_local(const LocalizerOptions::Pose& pose) {
+  match_fresh_ = true;
   const int cx = grid_.cell_x(pose.x), cy = grid_.cell_y(pose.y);
   std::ostringstream where;
   where << "(" << pose.x << ", " << pose.y << ")";
@@ -290,12 +293,21 @@ void Localizer::refresh_state(bool scored) {
       ++scored_readings;
       matching += (both_max || near) ? 1 : 0;
     }
-    if (scored_readings > 0)
+    if (scored_readings > 0) {
       state_.match = static_cast<double>(matching) / scored_readings;
+      // One scan can be unlucky (a corner, an obstacle passing); the status follows the
+      // smoothed share so that it does not flip with every update.
+      state_.match_smoothed =
+          state_.update == 0 || match_fresh_
+              ? state_.match
+              : state_.match_smoothed +
+                    options_.match_smoothing * (state_.match - state_.match_smoothed);
+      match_fresh_ = false;
+    }
   }
   state_.localized = state_.estimate.certainty >= options_.localized_certainty &&
                      state_.estimate.dispersion_xy <= options_.localized_dispersion &&
-                     state_.match >= options_.localized_match;
+                     state_.match_smoothed >= options_.localized_match;
   state_.relocalizing = false;
   if (state_.localized) {
     trusted_ = true;

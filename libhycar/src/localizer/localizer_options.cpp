@@ -31,6 +31,8 @@ void LocalizerOptions::validate() const {
   if (particles < 1 || particles > kMaxParticles)
     reject("particles", "must be in [1, " + std::to_string(kMaxParticles) + "], got " +
                             std::to_string(particles));
+  if (global_particles < 0 || global_particles > kMaxParticles)
+    reject("global_particles", "must be in [0, " + std::to_string(kMaxParticles) + "]");
   if (init != "local" && init != "global")
     reject("init", "must be local or global");
   if (init == "local") {
@@ -76,6 +78,10 @@ void LocalizerOptions::validate() const {
   if (!(resample_ess > 0 && resample_ess <= 1))
     reject("resample_ess", "must be in (0, 1]");
   if (kld) {
+    if (resampling != "multinomial")
+      reject("resampling",
+             "kld = true needs resampling = multinomial: MRPT's KLD sampling draws "
+             "multinomially");
     if (kld_min_particles < 1 || kld_min_particles > kMaxParticles)
       reject("kld_min_particles", "must be in [1, " + std::to_string(kMaxParticles) + "]");
     if (kld_max_particles < kld_min_particles || kld_max_particles > kMaxParticles)
@@ -101,6 +107,8 @@ void LocalizerOptions::validate() const {
   }
   if (!(localized_dispersion > 0))
     reject("localized_dispersion", "must be > 0");
+  if (!(match_smoothing > 0 && match_smoothing <= 1))
+    reject("match_smoothing", "must be in (0, 1]");
   if (relocalize_after < 1)
     reject("relocalize_after", "must be >= 1");
   if (table_headings < 4 || table_headings > 3600)
@@ -119,6 +127,8 @@ const config::SectionSchema<LocalizerOptions>& LocalizerOptions::schema() {
           {"enabled", &O::enabled, "", {}, "run the localizer on the robot's sensor frames"},
           {"particles", &O::particles, "", Range::between(1, kMaxParticles),
            "number of particles (the initial number with kld)"},
+          {"global_particles", &O::global_particles, "", Range::between(0, kMaxParticles),
+           "particles a global (re)initialisation draws, for kld to thin out; 0: particles"},
           {"init",
            &O::init,
            "",
@@ -197,6 +207,9 @@ const config::SectionSchema<LocalizerOptions>& LocalizerOptions::schema() {
            "...at most this position dispersion..."},
           {"localized_match", &O::localized_match, "fraction", Range::between(0, 1),
            "...and at least this share of readings matching the map at the estimate"},
+          {"match_smoothing", &O::match_smoothing, "", Range::between(0, 1),
+           "weight of the newest update in the smoothed match the status uses (1: no "
+           "smoothing)"},
           {"relocalize_after", &O::relocalize_after, "updates", Range::at_least(1),
            "once localized, this many updates in a row not localized restart global "
            "localization"},

@@ -43,4 +43,11 @@ int ObservationModel::mount_index(int sensor_id) const {
   return -1;
 }
 
+std::size_t ObservationModel::table_bytes() const {
+  std::size_t sum = 0;
+  for (const Kind& k : kinds_)
+    sum += k.oracle->bytes();
+  return sum;
+}
+
 }  // namespace hycar::localizer

@@ -19,18 +19,20 @@ struct Mean {
 };
 
 // Weighted mean of the particles within `radius` of (cx, cy), heading as the angle of the mean
-// unit vector.
-Mean mean_near(const std::vector<WeightedPose>& particles, double cx, double cy, double radius) {
+// unit vector; cosines and sines of the headings come precomputed.
+Mean mean_near(const std::vector<WeightedPose>& particles, const std::vector<double>& cos_phi,
+               const std::vector<double>& sin_phi, double cx, double cy, double radius) {
   double sx = 0, sy = 0, sc = 0, ss = 0, sw = 0;
   const double r2 = radius * radius;
-  for (const auto& p : particles) {
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const auto& p = particles[i];
     const double dx = p.pose.x - cx, dy = p.pose.y - cy;
     if (dx * dx + dy * dy > r2 || !(p.weight > 0))
       continue;
     sx += p.weight * p.pose.x;
     sy += p.weight * p.pose.y;
-    sc += p.weight * std::cos(p.pose.phi);
-    ss += p.weight * std::sin(p.pose.phi);
+    sc += p.weight * cos_phi[i];
+    ss += p.weight * sin_phi[i];
     sw += p.weight;
   }
   if (!(sw > 0))
@@ -81,9 +83,15 @@ PoseEstimate estimate_pose(const std::vector<WeightedPose>& particles,
       best_iy = iy;
     }
   }
-  Mean m = mean_near(particles, (best_ix + 0.5) * cell, (best_iy + 0.5) * cell, 1.5 * cell);
+  std::vector<double> cos_phi(particles.size()), sin_phi(particles.size());
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    cos_phi[i] = std::cos(particles[i].pose.phi);
+    sin_phi[i] = std::sin(particles[i].pose.phi);
+  }
+  Mean m = mean_near(particles, cos_phi, sin_phi, (best_ix + 0.5) * cell, (best_iy + 0.5) * cell,
+                     1.5 * cell);
   for (int i = 0; i < 2; ++i) {
-    const Mean refined = mean_near(particles, m.x, m.y, cell);
+    const Mean refined = mean_near(particles, cos_phi, sin_phi, m.x, m.y, cell);
     if (refined.weight > 0)
       m = refined;
   }

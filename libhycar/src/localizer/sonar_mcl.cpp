@@ -75,26 +75,38 @@ void SonarMcl::update_weights(double power) {
   double max_log_w = -std::numeric_limits<double>::infinity();
   for (const auto& p : m_particles)
     max_log_w = std::max(max_log_w, p.log_w);
+  // Per reading, what the particle loop needs, looked up once.
+  struct Sensor {
+    const RangeOracle* oracle;
+    double x, y, theta;
+  };
+  std::vector<Sensor> sensors(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const RangeSensorMount& mount = model_.mounts()[report_.mounts[i]];
+    sensors[i] = {&model_.oracle(report_.mounts[i]), mount.x, mount.y, mount.theta};
+  }
   for (std::size_t k = 0; k < count; ++k) {
     const mrpt::math::TPose2D& pose = m_particles[k].d;
     prior_[k] = std::exp(m_particles[k].log_w - max_log_w);
     const double c = std::cos(pose.phi), s = std::sin(pose.phi);
+    float* out = expected_.data() + k * n;
+    bool off = false;
     for (std::size_t i = 0; i < n; ++i) {
-      const RangeSensorMount& mount = model_.mounts()[report_.mounts[i]];
-      const double e = model_.oracle(report_.mounts[i])
-                           .expected(pose.x + c * mount.x - s * mount.y,
-                                     pose.y + s * mount.x + c * mount.y, pose.phi + mount.theta);
+      const Sensor& m = sensors[i];
+      const double e = m.oracle->expected(pose.x + c * m.x - s * m.y, pose.y + s * m.x + c * m.y,
+                                          pose.phi + m.theta);
       // The oracle answers 0 only outside free space; a sensor mounted off the body's centre
       // may still stand in free space when the centre does not, so test every mount.
-      off_map[k] = off_map[k] || e <= 0;
-      expected_[k * n + i] = static_cast<float>(e);
+      off = off || e <= 0;
+      out[i] = static_cast<float>(e);
     }
+    off_map[k] = off;
   }
 
+  std::vector<const SonarModel*> models(n);
+  for (std::size_t i = 0; i < n; ++i)
+    models[i] = &model_.model(report_.mounts[i]);
   if (run_filter_) {
-    std::vector<const SonarModel*> models(n);
-    for (std::size_t i = 0; i < n; ++i)
-      models[i] = &model_.model(report_.mounts[i]);
     FilterDecision d =
         distance_filter(report_.ranges, expected_.data(), prior_.data(), count, models, gamma_);
     report_.keep = std::move(d.keep);
@@ -105,7 +117,7 @@ void SonarMcl::update_weights(double power) {
   prepared_.resize(n);
   std::size_t used = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    prepared_[i] = model_.model(report_.mounts[i]).prepare(report_.ranges[i]);
+    prepared_[i] = models[i]->prepare(report_.ranges[i]);
     used += report_.keep[i] ? 1 : 0;
   }
   if (used == 0)
@@ -120,7 +132,7 @@ void SonarMcl::update_weights(double power) {
       const float* e = expected_.data() + k * n;
       for (std::size_t i = 0; i < n; ++i) {
         if (report_.keep[i])
-          product *= model_.model(report_.mounts[i]).likelihood(prepared_[i], e[i]);
+          product *= models[i]->likelihood(prepared_[i], e[i]);
       }
       log_lik = std::log(product);
     }

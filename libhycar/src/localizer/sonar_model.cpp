@@ -17,46 +17,6 @@ double phi(double x) {
   return 0.5 * std::erfc(-x / std::numbers::sqrt2);
 }
 
-// Phi through a cubic Hermite table of Phi and its derivative (the normal density) on [-8, 8]:
-// the distance filter evaluates it for every particle and reading, where erfc would dominate
-// the update. Error below 1e-8; beyond the table Phi is 0 or 1 to within 7e-16.
-class FastPhi {
- public:
-  FastPhi() {
-    for (int i = 0; i <= kSteps; ++i) {
-      const double z = -kLimit + i * kStep;
-      value_[i] = phi(z);
-      slope_[i] = std::exp(-0.5 * z * z) / std::sqrt(2 * std::numbers::pi);
-    }
-  }
-  double operator()(double z) const {
-    if (!(z > -kLimit))
-      return z <= -kLimit ? 0.0 : 0.5;  // NaN gives 0.5: nothing known either way
-    if (z >= kLimit)
-      return 1.0;
-    const double u = (z + kLimit) / kStep;
-    const int i = std::min(static_cast<int>(u), kSteps - 1);
-    const double t = u - i;
-    const double t2 = t * t, t3 = t2 * t;
-    return (2 * t3 - 3 * t2 + 1) * value_[i] + (t3 - 2 * t2 + t) * kStep * slope_[i] +
-           (-2 * t3 + 3 * t2) * value_[i + 1] + (t3 - t2) * kStep * slope_[i + 1];
-  }
-
- private:
-  static constexpr double kLimit = 8.0;
-  static constexpr int kSteps = 512;
-  static constexpr double kStep = 2 * kLimit / kSteps;
-  double value_[kSteps + 1];
-  double slope_[kSteps + 1];
-};
-
-const FastPhi& fast_phi() {
-  static const FastPhi table;
-  return table;
-}
-
-constexpr int kNormSteps = 4096;
-
 }  // namespace
 
 SonarModel::SonarModel(const SonarModelOptions& options, double min_range, double max_range)
@@ -72,6 +32,9 @@ SonarModel::SonarModel(const SonarModelOptions& options, double min_range, doubl
                          std::to_string(min_range_) + " m)");
   weight_sum_ = options_.z_hit + options_.z_short + options_.z_max + options_.z_rand;
   norm_step_ = (max_range_ - min_range_) / kNormSteps;
+  inv_norm_step_ = 1.0 / norm_step_;
+  inv_weight_sum_ = 1.0 / weight_sum_;
+  z_rand_term_ = options_.z_rand * p_rand();
   norm_table_.reserve(kNormSteps + 1);
   for (int i = 0; i <= kNormSteps; ++i)
     norm_table_.push_back(exact_norms(min_range_ + i * norm_step_));
@@ -87,23 +50,6 @@ SonarModel::Norms SonarModel::exact_norms(double e) const {
   const double short_mass = std::exp(-lambda * min_range_) - std::exp(-lambda * e);
   return {mass > 0 ? 1.0 / (s * std::sqrt(2 * std::numbers::pi) * mass) : 0.0,
           short_mass > 0 ? 1.0 / short_mass : 0.0};
-}
-
-SonarModel::Norms SonarModel::norms(double e) const {
-  const double u = (e - min_range_) / norm_step_;
-  const int i = std::clamp(static_cast<int>(u), 0, kNormSteps - 1);
-  const double t = u - i;
-  const Norms& a = norm_table_[i];
-  const Norms& b = norm_table_[i + 1];
-  return {a.hit + t * (b.hit - a.hit), a.short_ + t * (b.short_ - a.short_)};
-}
-
-double SonarModel::clamp(double range) const {
-  return std::clamp(range, min_range_, max_range_);
-}
-
-bool SonarModel::is_max_reading(double reading) const {
-  return reading >= max_range_ - options_.max_range_tolerance;
 }
 
 double SonarModel::p_hit(double reading, double expected) const {
@@ -129,29 +75,12 @@ SonarModel::Reading SonarModel::prepare(double reading) const {
           is_max_reading(reading) ? options_.z_max : 0.0};
 }
 
-double SonarModel::likelihood(const Reading& reading, double expected) const {
-  const double e = clamp(expected);
-  const Norms n = norms(e);
-  const double z = (reading.range - e) / options_.sigma(e);
-  double sum = options_.z_hit * n.hit * std::exp(-0.5 * z * z) + reading.max_term +
-               options_.z_rand * p_rand();
-  if (reading.range <= e && e > min_range_)
-    sum += reading.short_term * n.short_;
-  return sum / weight_sum_;
-}
-
 double SonarModel::likelihood(double reading, double expected) const {
   return likelihood(prepare(reading), expected);
 }
 
 double SonarModel::log_likelihood(double reading, double expected) const {
   return std::log(likelihood(reading, expected));
-}
-
-double SonarModel::prob_shorter(double reading, double expected) const {
-  const double e = clamp(expected);
-  // 1 - Phi(x) written as Phi(-x): no cancellation when the reading is far shorter than expected.
-  return fast_phi()((e - reading) / options_.sigma(e));
 }
 
 }  // namespace hycar::localizer

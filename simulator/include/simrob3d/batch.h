@@ -16,7 +16,8 @@ struct BatchOutcome {
 // `runs` runs of a scenario with seeds base, base+1, ..., `jobs` at a time, each in
 // out/run-NNN/. A run whose directory already holds metrics.json is not run again; a failing
 // run is reported on `log` and the others go on. Ends with out/summary.json and summary.csv:
-// mean and standard deviation of every metric over the finished runs.
+// mean and standard deviation of every metric over the finished runs, and for localization
+// runs REPORT.md, the batch as a row of the paper's Table 1.
 BatchOutcome run_batch(const Scenario& scenario, std::uint64_t base_seed, int runs, int jobs,
                        const std::filesystem::path& out, std::ostream& log);
 

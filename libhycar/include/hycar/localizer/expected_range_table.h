@@ -47,7 +47,7 @@ class ExpectedRangeTable final : public RangeOracle {
   double aperture() const { return aperture_; }
   // Memory the table keeps (ranges, sample index and occupancy bits); not the transient
   // distance transform of the build.
-  std::size_t bytes() const;
+  std::size_t bytes() const override;
 
   static constexpr int kMaxStride = 16;
 
@@ -55,6 +55,8 @@ class ExpectedRangeTable final : public RangeOracle {
   int width_ = 0;
   int height_ = 0;
   double resolution_ = 0;
+  double inv_resolution_ = 0;
+  double unit_ = 0;  // metres per stored range unit
   double x_min_ = 0;
   double y_min_ = 0;
   double aperture_ = 0;

@@ -38,7 +38,8 @@ struct FilteredReading {
 struct LocalizerState {
   std::uint64_t update = 0;
   PoseEstimate estimate;
-  double match = 0;  // share of the scored readings the map explains at the estimate
+  double match = 0;           // share of this update's readings the map explains at the estimate
+  double match_smoothed = 0;  // its exponential average, which the status uses
   bool localized = false;
   int particles = 0;
   int renewed = 0;                        // particles redrawn uniformly in this update
@@ -95,6 +96,7 @@ class Localizer {
   LocalizerState state_;
   bool trusted_ = false;  // localized once since the last (re)initialisation, or told the pose
   int bad_streak_ = 0;
+  bool match_fresh_ = true;  // no reading scored since the last (re)initialisation
   double w_slow_ = 0, w_fast_ = 0;
 };
 

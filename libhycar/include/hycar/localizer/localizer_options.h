@@ -11,6 +11,7 @@ namespace hycar::localizer {
 struct LocalizerOptions {
   bool enabled = false;
   int particles = 1000;
+  int global_particles = 0;  // drawn by a global (re)initialisation; 0: particles
 
   // Initialisation.
   std::string init = "local";  // local | global
@@ -55,7 +56,8 @@ struct LocalizerOptions {
   double match_sigmas = 3.0;
   double localized_certainty = 0.5;
   double localized_dispersion = 0.05;
-  double localized_match = 0.6;
+  double localized_match = 0.75;
+  double match_smoothing = 0.3;
   int relocalize_after = 10;
 
   // Expected-range tables.

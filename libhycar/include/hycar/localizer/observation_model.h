@@ -33,6 +33,8 @@ class ObservationModel {
   const SonarModel& model(int mount) const { return *kinds_[kind_of_[mount]].model; }
   const RangeOracle& oracle(int mount) const { return *kinds_[kind_of_[mount]].oracle; }
   int kinds() const { return static_cast<int>(kinds_.size()); }
+  // Memory the oracles keep, all kinds together.
+  std::size_t table_bytes() const;
 
   // What mount `mount` should read with the robot at `robot`.
   double expected(int mount, const mrpt::math::TPose2D& robot) const {

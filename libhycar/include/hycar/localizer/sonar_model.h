@@ -1,7 +1,10 @@
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
+#include "hycar/localizer/normal_cdf.h"
 #include "hycar/localizer/sonar_model_options.h"
 
 namespace hycar::localizer {
@@ -33,17 +36,31 @@ class SonarModel {
 
   // p(reading | expected): the z-weighted sum of the four parts divided by the weights' sum.
   double likelihood(double reading, double expected) const;
-  double likelihood(const Reading& reading, double expected) const;
+  double likelihood(const Reading& reading, double expected) const {
+    const double e = clamp(expected);
+    const Norms n = norms(e);
+    const double z = (reading.range - e) / options_.sigma(e);
+    double sum = options_.z_hit * n.hit * std::exp(-0.5 * z * z) + reading.max_term + z_rand_term_;
+    if (reading.range <= e && e > min_range_)
+      sum += reading.short_term * n.short_;
+    return sum * inv_weight_sum_;
+  }
   // log of the above; -infinity when the likelihood is 0 (possible only with z_rand = 0).
   double log_likelihood(double reading, double expected) const;
 
   // Fox's P(d < o | l) for the distance filter: the mass of the expected-measurement
   // distribution N(expected, sigma(expected)) beyond `reading`, 1 - Phi((reading - expected) /
   // sigma). Near 1 when the reading is much shorter than expected.
-  double prob_shorter(double reading, double expected) const;
+  double prob_shorter(double reading, double expected) const {
+    const double e = clamp(expected);
+    // 1 - Phi(x) written as Phi(-x): no cancellation when the reading is far shorter.
+    return NormalCdf::table()((e - reading) / options_.sigma(e));
+  }
 
   // True for readings the model scores with the max-range point mass.
-  bool is_max_reading(double reading) const;
+  bool is_max_reading(double reading) const {
+    return reading >= max_range_ - options_.max_range_tolerance;
+  }
 
   double p_hit(double reading, double expected) const;
   double p_short(double reading, double expected) const;
@@ -54,17 +71,28 @@ class SonarModel {
   double max_range() const { return max_range_; }
 
  private:
-  double clamp(double range) const;
+  double clamp(double range) const { return std::clamp(range, min_range_, max_range_); }
   // Normalisers that depend only on the expected range, tabulated over [min_range, max_range]
   // and interpolated linearly (relative error below 1e-6 at the default 4096 steps).
   struct Norms {
     double hit;     // 1 / (sigma * sqrt(2 pi) * truncated mass)
     double short_;  // 1 / (exp(-lambda min) - exp(-lambda expected)), 0 where empty
   };
-  Norms norms(double expected) const;
+  Norms norms(double e) const {
+    const double u = (e - min_range_) * inv_norm_step_;
+    const int i = std::clamp(static_cast<int>(u), 0, kNormSteps - 1);
+    const double t = u - i;
+    const Norms& a = norm_table_[i];
+    const Norms& b = norm_table_[i + 1];
+    return {a.hit + t * (b.hit - a.hit), a.short_ + t * (b.short_ - a.short_)};
+  }
   Norms exact_norms(double expected) const;
   std::vector<Norms> norm_table_;
+  static constexpr int kNormSteps = 4096;
   double norm_step_ = 0;
+  double inv_norm_step_ = 0;
+  double inv_weight_sum_ = 0;
+  double z_rand_term_ = 0;
 
   SonarModelOptions options_;
   double min_range_;
