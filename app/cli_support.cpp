@@ -7,6 +7,7 @@
 #include "hycar/core/input_error.h"
 #include "hycar/core/progress.h"
 #include "hycar/core/version.h"
+#include "hycar/localizer/rawlog_options.h"
 #include "hycar/maps/environment.h"
 #include "hycar/maps/map_outputs.h"
 #include "simrob3d/scenario.h"
@@ -67,6 +68,7 @@ void add_map_options(CLI::App& app, MapOptions& options) {
 config::SchemaRegistry all_sections() {
   config::SchemaRegistry registry;
   simrob3d::Scenario::register_sections(registry);
+  registry.add(localizer::RawlogOptions::schema());
   return registry;
 }
 

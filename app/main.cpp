@@ -7,6 +7,7 @@
 #include "hycar/core/progress.h"
 #include "hycar/maps/environment.h"
 #include "hycar/maps/map_outputs.h"
+#include "localize_command.h"
 #include "simrob3d/batch.h"
 #include "simrob3d/scenario.h"
 #include "simrob3d/simulation.h"
@@ -124,7 +125,12 @@ int main(int argc, char** argv) {
   config_cmd->add_option("--config", config_file,
                          "INI file to check and print with defaults filled in");
 
+  cli::LocalizeArgs localize_args;
+  auto* localize_cmd = cli::add_localize_command(app, localize_args);
+
   return cli::run(argc, argv, app, [&]() -> int {
+    if (*localize_cmd)
+      return cli::run_localize(localize_args);
     if (*config_cmd) {
       if (reference) {
         cli::all_sections().write_reference(std::cout);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <utility>
 
 namespace hycar::config {
 namespace {
@@ -32,15 +33,20 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 std::string nearest_name(const std::string& name, const std::vector<std::string>& candidates) {
   const std::string key = lower(name);
   std::string best;
-  std::size_t best_distance = std::max<std::size_t>(2, key.size() / 2) + 1;
+  // (distance with the containment shortcut, plain edit distance): when a short key contained
+  // in the typo ties with a one-letter slip of a longer key, the plain distance picks the slip.
+  std::pair<std::size_t, std::size_t> best_distance{std::max<std::size_t>(2, key.size() / 2) + 1,
+                                                    0};
   for (const auto& c : candidates) {
     const std::string lc = lower(c);
-    std::size_t d = edit_distance(key, lc);
+    const std::size_t raw = edit_distance(key, lc);
+    std::size_t d = raw;
     const bool contains = lc.find(key) != std::string::npos || key.find(lc) != std::string::npos;
     if (key.size() >= 3 && lc.size() >= 3 && contains)
       d = std::min<std::size_t>(d, 1);
-    if (d < best_distance) {
-      best_distance = d;
+    if (d < best_distance.first ||
+        (d == best_distance.first && !best.empty() && raw < best_distance.second)) {
+      best_distance = {d, raw};
       best = c;
     }
   }

@@ -1,7 +1,6 @@
 #include "hycar/localizer/expected_range_table.h"
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +10,7 @@
 #include <string>
 
 #include "hycar/core/input_error.h"
+#include "hycar/localizer/distance_field.h"
 #include "hycar/maps/grid_map.h"
 
 namespace hycar::localizer {
@@ -75,54 +75,6 @@ RayFan make_fan(double aperture, double max_range, double resolution, int headin
     }
   }
   return fan;
-}
-
-// The grid with a one-cell occupied border (so that every ray ends inside the image) and the
-// Euclidean distance from each free cell centre to the nearest occupied one, both in cells.
-struct Field {
-  cv::Mat free;
-  cv::Mat distance;
-};
-
-Field make_field(const maps::GridMap& grid) {
-  Field f;
-  const cv::Mat mask(grid.height(), grid.width(), CV_8U,
-                     const_cast<std::uint8_t*>(grid.free_cells().data()));
-  cv::copyMakeBorder(mask, f.free, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
-  cv::distanceTransform(f.free, f.distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-  return f;
-}
-
-// Distance in cells from (ox, oy) (padded cell coordinates, cell (i, j) spanning [i, i+1) x
-// [j, j+1)) along (dx, dy) to the first occupied cell, or limit. Sphere tracing where the
-// distance transform allows a step of at least a cell; exact cell-by-cell traversal near
-// obstacles, so hits are found at the very boundary the ray crosses.
-double march(const Field& f, double ox, double oy, double dx, double dy, double limit) {
-  double t = 0;
-  while (t < limit) {
-    const double px = ox + t * dx;
-    const double py = oy + t * dy;
-    const int ix = static_cast<int>(std::floor(px));
-    const int iy = static_cast<int>(std::floor(py));
-    if (f.free.at<std::uint8_t>(iy, ix) == 0)
-      return t;
-    // No occupied cell is nearer to p than the distance between centres less a half diagonal
-    // at each end.
-    const double safe = f.distance.at<float>(iy, ix) - 2 * kHalfDiagonal;
-    if (safe >= 1) {
-      t += safe;
-      continue;
-    }
-    const double tx = dx > 0   ? (ix + 1 - px) / dx
-                      : dx < 0 ? (ix - px) / dx
-                               : std::numeric_limits<double>::infinity();
-    const double ty = dy > 0   ? (iy + 1 - py) / dy
-                      : dy < 0 ? (iy - py) / dy
-                               : std::numeric_limits<double>::infinity();
-    // The nudge puts p inside the next cell rather than on its boundary.
-    t += std::min(tx, ty) + 1e-9;
-  }
-  return limit;
 }
 
 struct Layout {
@@ -213,7 +165,7 @@ ExpectedRangeTable ExpectedRangeTable::build(const maps::GridMap& grid, double a
   }
 
   const RayFan fan = make_fan(aperture, max_range, grid.resolution(), headings);
-  const Field field = make_field(grid);
+  const DistanceField field(grid);
   const double limit = max_range / grid.resolution();
   const double to_units = 65535.0 / limit;
   table.ranges_.assign(samples.size() * static_cast<std::size_t>(headings), 65535);
@@ -226,10 +178,10 @@ ExpectedRangeTable ExpectedRangeTable::build(const maps::GridMap& grid, double a
       const double oy = samples[s].y + 1.5;
       std::uint16_t* out = table.ranges_.data() + static_cast<std::size_t>(s) * headings;
       // Open space all round: every ray runs to the limit, the table already says so.
-      if (field.distance.at<float>(samples[s].y + 1, samples[s].x + 1) - kHalfDiagonal >= limit)
+      if (field.clearance(samples[s].x + 1, samples[s].y + 1) - kHalfDiagonal >= limit)
         continue;
       for (std::size_t j = 0; j < ray.size(); ++j)
-        ray[j] = march(field, ox, oy, fan.dx[j], fan.dy[j], limit);
+        ray[j] = field.march(ox, oy, fan.dx[j], fan.dy[j], limit);
       for (int k = 0; k < headings; ++k) {
         double nearest = limit;
         for (const int j : fan.cone[k])

@@ -39,9 +39,7 @@ int count_kinds(const std::vector<RangeSensorMount>& sensors) {
   for (std::size_t i = 0; i < sensors.size(); ++i) {
     bool seen = false;
     for (std::size_t j = 0; j < i && !seen; ++j) {
-      seen = sensors[j].aperture == sensors[i].aperture &&
-             sensors[j].min_range == sensors[i].min_range &&
-             sensors[j].max_range == sensors[i].max_range;
+      seen = same_kind(sensors[j], sensors[i]);
     }
     kinds += seen ? 0 : 1;
   }

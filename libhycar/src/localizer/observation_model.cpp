@@ -9,10 +9,7 @@ ObservationModel::ObservationModel(std::vector<RangeSensorMount> mounts,
                                    const SonarModelOptions& options, const OracleFactory& factory)
     : mounts_(std::move(mounts)) {
   options.validate();
-  struct Limits {
-    double aperture, min_range, max_range;
-  };
-  std::vector<Limits> limits;
+  std::vector<RangeSensorMount> representatives;  // one mount per kind
   for (std::size_t i = 0; i < mounts_.size(); ++i) {
     const RangeSensorMount& m = mounts_[i];
     for (std::size_t j = 0; j < i; ++j) {
@@ -20,14 +17,13 @@ ObservationModel::ObservationModel(std::vector<RangeSensorMount> mounts,
         throw std::invalid_argument("range sensors: id " + std::to_string(m.id) + " used twice");
     }
     int kind = -1;
-    for (std::size_t k = 0; k < limits.size(); ++k) {
-      if (limits[k].aperture == m.aperture && limits[k].min_range == m.min_range &&
-          limits[k].max_range == m.max_range)
+    for (std::size_t k = 0; k < representatives.size(); ++k) {
+      if (same_kind(representatives[k], m))
         kind = static_cast<int>(k);
     }
     if (kind < 0) {
       kind = static_cast<int>(kinds_.size());
-      limits.push_back({m.aperture, m.min_range, m.max_range});
+      representatives.push_back(m);
       kinds_.push_back({factory(m.aperture, m.min_range, m.max_range),
                         std::make_shared<const SonarModel>(options, m.min_range, m.max_range)});
     }

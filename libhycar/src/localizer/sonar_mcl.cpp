@@ -126,15 +126,23 @@ void SonarMcl::update_weights(double power) {
   for (std::size_t k = 0; k < count; ++k) {
     double log_lik = kOffMapLogLikelihood;
     if (!off_map[k]) {
-      // A product of at most a few dozen likelihoods of order 0.01..100 stays well inside double
-      // range, so one log per particle replaces one per reading.
+      // One log per particle rather than one per reading: the product of a scan's likelihoods
+      // (each of order 0.01..100) stays in double range for dozens of readings.
       double product = 1;
+      log_lik = 0;
       const float* e = expected_.data() + k * n;
       for (std::size_t i = 0; i < n; ++i) {
-        if (report_.keep[i])
+        if (report_.keep[i]) {
           product *= models[i]->likelihood(prepared_[i], e[i]);
+          // Long scans (hundreds of laser beams) would leave double range; fold into the log
+          // sum long before.
+          if (product < 1e-200 || product > 1e200) {
+            log_lik += std::log(product);
+            product = 1;
+          }
+        }
       }
-      log_lik = std::log(product);
+      log_lik += std::log(product);
     }
     m_particles[k].log_w += power * log_lik;
     weighted += prior_[k] * std::exp(log_lik / static_cast<double>(used));

@@ -300,6 +300,31 @@ mrpt::maps::COccupancyGridMap2D GridMap::to_mrpt(bool cspace) const {
   return grid;
 }
 
+GridMap GridMap::from_mrpt(const mrpt::maps::COccupancyGridMap2D& grid, double robot_radius) {
+  if (!(robot_radius >= 0) || !std::isfinite(robot_radius))
+    throw grid_error("robot_radius", "must be a finite number >= 0");
+  GridMap out;
+  out.width_ = static_cast<int>(grid.getSizeX());
+  out.height_ = static_cast<int>(grid.getSizeY());
+  out.resolution_ = grid.getResolution();
+  out.x_min_ = grid.getXMin();
+  out.y_min_ = grid.getYMin();
+  out.robot_radius_ = robot_radius;
+  out.free_.assign(out.cell_count(), 0);
+  for (int cy = 0; cy < out.height_; ++cy) {
+    std::uint8_t* dst = out.free_.data() + out.index(0, cy);
+    for (int cx = 0; cx < out.width_; ++cx)
+      dst[cx] = grid.getCell(cx, cy) > 0.5f ? 1 : 0;
+  }
+  if (robot_radius > 0) {
+    const cv::Mat mask(out.height_, out.width_, CV_8U, out.free_.data());
+    out.cspace_free_ = inflate(mask, robot_radius / out.resolution_);
+  } else {
+    out.cspace_free_ = out.free_;
+  }
+  return out;
+}
+
 std::size_t GridMap::bytes_per_cell() {
   // Everything a grid cell costs over a scenario's life, so the cap bounds real memory use.
   constexpr std::size_t free_layer = 1;

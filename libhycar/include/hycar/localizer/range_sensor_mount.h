@@ -11,6 +11,11 @@ struct RangeSensorMount {
   double min_range = 0, max_range = 1;
 };
 
+// Mounts of one kind see alike and can share an expected-range oracle and a beam model.
+inline bool same_kind(const RangeSensorMount& a, const RangeSensorMount& b) {
+  return a.aperture == b.aperture && a.min_range == b.min_range && a.max_range == b.max_range;
+}
+
 // One reading of one mount; max_range when nothing answered.
 struct RangeReading {
   int sensor_id = 0;

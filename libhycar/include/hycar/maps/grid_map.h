@@ -48,6 +48,10 @@ class GridMap {
   // MRPT's occupancy grid with the same geometry: free cells hold 1 and the others 0, as MRPT
   // counts them (its cell value is the probability of being free).
   mrpt::maps::COccupancyGridMap2D to_mrpt(bool cspace = false) const;
+  // The reverse, for maps MRPT built (.gridmap files, grids made from a .simplemap): a cell is
+  // free when MRPT deems it more likely free than not, so never-observed cells (0.5) are not
+  // free. The configuration space is inflated by robot_radius as in rasterize.
+  static GridMap from_mrpt(const mrpt::maps::COccupancyGridMap2D& grid, double robot_radius = 0);
 
   // Bytes a grid of this many cells needs across all its layers and exports.
   static std::size_t bytes_per_cell();

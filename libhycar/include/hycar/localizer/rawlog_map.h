@@ -1,0 +1,29 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "hycar/localizer/rawlog_options.h"
+#include "hycar/maps/grid_map.h"
+#include "hycar/maps/maps_config.h"
+
+namespace hycar::localizer {
+
+// The known map a rawlog is localized in.
+struct RawlogMap {
+  std::string format;  // dxf | gridmap | simplemap
+  maps::GridMap grid;
+};
+
+// Chosen by extension (.gz allowed for the MRPT formats):
+// - .dxf: rasterised as `hycar maps` does, with the [dxf] and [grid] options;
+// - .gridmap: an MRPT COccupancyGridMap2D, at its own geometry;
+// - .simplemap: an MRPT CSimpleMap whose observations are inserted at their poses into a
+//   COccupancyGridMap2D of [grid] resolution, as pf-localization builds its map.
+// MRPT grids keep as free the cells more likely free than not, with the configuration space of
+// [grid] robot_radius. InputError naming the file for an unknown extension, a missing or
+// unreadable file, or one without the expected MRPT object.
+RawlogMap load_rawlog_map(const std::filesystem::path& file, const maps::MapsConfig& maps,
+                          const RawlogOptions& options);
+
+}  // namespace hycar::localizer

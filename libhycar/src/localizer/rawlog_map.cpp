@@ -1,0 +1,101 @@
+#include "hycar/localizer/rawlog_map.h"
+
+#include <mrpt/io/CFileGZInputStream.h>
+#include <mrpt/maps/COccupancyGridMap2D.h>
+#include <mrpt/maps/CSimpleMap.h>
+#include <mrpt/serialization/CArchive.h>
+
+#include <algorithm>
+#include <cctype>
+
+#include "hycar/core/input_error.h"
+#include "hycar/maps/environment.h"
+
+namespace hycar::localizer {
+namespace {
+
+namespace fs = std::filesystem;
+
+// What MRPT reports is a multi-line dump; its first line names the failure.
+std::string first_line(const std::exception& e) {
+  std::string s = e.what();
+  const auto end = s.find('\n');
+  return end == std::string::npos ? s : s.substr(0, end);
+}
+
+std::string lower_extension(const fs::path& p) {
+  std::string ext = p.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+std::string format_of(const fs::path& file) {
+  const std::string ext = lower_extension(file);
+  if (ext == ".dxf" || ext == ".gridmap" || ext == ".simplemap")
+    return ext.substr(1);
+  if (ext == ".gz") {
+    const std::string inner = lower_extension(file.stem());
+    if (inner == ".gridmap" || inner == ".simplemap")
+      return inner.substr(1);
+  }
+  throw InputError({.file = file.string()},
+                   "unknown map format; expected .dxf, .gridmap[.gz] or .simplemap[.gz]");
+}
+
+// Reads one MRPT object of type T from a gzip-compressed or plain file.
+template <class T>
+void read_mrpt(const fs::path& file, const std::string& what, T& object) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec))
+    throw InputError({.file = file.string()}, "no such file");
+  mrpt::io::CFileGZInputStream stream;
+  if (!stream.open(file.string()))
+    throw InputError({.file = file.string()}, "cannot be opened for reading");
+  try {
+    mrpt::serialization::archiveFrom(stream) >> object;
+  } catch (const std::exception& e) {
+    throw InputError({.file = file.string()},
+                     "not " + what + ", or cut short (MRPT: " + first_line(e) + ")");
+  }
+}
+
+mrpt::maps::COccupancyGridMap2D grid_from_simplemap(const fs::path& file,
+                                                    const maps::GridOptions& grid,
+                                                    const RawlogOptions& options) {
+  mrpt::maps::CSimpleMap simplemap;
+  read_mrpt(file, "an MRPT simple map (CSimpleMap)", simplemap);
+  if (simplemap.empty())
+    throw InputError({.file = file.string()}, "the simple map holds no observations");
+  // pf-localization's initial extent; the grid grows as observations land outside it.
+  mrpt::maps::COccupancyGridMap2D built(-10, 10, -10, 10, static_cast<float>(grid.resolution));
+  auto& insertion = built.insertionOptions;
+  insertion.maxDistanceInsertion = static_cast<float>(options.simplemap_max_insert_distance);
+  insertion.maxOccupancyUpdateCertainty = static_cast<float>(options.simplemap_occupancy_certainty);
+  insertion.considerInvalidRangesAsFreeSpace = options.simplemap_invalid_as_free;
+  built.loadFromSimpleMap(simplemap);
+  return built;
+}
+
+}  // namespace
+
+RawlogMap load_rawlog_map(const fs::path& file, const maps::MapsConfig& maps,
+                          const RawlogOptions& options) {
+  RawlogMap map;
+  map.format = format_of(file);
+  if (map.format == "dxf") {
+    map.grid = maps::Environment::build(file, maps, false).grid;
+    return map;
+  }
+  mrpt::maps::COccupancyGridMap2D grid;
+  if (map.format == "gridmap")
+    read_mrpt(file, "an MRPT occupancy grid (COccupancyGridMap2D)", grid);
+  else
+    grid = grid_from_simplemap(file, maps.grid, options);
+  map.grid = maps::GridMap::from_mrpt(grid, maps.grid.robot_radius);
+  if (map.grid.free_cell_count() == 0)
+    throw InputError({.file = file.string()}, "the map has no free cell");
+  return map;
+}
+
+}  // namespace hycar::localizer

@@ -1,0 +1,89 @@
+#include "hycar/localizer/ray_cast_oracle.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "hycar/core/input_error.h"
+#include "hycar/localizer/expected_range_table.h"
+#include "hycar/maps/grid_map.h"
+#include "hycar/maps/grid_options.h"
+#include "hycar/maps/polygon_map.h"
+
+using hycar::localizer::ExpectedRangeTable;
+using hycar::localizer::RayCastOracle;
+using hycar::maps::GridMap;
+using mrpt::math::TPoint2D;
+using mrpt::math::TPolygon2D;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Walls on cell boundaries, so that the grid is the exact map and any error is the oracle's.
+GridMap room() {
+  hycar::maps::PolygonWithHoles p;
+  p.outer = TPolygon2D(std::vector<TPoint2D>{{0, 0}, {4, 0}, {4, 2}, {0, 2}});
+  p.holes.push_back(
+      TPolygon2D(std::vector<TPoint2D>{{2.0, 0.8}, {2.0, 1.2}, {2.4, 1.2}, {2.4, 0.8}}));
+  hycar::maps::GridOptions o;
+  o.resolution = 0.05;
+  o.robot_radius = 0;
+  o.margin = 0.1;
+  return GridMap::rasterize(hycar::maps::PolygonMap({p}), o);
+}
+
+}  // namespace
+
+TEST_CASE("RayCastOracle measures to the first occupied cell", "[localizer][ray_cast]") {
+  const GridMap g = room();
+  const RayCastOracle oracle(g, 10);
+  // From (0.5, 0.5): the east wall at x = 4, the west wall at x = 0, the floor at y = 0.
+  CHECK(oracle.expected(0.5, 0.5, 0) == Approx(3.5).margin(1e-6));
+  CHECK(oracle.expected(0.5, 0.5, kPi) == Approx(0.5).margin(1e-6));
+  CHECK(oracle.expected(0.5, 0.5, -kPi / 2) == Approx(0.5).margin(1e-6));
+  // The pillar's west face at x = 2 stops a beam at y = 1.
+  CHECK(oracle.expected(0.5, 1.0, 0) == Approx(1.5).margin(1e-6));
+  // 45 degrees into the corner (4, 2) from (3, 1): exactly sqrt(2).
+  CHECK(oracle.expected(3.0, 1.0, kPi / 4) == Approx(std::numbers::sqrt2).margin(1e-6));
+}
+
+TEST_CASE("RayCastOracle caps at max range and answers 0 off free space", "[localizer][ray_cast]") {
+  const GridMap g = room();
+  const RayCastOracle oracle(g, 1.0);
+  CHECK(oracle.expected(0.5, 0.5, 0) == 1.0);
+  CHECK(oracle.expected(2.2, 1.0, 0) == 0);  // inside the pillar
+  CHECK(oracle.expected(-5, 0.5, 0) == 0);   // off the grid
+  CHECK(oracle.expected(0.5, std::numeric_limits<double>::quiet_NaN(), 0) == 0);
+  CHECK(oracle.expected(0.5, 0.5, std::numeric_limits<double>::infinity()) == 0);
+  CHECK_THROWS_AS(RayCastOracle(g, 0), hycar::InputError);
+}
+
+TEST_CASE("RayCastOracle agrees with the expected-range table on its rays",
+          "[localizer][ray_cast]") {
+  // The table casts from cell centres along its headings: at those points and headings the two
+  // must give the same ranges, up to the table's 16-bit quantisation.
+  const GridMap g = room();
+  constexpr int kHeadings = 36;
+  constexpr double kRange = 5;
+  const auto table = ExpectedRangeTable::build(g, 0, kRange, kHeadings, 1 << 26);
+  const RayCastOracle oracle(g, kRange);
+  std::mt19937 rng(7);
+  int compared = 0;
+  for (int n = 0; n < 2000; ++n) {
+    const int cx = static_cast<int>(rng() % static_cast<unsigned>(g.width()));
+    const int cy = static_cast<int>(rng() % static_cast<unsigned>(g.height()));
+    if (!g.is_free(cx, cy))
+      continue;
+    const auto c = g.cell_center(cx, cy);
+    const double heading = static_cast<int>(rng() % kHeadings) * 2 * kPi / kHeadings;
+    REQUIRE(oracle.expected(c.x, c.y, heading) ==
+            Approx(table.expected(c.x, c.y, heading)).margin(kRange / 65535 + 1e-9));
+    ++compared;
+  }
+  CHECK(compared > 500);
+}
