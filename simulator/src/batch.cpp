@@ -11,6 +11,7 @@
 
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/progress.h"
+#include "hycar/experiment/localization_plot.h"
 #include "hycar/experiment/localization_report.h"
 #include "simrob3d/simulation.h"
 
@@ -119,6 +120,13 @@ BatchOutcome run_batch(const Scenario& scenario, std::uint64_t base_seed, int ru
     hycar::write_atomically(out / "REPORT.md", [&](std::ostream& o) {
       o << hycar::experiment::localization_report(scenario.name, values, finished);
     });
+    std::vector<std::vector<double>> tracks;
+    for (int i = 0; i < runs; ++i) {
+      if (errors[static_cast<std::size_t>(i)].empty())
+        tracks.push_back(hycar::experiment::read_position_errors(run_dir(out, i) / "cycles.csv"));
+    }
+    hycar::experiment::draw_localization_errors(out / "localization.png", tracks,
+                                                scenario.localizer.correct_xy);
   }
   return outcome;
 }

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <random>
 
+#include "hycar/localizer/distance_field.h"
 #include "hycar/localizer/expected_range_table.h"
 #include "hycar/localizer/localizer.h"
 #include "hycar/maps/environment.h"
@@ -221,6 +222,67 @@ TEST_CASE("localizer: one full update in the arena at 1 cm", "[bench][localizer]
               s.localized ? 1 : 0, s.particles,
               localizer.observation_model().table_bytes() / 1048576.0);
   BENCHMARK("update: motion, 16000 expected ranges, weights, distance filter, resampling") {
+    return drive();
+  };
+}
+
+TEST_CASE("localizer: one update in office.dxf at 5 cm", "[bench][localizer]") {
+  // config/office.ini's maps: 5 cm cells, a 25 cm robot radius. The robot: a person-sized base
+  // with 16 sonars of 30 degrees reading 10 cm to 3 m on a 20 cm ring.
+  hycar::maps::MapsConfig maps;
+  maps.grid.resolution = 0.05;
+  maps.grid.robot_radius = 0.25;
+  maps.topology.min_region_area = 2.0;
+  const auto env = hycar::maps::Environment::build(
+      std::filesystem::path(HYCAR_SOURCE_DIR) / "maps/office.dxf", maps, false);
+  std::vector<hycar::localizer::RangeSensorMount> sonars;
+  for (int i = 0; i < kSonars; ++i) {
+    const double a = 2 * kPi * i / kSonars;
+    sonars.push_back({i, 0.2 * std::cos(a), 0.2 * std::sin(a), a, kAperture, 0.1, 3.0});
+  }
+  // Start where the map is most open, so that driving a metre either way stays in free space.
+  const hycar::localizer::DistanceField field(env.grid);
+  int best_x = 1, best_y = 1;
+  for (int iy = 1; iy < field.height() - 1; ++iy) {
+    for (int ix = 1; ix < field.width() - 1; ++ix) {
+      if (field.clearance(ix, iy) > field.clearance(best_x, best_y)) {
+        best_x = ix;
+        best_y = iy;
+      }
+    }
+  }
+  const double x0 = env.grid.x_min() + (best_x - 0.5) * env.grid.resolution();
+  const double y0 = env.grid.y_min() + (best_y - 0.5) * env.grid.resolution();
+  hycar::localizer::LocalizerOptions o;
+  o.enabled = true;
+  o.particles = 1000;
+  o.init_pose = std::to_string(x0) + " " + std::to_string(y0) + " 0";
+  o.init_sigma_xy = 0.1;
+  o.resample_ess = 1.0;
+  hycar::localizer::SonarModelOptions m;
+  m.filter_when = "always";
+  const auto build_start = std::chrono::steady_clock::now();
+  hycar::localizer::Localizer localizer(o, m, env.grid, sonars, 1);
+  const double build_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - build_start).count();
+  Drive drive{localizer, {x0, y0, 0}, 0.05};
+  for (int i = 0; i < 20; ++i)
+    drive();
+  const auto start = std::chrono::steady_clock::now();
+  constexpr int kTimed = 500;
+  for (int i = 0; i < kTimed; ++i)
+    drive();
+  const double per_update =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / kTimed;
+  const auto& s = localizer.state();
+  std::printf(
+      "office 5 cm (%dx%d cells): tables %.1f MiB built in %.1f s; %d updates: %.3f ms per "
+      "update; error %.3f m, localized %d\n",
+      env.grid.width(), env.grid.height(), localizer.observation_model().table_bytes() / 1048576.0,
+      build_s, kTimed, per_update * 1e3,
+      std::hypot(s.estimate.pose.x - drive.truth.x, s.estimate.pose.y - drive.truth.y),
+      s.localized ? 1 : 0);
+  BENCHMARK("office update: 1000 particles x 16 sonars, all stages") {
     return drive();
   };
 }

@@ -17,7 +17,8 @@ struct BatchOutcome {
 // out/run-NNN/. A run whose directory already holds metrics.json is not run again; a failing
 // run is reported on `log` and the others go on. Ends with out/summary.json and summary.csv:
 // mean and standard deviation of every metric over the finished runs, and for localization
-// runs REPORT.md, the batch as a row of the paper's Table 1.
+// runs REPORT.md, the batch as a row of the paper's Table 1, and localization.png, every run's
+// position error over the cycles.
 BatchOutcome run_batch(const Scenario& scenario, std::uint64_t base_seed, int runs, int jobs,
                        const std::filesystem::path& out, std::ostream& log);
 
