@@ -184,7 +184,9 @@ struct Drive {
     const auto& model = localizer.observation_model();
     for (int i = 0; i < static_cast<int>(model.mounts().size()); ++i) {
       const double e = model.expected(i, truth);
-      readings.push_back({model.mounts()[i].id, e >= 0.999 ? 1.0 : e * (1 + 0.05 * noise(rng))});
+      const double max = model.mounts()[i].max_range;
+      readings.push_back({model.mounts()[i].id,
+                          e >= max - 1e-3 ? max : std::min(max, e * (1 + 0.05 * noise(rng)))});
     }
     return localizer.update({dir * step, 0, 0}, readings).filtered.size();
   }
@@ -240,12 +242,17 @@ TEST_CASE("localizer: one update in office.dxf at 5 cm", "[bench][localizer]") {
     const double a = 2 * kPi * i / kSonars;
     sonars.push_back({i, 0.2 * std::cos(a), 0.2 * std::sin(a), a, kAperture, 0.1, 3.0});
   }
-  // Start where the map is most open, so that driving a metre either way stays in free space.
+  // Start in a corridor, not the lobby: at least a metre clear in every direction, so that a
+  // metre's drive either way stays in free space, and walls within the sonars' reach.
   const hycar::localizer::DistanceField field(env.grid);
+  const float wanted = static_cast<float>(1.2 / env.grid.resolution());
   int best_x = 1, best_y = 1;
+  float best = 1e9f;
   for (int iy = 1; iy < field.height() - 1; ++iy) {
     for (int ix = 1; ix < field.width() - 1; ++ix) {
-      if (field.clearance(ix, iy) > field.clearance(best_x, best_y)) {
+      const float off = std::abs(field.clearance(ix, iy) - wanted);
+      if (field.is_free(ix, iy) && off < best) {
+        best = off;
         best_x = ix;
         best_y = iy;
       }

@@ -16,9 +16,8 @@
 namespace hycar::localizer {
 namespace {
 
-constexpr std::uint32_t kNoSlot = std::numeric_limits<std::uint32_t>::max();
+constexpr std::uint32_t kNoSlot = 0xffffffffu;  // ExpectedRangeTable's own marker
 constexpr double kTwoPi = 2 * std::numbers::pi;
-constexpr double kInvTwoPi = 1 / kTwoPi;
 // Farthest a point of a cell lies from its centre, in cells.
 constexpr double kHalfDiagonal = std::numbers::sqrt2 / 2;
 
@@ -223,39 +222,11 @@ long ExpectedRangeTable::nearest_slot(int cx, int cy) const {
   return best;
 }
 
-double ExpectedRangeTable::expected(double x, double y, double heading) const {
-  const double fx = (x - x_min_) * inv_resolution_;
-  const double fy = (y - y_min_) * inv_resolution_;
-  // Also false for NaN.
-  if (!(fx >= 0 && fy >= 0 && fx < width_ && fy < height_) || !std::isfinite(heading))
+double ExpectedRangeTable::lookup_strided(int cx, int cy, double heading) const {
+  if (!cell_free(cx, cy))
     return 0;
-  const int cx = static_cast<int>(fx);
-  const int cy = static_cast<int>(fy);
-  long slot;
-  if (stride_ == 1) {
-    // The sample index already says which cells are occupied.
-    const std::uint32_t s = slots_[static_cast<std::size_t>(cy) * samples_x_ + cx];
-    if (s == kNoSlot)
-      return 0;
-    slot = s;
-  } else {
-    if (!cell_free(cx, cy))
-      return 0;
-    slot = nearest_slot(cx, cy);
-    if (slot < 0)
-      return 0;
-  }
-  // Nearest stored heading. Headings from particles stay within a few turns of 0; far outside,
-  // std::remainder brings them back first.
-  double turns = heading * kInvTwoPi;
-  if (!(std::abs(turns) < 1e6))
-    turns = std::remainder(heading, kTwoPi) * kInvTwoPi;
-  const double u = turns * headings_ + 0.5;
-  long k = static_cast<long>(u);
-  k -= u < static_cast<double>(k) ? 1 : 0;  // floor, for negative u too
-  k %= headings_;
-  k += k < 0 ? headings_ : 0;
-  return ranges_[static_cast<std::size_t>(slot) * headings_ + static_cast<std::size_t>(k)] * unit_;
+  const long slot = nearest_slot(cx, cy);
+  return slot < 0 ? 0.0 : range_at(static_cast<std::uint32_t>(slot), heading);
 }
 
 std::size_t ExpectedRangeTable::bytes() const {

@@ -15,6 +15,7 @@ using mrpt::bayes::INVALID_LIKELIHOOD_VALUE;
 #include <limits>
 
 #include "hycar/localizer/distance_filter.h"
+#include "hycar/localizer/expected_range_table.h"
 
 // Defined in MRPT for its 2-D localization; declared here so that the KLD loop instantiated
 // below uses it rather than the undefined primary template.
@@ -78,12 +79,15 @@ void SonarMcl::update_weights(double power) {
   // Per reading, what the particle loop needs, looked up once.
   struct Sensor {
     const RangeOracle* oracle;
+    const ExpectedRangeTable* table;  // the oracle, when it is a table: no virtual call
     double x, y, theta;
   };
   std::vector<Sensor> sensors(n);
   for (std::size_t i = 0; i < n; ++i) {
     const RangeSensorMount& mount = model_.mounts()[report_.mounts[i]];
-    sensors[i] = {&model_.oracle(report_.mounts[i]), mount.x, mount.y, mount.theta};
+    const RangeOracle* oracle = &model_.oracle(report_.mounts[i]);
+    sensors[i] = {oracle, dynamic_cast<const ExpectedRangeTable*>(oracle), mount.x, mount.y,
+                  mount.theta};
   }
   for (std::size_t k = 0; k < count; ++k) {
     const mrpt::math::TPose2D& pose = m_particles[k].d;
@@ -93,8 +97,9 @@ void SonarMcl::update_weights(double power) {
     bool off = false;
     for (std::size_t i = 0; i < n; ++i) {
       const Sensor& m = sensors[i];
-      const double e = m.oracle->expected(pose.x + c * m.x - s * m.y, pose.y + s * m.x + c * m.y,
-                                          pose.phi + m.theta);
+      const double sx = pose.x + c * m.x - s * m.y, sy = pose.y + s * m.x + c * m.y;
+      const double e = m.table ? m.table->lookup(sx, sy, pose.phi + m.theta)
+                               : m.oracle->expected(sx, sy, pose.phi + m.theta);
       // The oracle answers 0 only outside free space; a sensor mounted off the body's centre
       // may still stand in free space when the centre does not, so test every mount.
       off = off || e <= 0;

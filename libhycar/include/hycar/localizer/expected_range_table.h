@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -39,7 +40,24 @@ class ExpectedRangeTable final : public RangeOracle {
   // The stored reading for the nearest stored heading (no interpolation: the cone minimum is not
   // linear in the heading, and interpolating would blur edges the filter wants sharp). 0 for a
   // point in an occupied cell, outside the grid, or non-finite input.
-  double expected(double x, double y, double heading) const override;
+  double expected(double x, double y, double heading) const override {
+    return lookup(x, y, heading);
+  }
+  // The same, inline for the particle filter's loop, which calls it without a virtual call.
+  double lookup(double x, double y, double heading) const {
+    const double fx = (x - x_min_) * inv_resolution_;
+    const double fy = (y - y_min_) * inv_resolution_;
+    // Also false for NaN.
+    if (!(fx >= 0 && fy >= 0 && fx < width_ && fy < height_) || !std::isfinite(heading))
+      return 0;
+    if (stride_ != 1)
+      return lookup_strided(static_cast<int>(fx), static_cast<int>(fy), heading);
+    // At stride 1 the sample index already says which cells are occupied.
+    const std::uint32_t slot =
+        slots_[static_cast<std::size_t>(fy) * static_cast<std::size_t>(samples_x_) +
+               static_cast<std::size_t>(fx)];
+    return slot == kNoSlot ? 0.0 : range_at(slot, heading);
+  }
 
   int stride() const { return stride_; }
   int headings() const { return headings_; }
@@ -71,6 +89,26 @@ class ExpectedRangeTable final : public RangeOracle {
   std::vector<std::uint32_t> slots_;
   std::vector<std::uint16_t> ranges_;
 
+  // Marks an occupied sample in slots_.
+  static constexpr std::uint32_t kNoSlot = 0xffffffffu;
+
+  // The stored range of a slot for the nearest stored heading. Headings from particles stay
+  // within a few turns of 0; far outside, std::remainder brings them back first.
+  double range_at(std::uint32_t slot, double heading) const {
+    constexpr double kInvTwoPi = 0.15915494309189535;
+    double turns = heading * kInvTwoPi;
+    if (!(std::abs(turns) < 1e6))
+      turns = std::remainder(heading * kInvTwoPi, 1.0);
+    const double u = turns * headings_ + 0.5;
+    long k = static_cast<long>(u);
+    k -= u < static_cast<double>(k) ? 1 : 0;  // floor, for negative u too
+    k %= headings_;
+    k += k < 0 ? headings_ : 0;
+    return ranges_[static_cast<std::size_t>(slot) * static_cast<std::size_t>(headings_) +
+                   static_cast<std::size_t>(k)] *
+           unit_;
+  }
+  double lookup_strided(int cx, int cy, double heading) const;
   bool cell_free(int cx, int cy) const;
   long nearest_slot(int cx, int cy) const;
 };
