@@ -237,9 +237,19 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
   std::unique_ptr<hycar::experiment::LocalizationScore> score;
   if (sc.localizer.enabled) {
     localizer_sensors = std::make_unique<LocalizerSensors>(sensors);
-    localizer = std::make_unique<hycar::localizer::Localizer>(sc.localizer, sc.sonar_model,
-                                                              env.grid, localizer_sensors->mounts,
-                                                              module_seed(seed, kLocalizer));
+    try {
+      localizer = std::make_unique<hycar::localizer::Localizer>(sc.localizer, sc.sonar_model,
+                                                                env.grid, localizer_sensors->mounts,
+                                                                module_seed(seed, kLocalizer));
+    } catch (const hycar::InputError& e) {
+      // Checks against the map (an initial pose in a wall) can only run now; they still name
+      // the scenario file.
+      if (!e.where().file.empty())
+        throw;
+      hycar::InputLocation where = e.where();
+      where.file = sc.file;
+      throw hycar::InputError(where, e.problem());
+    }
     score =
         std::make_unique<hycar::experiment::LocalizationScore>(hycar::experiment::ScoringOptions{
             sc.localizer.correct_xy, sc.localizer.correct_heading_deg * M_PI / 180,
