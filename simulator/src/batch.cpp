@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <atomic>
-#include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <mutex>
@@ -13,6 +13,7 @@
 #include "hycar/core/progress.h"
 #include "hycar/experiment/localization_plot.h"
 #include "hycar/experiment/localization_report.h"
+#include "hycar/experiment/spread.h"
 #include "simrob3d/simulation.h"
 
 namespace simrob3d {
@@ -97,20 +98,12 @@ BatchOutcome run_batch(const Scenario& scenario, std::uint64_t base_seed, int ru
   summary["failed"] = failed;
   std::string csv = "metric,mean,sd,min,max,n\n";
   for (const auto& [key, v] : values) {
-    double mean = 0;
-    for (double x : v)
-      mean += x;
-    mean /= static_cast<double>(v.size());
-    double var = 0;
-    for (double x : v)
-      var += (x - mean) * (x - mean);
-    const double sd = v.size() > 1 ? std::sqrt(var / static_cast<double>(v.size() - 1)) : 0.0;
-    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    const auto m = hycar::experiment::spread_of(v);
     summary["metrics"][key] = {
-        {"mean", mean}, {"sd", sd}, {"min", *lo}, {"max", *hi}, {"n", v.size()}};
+        {"mean", m.mean}, {"sd", m.sd}, {"min", m.min}, {"max", m.max}, {"n", m.n}};
     char line[256];
-    std::snprintf(line, sizeof line, "%s,%.9g,%.9g,%.9g,%.9g,%zu\n", key.c_str(), mean, sd, *lo,
-                  *hi, v.size());
+    std::snprintf(line, sizeof line, "%s,%.9g,%.9g,%.9g,%.9g,%zu\n", key.c_str(), m.mean, m.sd,
+                  m.min, m.max, m.n);
     csv += line;
   }
   hycar::write_atomically(out / "summary.json",

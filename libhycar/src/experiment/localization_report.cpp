@@ -1,8 +1,9 @@
 #include "hycar/experiment/localization_report.h"
 
-#include <cmath>
 #include <cstdio>
 #include <sstream>
+
+#include "hycar/experiment/spread.h"
 
 namespace hycar::experiment {
 namespace {
@@ -12,19 +13,10 @@ std::string mean_sd(const std::map<std::string, std::vector<double>>& values,
   const auto it = values.find(key);
   if (it == values.end() || it->second.empty())
     return "–";
-  const auto& v = it->second;
-  double mean = 0;
-  for (double x : v)
-    mean += x;
-  mean /= static_cast<double>(v.size());
-  double var = 0;
-  for (double x : v)
-    var += (x - mean) * (x - mean);
-  const double sd = v.size() > 1 ? std::sqrt(var / static_cast<double>(v.size() - 1)) : 0.0;
+  const Spread m = spread_of(it->second);
   char buf[96];
-  std::snprintf(buf, sizeof buf, "%.*f ± %.*f", digits, mean, digits, sd);
-  std::string s = buf;
-  return s;
+  std::snprintf(buf, sizeof buf, "%.*f ± %.*f", digits, m.mean, digits, m.sd);
+  return buf;
 }
 
 std::string count_of(const std::map<std::string, std::vector<double>>& values,
