@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -189,6 +190,55 @@ ExpectedRangeTable ExpectedRangeTable::build(const maps::GridMap& grid, double a
       }
     }
   });
+  return table;
+}
+
+namespace {
+
+// Everything a table depends on: the grid's geometry and cells, and the build parameters.
+struct TableKey {
+  int width, height;
+  double resolution, x_min, y_min, aperture, max_range;
+  int headings;
+  std::size_t max_bytes;
+  std::uint64_t cells_hash;
+
+  bool operator==(const TableKey&) const = default;
+};
+
+TableKey key_of(const maps::GridMap& grid, double aperture, double max_range, int headings,
+                std::size_t max_bytes) {
+  // FNV-1a over the free-cell mask; collisions are further guarded by the geometry fields.
+  std::uint64_t h = 1469598103934665603ull;
+  for (const std::uint8_t c : grid.free_cells())
+    h = (h ^ c) * 1099511628211ull;
+  return {grid.width(), grid.height(), grid.resolution(), grid.x_min(), grid.y_min(),
+          aperture,     max_range,     headings,          max_bytes,    h};
+}
+
+}  // namespace
+
+std::shared_ptr<const ExpectedRangeTable> ExpectedRangeTable::shared(const maps::GridMap& grid,
+                                                                     double aperture,
+                                                                     double max_range, int headings,
+                                                                     std::size_t max_bytes) {
+  constexpr std::size_t kKept = 4;
+  static std::mutex mutex;
+  static std::vector<std::pair<TableKey, std::shared_ptr<const ExpectedRangeTable>>> kept;
+  const TableKey key = key_of(grid, aperture, max_range, headings, max_bytes);
+  {
+    std::lock_guard lock(mutex);
+    for (const auto& [k, table] : kept) {
+      if (k == key)
+        return table;
+    }
+  }
+  auto table = std::make_shared<const ExpectedRangeTable>(
+      build(grid, aperture, max_range, headings, max_bytes));
+  std::lock_guard lock(mutex);
+  if (kept.size() == kKept)
+    kept.erase(kept.begin());
+  kept.emplace_back(key, table);
   return table;
 }
 

@@ -52,8 +52,7 @@ ObservationModel::OracleFactory table_factory(const LocalizerOptions& o, const m
       static_cast<std::size_t>(o.table_max_memory_mib * 1048576.0 / static_cast<double>(kinds));
   const int headings = o.table_headings;
   return [&grid, cap, headings](double aperture, double, double max_range) {
-    return std::make_shared<const ExpectedRangeTable>(
-        ExpectedRangeTable::build(grid, aperture, max_range, headings, cap));
+    return ExpectedRangeTable::shared(grid, aperture, max_range, headings, cap);
   };
 }
 

@@ -215,3 +215,22 @@ TEST_CASE("A memory cap too small for any stride throws InputError", "[localizer
                     Catch::Contains("memory cap"));
   CHECK_THROWS_AS(ExpectedRangeTable::build(g, -1.0, kRange, kHeadings, kNoCap), InputError);
 }
+
+TEST_CASE("expected-range table: shared tables are reused for equal inputs only", "[localizer]") {
+  const GridMap plain = grid_of(room(false));
+  const GridMap again = grid_of(room(false));
+  const GridMap pillar = grid_of(room(true));
+  const auto a = ExpectedRangeTable::shared(plain, kAperture, kRange, kHeadings, kNoCap);
+  // Another grid object with the same cells: the same table, not a second build.
+  CHECK(ExpectedRangeTable::shared(again, kAperture, kRange, kHeadings, kNoCap) == a);
+  // Different cells or parameters: a table of their own.
+  const auto b = ExpectedRangeTable::shared(pillar, kAperture, kRange, kHeadings, kNoCap);
+  CHECK(b != a);
+  CHECK(ExpectedRangeTable::shared(plain, kAperture, kRange, kHeadings / 2, kNoCap) != a);
+  // And the shared table answers as a fresh build does.
+  const auto fresh = ExpectedRangeTable::build(pillar, kAperture, kRange, kHeadings, kNoCap);
+  for (double x = 0.05; x < 2; x += 0.17) {
+    for (double heading = -3; heading < 3; heading += 0.7)
+      CHECK(b->expected(x, 0.55, heading) == fresh.expected(x, 0.55, heading));
+  }
+}

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "hycar/localizer/range_oracle.h"
@@ -36,6 +37,14 @@ class ExpectedRangeTable final : public RangeOracle {
   // table in max_bytes.
   static ExpectedRangeTable build(const maps::GridMap& grid, double aperture, double max_range,
                                   int headings, std::size_t max_bytes);
+
+  // The same table, shared: the runs of a batch build the same map and sensors again and
+  // again, and a build costs seconds. The last few tables built in the process are kept, keyed
+  // by the grid's contents and the parameters, so equal inputs give the very table `build`
+  // would. Thread-safe; two threads asking for the same new table may both build it.
+  static std::shared_ptr<const ExpectedRangeTable> shared(const maps::GridMap& grid,
+                                                          double aperture, double max_range,
+                                                          int headings, std::size_t max_bytes);
 
   // The stored reading for the nearest stored heading (no interpolation: the cone minimum is not
   // linear in the heading, and interpolating would blur edges the filter wants sharp). 0 for a
