@@ -2,8 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include <atomic>
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <fstream>
 #include <mutex>
