@@ -7,6 +7,7 @@
 #include <mrpt/obs/CObservationRange.h>
 #include <mrpt/poses/CPose2D.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -192,6 +193,25 @@ struct Drive {
   }
 };
 
+// Times `blocks` blocks of `per_block` calls and prints the fastest and the median block's time
+// per call: on a shared machine the median shows the typical cost, the fastest what the code
+// costs when nothing else competes for the core.
+template <typename F>
+void time_blocks(const char* what, int blocks, int per_block, F&& call) {
+  std::vector<double> ms;
+  for (int b = 0; b < blocks; ++b) {
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < per_block; ++i)
+      call();
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                     .count() /
+                 per_block);
+  }
+  std::sort(ms.begin(), ms.end());
+  std::printf("%s: %d x %d calls, per call: fastest block %.3f ms, median block %.3f ms\n", what,
+              blocks, per_block, ms.front(), ms[ms.size() / 2]);
+}
+
 }  // namespace
 
 TEST_CASE("localizer: one full update in the arena at 1 cm", "[bench][localizer]") {
@@ -210,14 +230,7 @@ TEST_CASE("localizer: one full update in the arena at 1 cm", "[bench][localizer]
   Drive drive{localizer, {2.23, 1.14, kPi / 2}, 0.01};
   for (int i = 0; i < 50; ++i)
     drive();
-  const auto start = std::chrono::steady_clock::now();
-  constexpr int kTimed = 2000;
-  for (int i = 0; i < kTimed; ++i)
-    drive();
-  const double per_update =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / kTimed;
-  std::printf("%d updates in a row: %.3f ms per update (readings made by the same loop)\n", kTimed,
-              per_update * 1e3);
+  time_blocks("arena updates (readings made by the same loop)", 20, 100, drive);
   const auto& s = localizer.state();
   std::printf("after them: error %.4f m, localized %d, particles %d, tables %.1f MiB\n",
               std::hypot(s.estimate.pose.x - drive.truth.x, s.estimate.pose.y - drive.truth.y),
@@ -275,19 +288,12 @@ TEST_CASE("localizer: one update in office.dxf at 5 cm", "[bench][localizer]") {
   Drive drive{localizer, {x0, y0, 0}, 0.05};
   for (int i = 0; i < 20; ++i)
     drive();
-  const auto start = std::chrono::steady_clock::now();
-  constexpr int kTimed = 500;
-  for (int i = 0; i < kTimed; ++i)
-    drive();
-  const double per_update =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / kTimed;
+  time_blocks("office updates", 10, 50, drive);
   const auto& s = localizer.state();
   std::printf(
-      "office 5 cm (%dx%d cells): tables %.1f MiB built in %.1f s; %d updates: %.3f ms per "
-      "update; error %.3f m, localized %d\n",
+      "office 5 cm (%dx%d cells): tables %.1f MiB built in %.1f s; error %.3f m, localized %d\n",
       env.grid.width(), env.grid.height(), localizer.observation_model().table_bytes() / 1048576.0,
-      build_s, kTimed, per_update * 1e3,
-      std::hypot(s.estimate.pose.x - drive.truth.x, s.estimate.pose.y - drive.truth.y),
+      build_s, std::hypot(s.estimate.pose.x - drive.truth.x, s.estimate.pose.y - drive.truth.y),
       s.localized ? 1 : 0);
   BENCHMARK("office update: 1000 particles x 16 sonars, all stages") {
     return drive();

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "hycar/localizer/normal_cdf.h"
+
 namespace hycar::localizer {
 
 FilterDecision distance_filter(const std::vector<double>& readings,
@@ -46,16 +48,25 @@ FilterDecision distance_filter(const std::vector<double>& readings, const float*
   FilterDecision d;
   d.keep.assign(n, true);
   d.p_short.assign(n, 0.0);
+  // Max-range readings cannot be short; the rest accumulate particle by particle, which reads
+  // the [particle][sensor] layout in order.
+  std::vector<std::size_t> tested;
   for (std::size_t i = 0; i < n; ++i) {
-    const SonarModel& model = *models[i];
-    if (model.is_max_reading(readings[i]))
+    if (!models[i]->is_max_reading(readings[i]))
+      tested.push_back(i);
+  }
+  std::vector<double> sums(n, 0.0);
+  const NormalCdf& cdf = NormalCdf::table();
+  for (std::size_t k = 0; k < particles; ++k) {
+    const double w = weights[k];
+    if (!(w > 0))
       continue;
-    double p = 0;
-    for (std::size_t k = 0; k < particles; ++k) {
-      if (weights[k] > 0)
-        p += weights[k] * model.prob_shorter(readings[i], expected[k * n + i]);
-    }
-    d.p_short[i] = p / weight_sum;
+    const float* e = expected + k * n;
+    for (std::size_t i : tested)
+      sums[i] += w * models[i]->prob_shorter(readings[i], e[i], cdf);
+  }
+  for (std::size_t i : tested) {
+    d.p_short[i] = sums[i] / weight_sum;
     d.keep[i] = d.p_short[i] <= gamma;
   }
   return d;

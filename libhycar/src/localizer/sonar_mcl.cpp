@@ -13,6 +13,7 @@ using mrpt::bayes::INVALID_LIKELIHOOD_VALUE;
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "hycar/localizer/distance_filter.h"
 #include "hycar/localizer/expected_range_table.h"
@@ -37,6 +38,40 @@ constexpr double kOffMapLogLikelihood = -50.0;
 
 SonarMcl::SonarMcl(const ObservationModel& model) : model_(model) {}
 
+double SonarMcl::getW(std::size_t i) const {
+  return m_particles.at(i).log_w;
+}
+
+void SonarMcl::setW(std::size_t i, double w) {
+  m_particles.at(i).log_w = w;
+}
+
+double SonarMcl::normalizeWeights(double* out_max_log_w) {
+  if (m_particles.empty())
+    return 0;
+  double min_w = m_particles.front().log_w, max_w = min_w;
+  for (const auto& p : m_particles) {
+    max_w = std::max(max_w, p.log_w);
+    min_w = std::min(min_w, p.log_w);
+  }
+  for (auto& p : m_particles)
+    p.log_w -= max_w;
+  if (out_max_log_w)
+    *out_max_log_w = max_w;
+  return std::exp(max_w - min_w);
+}
+
+double SonarMcl::ESS() const {
+  // 1 / (M sum (w_k / S)^2) written as S^2 / (M sum w_k^2): one exponential per particle.
+  double sum = 0, squares = 0;
+  for (const auto& p : m_particles) {
+    const double w = std::exp(p.log_w);
+    sum += w;
+    squares += w * w;
+  }
+  return squares == 0 ? 0.0 : sum * sum / (static_cast<double>(m_particles.size()) * squares);
+}
+
 void SonarMcl::set_readings(const std::vector<RangeReading>& readings, bool run_filter,
                             double gamma) {
   pending_ = readings;
@@ -47,10 +82,31 @@ void SonarMcl::set_readings(const std::vector<RangeReading>& readings, bool run_
 void SonarMcl::prediction_and_update_pfStandardProposal(
     const mrpt::obs::CActionCollection* action, const mrpt::obs::CSensoryFrame*,
     const mrpt::bayes::CParticleFilter::TParticleFilterOptions& options) {
-  // MRPT's own prediction: motion samples, and the KLD loop when the sample size adapts.
-  PF_SLAM_implementation_pfStandardProposal<mrpt::slam::detail::TPoseBin2D>(
-      action, nullptr, options, this->options.KLD_params);
+  // MRPT's own prediction when the sample size adapts: its KLD loop draws, moves and bins.
+  if (options.adaptiveSampleSize)
+    PF_SLAM_implementation_pfStandardProposal<mrpt::slam::detail::TPoseBin2D>(
+        action, nullptr, options, this->options.KLD_params);
+  else if (action)
+    move_particles(*action);
   update_weights(options.powFactor);
+}
+
+void SonarMcl::move_particles(const mrpt::obs::CActionCollection& action) {
+  // The same draws from MRPT's sampler as its fixed-size loop, composed in 2-D: that loop turns
+  // every particle and increment into a 3-D pose (rotation matrices, then atan2 back to the
+  // yaw), which cost a quarter of a whole update.
+  const auto movement = action.getBestMovementEstimation();
+  if (!movement || !movement->poseChange)
+    throw std::logic_error("SonarMcl: the action holds no 2-D robot movement");
+  m_movementDrawer.setPosePDF(*movement->poseChange);
+  mrpt::poses::CPose2D increment;
+  for (auto& p : m_particles) {
+    m_movementDrawer.drawSample(increment);
+    const double c = std::cos(p.d.phi), s = std::sin(p.d.phi);
+    p.d.x += c * increment.x() - s * increment.y();
+    p.d.y += s * increment.x() + c * increment.y();
+    p.d.phi = mrpt::math::wrapToPi(p.d.phi + increment.phi());
+  }
 }
 
 void SonarMcl::update_weights(double power) {
@@ -72,7 +128,7 @@ void SonarMcl::update_weights(double power) {
   const std::size_t count = m_particles.size();
   expected_.resize(count * n);
   prior_.resize(count);
-  std::vector<bool> off_map(count, false);
+  off_map_.assign(count, 0);
   double max_log_w = -std::numeric_limits<double>::infinity();
   for (const auto& p : m_particles)
     max_log_w = std::max(max_log_w, p.log_w);
@@ -105,7 +161,7 @@ void SonarMcl::update_weights(double power) {
       off = off || e <= 0;
       out[i] = static_cast<float>(e);
     }
-    off_map[k] = off;
+    off_map_[k] = off ? 1 : 0;
   }
 
   std::vector<const SonarModel*> models(n);
@@ -119,32 +175,35 @@ void SonarMcl::update_weights(double power) {
     report_.filtered = true;
   }
 
-  prepared_.resize(n);
-  std::size_t used = 0;
+  // The readings that enter the weights, with what they need, so that the particle loop does
+  // not test every reading again for every particle.
+  prepared_.clear();
+  used_.clear();
   for (std::size_t i = 0; i < n; ++i) {
-    prepared_[i] = models[i]->prepare(report_.ranges[i]);
-    used += report_.keep[i] ? 1 : 0;
+    if (report_.keep[i]) {
+      prepared_.push_back(models[i]->prepare(report_.ranges[i]));
+      used_.push_back({models[i], i});
+    }
   }
+  const std::size_t used = used_.size();
   if (used == 0)
     return;
   double weighted = 0, prior_sum = 0;
   for (std::size_t k = 0; k < count; ++k) {
     double log_lik = kOffMapLogLikelihood;
-    if (!off_map[k]) {
+    if (!off_map_[k]) {
       // One log per particle rather than one per reading: the product of a scan's likelihoods
       // (each of order 0.01..100) stays in double range for dozens of readings.
       double product = 1;
       log_lik = 0;
       const float* e = expected_.data() + k * n;
-      for (std::size_t i = 0; i < n; ++i) {
-        if (report_.keep[i]) {
-          product *= models[i]->likelihood(prepared_[i], e[i]);
-          // Long scans (hundreds of laser beams) would leave double range; fold into the log
-          // sum long before.
-          if (product < 1e-200 || product > 1e200) {
-            log_lik += std::log(product);
-            product = 1;
-          }
+      for (std::size_t j = 0; j < used; ++j) {
+        product *= used_[j].model->likelihood(prepared_[j], e[used_[j].reading]);
+        // Long scans (hundreds of laser beams) would leave double range; fold into the log
+        // sum long before.
+        if (product < 1e-200 || product > 1e200) {
+          log_lik += std::log(product);
+          product = 1;
         }
       }
       log_lik += std::log(product);

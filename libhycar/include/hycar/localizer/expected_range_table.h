@@ -111,8 +111,12 @@ class ExpectedRangeTable final : public RangeOracle {
     const double u = turns * headings_ + 0.5;
     long k = static_cast<long>(u);
     k -= u < static_cast<double>(k) ? 1 : 0;  // floor, for negative u too
-    k %= headings_;
-    k += k < 0 ? headings_ : 0;
+    // Particles' headings are wrapped, so k is nearly always within one turn: the division
+    // is left for the rest.
+    if (k < 0 || k >= headings_) {
+      k %= headings_;
+      k += k < 0 ? headings_ : 0;
+    }
     return ranges_[static_cast<std::size_t>(slot) * static_cast<std::size_t>(headings_) +
                    static_cast<std::size_t>(k)] *
            unit_;

@@ -1,10 +1,14 @@
 #pragma once
 
+#include <algorithm>
+
 namespace hycar::localizer {
 
-// The standard normal CDF through a cubic Hermite table of its values and derivatives on
-// [-8, 8]: the distance filter evaluates it for every particle and reading, where std::erfc
-// would dominate the update. Error below 1e-8; beyond the table it is 0 or 1 to within 7e-16.
+// The standard normal CDF by linear interpolation in a table of 4096 steps on [-8, 8]: the
+// distance filter evaluates it for every particle and reading, where std::erfc would dominate
+// the update, and where a cubic's dependency chain still cost a fifth of it. Error below 5e-7
+// (h^2 / 8 times the largest |Phi''|), far finer than a threshold such as gamma = 0.99 needs;
+// beyond the table it is 0 or 1 to within 7e-16.
 class NormalCdf {
  public:
   static const NormalCdf& table();
@@ -15,23 +19,25 @@ class NormalCdf {
     if (z >= kLimit)
       return 1.0;
     const double u = (z + kLimit) * kInvStep;
-    int i = static_cast<int>(u);
-    i = i < kSteps ? i : kSteps - 1;
-    const double t = u - i;
-    const double t2 = t * t, t3 = t2 * t;
-    return (2 * t3 - 3 * t2 + 1) * value_[i] + (t3 - 2 * t2 + t) * kStep * slope_[i] +
-           (-2 * t3 + 3 * t2) * value_[i + 1] + (t3 - t2) * kStep * slope_[i + 1];
+    const int i = std::min(static_cast<int>(u), kSteps - 1);
+    // Value and slope side by side: one cache line per evaluation.
+    const Knot& k = knots_[i];
+    return k.value + (u - i) * k.delta;
   }
+
+  static constexpr double kLimit = 8.0;
 
  private:
   NormalCdf();
 
-  static constexpr double kLimit = 8.0;
-  static constexpr int kSteps = 512;
+  struct Knot {
+    double value;  // Phi at the knot
+    double delta;  // Phi at the next knot minus value
+  };
+  static constexpr int kSteps = 4096;
   static constexpr double kStep = 2 * kLimit / kSteps;
   static constexpr double kInvStep = kSteps / (2 * kLimit);
-  double value_[kSteps + 1];
-  double slope_[kSteps + 1];
+  Knot knots_[kSteps];
 };
 
 }  // namespace hycar::localizer

@@ -38,11 +38,22 @@ class SonarMcl : public mrpt::slam::CMonteCarloLocalization2D {
   };
   const UpdateReport& last_update() const { return report_; }
 
+  // MRPT's CRTP base reaches the particles through a dynamic_cast on every access, in the
+  // loop conditions too, which cost a tenth of an update; these read them directly, with the
+  // base's semantics.
+  double getW(std::size_t i) const override;
+  void setW(std::size_t i, double w) override;
+  std::size_t particlesCount() const override { return m_particles.size(); }
+  double normalizeWeights(double* out_max_log_w = nullptr) override;
+  double ESS() const override;
+
   void prediction_and_update_pfStandardProposal(
       const mrpt::obs::CActionCollection* action, const mrpt::obs::CSensoryFrame* observation,
       const mrpt::bayes::CParticleFilter::TParticleFilterOptions& options) override;
 
  private:
+  // Fixed sample size: every particle moved by its own draw from the action's motion model.
+  void move_particles(const mrpt::obs::CActionCollection& action);
   // power: MRPT's powFactor, the exponent on the observation likelihood.
   void update_weights(double power);
 
@@ -54,7 +65,13 @@ class SonarMcl : public mrpt::slam::CMonteCarloLocalization2D {
   // Scratch kept between updates so the hot loop does not allocate: expected[k * n + i].
   std::vector<float> expected_;
   std::vector<double> prior_;
+  std::vector<char> off_map_;  // per particle: some mount stands outside free space
   std::vector<SonarModel::Reading> prepared_;
+  struct UsedReading {
+    const SonarModel* model;
+    std::size_t reading;  // index into the update's readings
+  };
+  std::vector<UsedReading> used_;
 };
 
 }  // namespace hycar::localizer

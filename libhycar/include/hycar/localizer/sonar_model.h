@@ -40,10 +40,13 @@ class SonarModel {
     const double e = clamp(expected);
     const Norms n = norms(e);
     const double z = (reading.range - e) / options_.sigma(e);
-    double sum = options_.z_hit * n.hit * std::exp(-0.5 * z * z) + reading.max_term + z_rand_term_;
-    if (reading.range <= e && e > min_range_)
-      sum += reading.short_term * n.short_;
-    return sum * inv_weight_sum_;
+    // Whether the short part applies depends on the particle: a select, not a branch the
+    // predictor would miss on about every other particle.
+    const double short_part =
+        reading.range <= e && e > min_range_ ? reading.short_term * n.short_ : 0.0;
+    return (options_.z_hit * n.hit * std::exp(-0.5 * z * z) + reading.max_term + z_rand_term_ +
+            short_part) *
+           inv_weight_sum_;
   }
   // log of the above; -infinity when the likelihood is 0 (possible only with z_rand = 0).
   double log_likelihood(double reading, double expected) const;
@@ -52,9 +55,13 @@ class SonarModel {
   // distribution N(expected, sigma(expected)) beyond `reading`, 1 - Phi((reading - expected) /
   // sigma). Near 1 when the reading is much shorter than expected.
   double prob_shorter(double reading, double expected) const {
+    return prob_shorter(reading, expected, NormalCdf::table());
+  }
+  // The same with the table passed in, for loops that look it up once.
+  double prob_shorter(double reading, double expected, const NormalCdf& cdf) const {
     const double e = clamp(expected);
     // 1 - Phi(x) written as Phi(-x): no cancellation when the reading is far shorter.
-    return NormalCdf::table()((e - reading) / options_.sigma(e));
+    return cdf((e - reading) / options_.sigma(e));
   }
 
   // True for readings the model scores with the max-range point mass.
