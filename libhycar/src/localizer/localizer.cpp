@@ -98,6 +98,7 @@ Localizer::Localizer(const LocalizerOptions& options, const SonarModelOptions& m
                      "the map has no free cell the robot fits in: nowhere to localize");
   model_ = std::make_unique<ObservationModel>(std::move(sensors), model_options, oracles);
   pdf_ = std::make_unique<SonarMcl>(*model_);
+  pdf_->report_mean_likelihood(options_.renewal == "augmented");
 
   auto& pf = filter_.m_options;
   pf.PF_algorithm = mrpt::bayes::CParticleFilter::pfStandardProposal;

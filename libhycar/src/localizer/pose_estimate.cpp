@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -109,7 +110,9 @@ PoseEstimate estimate_pose(const std::vector<WeightedPose>& particles,
   for (const auto& p : particles) {
     const double w = p.weight > 0 ? p.weight : 0.0;
     const double dx = p.pose.x - m.x, dy = p.pose.y - m.y;
-    const double dt = mrpt::math::wrapToPi(p.pose.phi - m.theta);
+    const double raw = p.pose.phi - m.theta;
+    // Mostly in range already, and wrapToPi is an fmod per particle.
+    const double dt = std::abs(raw) < std::numbers::pi ? raw : mrpt::math::wrapToPi(raw);
     const double r2 = dx * dx + dy * dy;
     d2 += w * r2;
     t2 += w * dt * dt;

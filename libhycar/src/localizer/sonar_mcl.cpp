@@ -1,6 +1,7 @@
 #include "hycar/localizer/sonar_mcl.h"
 
 #include <mrpt/bayes/CParticleFilterCapable.h>
+#include <mrpt/math/wrap2pi.h>
 #include <mrpt/slam/PF_aux_structs.h>
 
 // MRPT's implementation header names this unqualified, as MRPT's own sources include it after
@@ -13,6 +14,7 @@ using mrpt::bayes::INVALID_LIKELIHOOD_VALUE;
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 #include "hycar/localizer/distance_filter.h"
@@ -105,7 +107,9 @@ void SonarMcl::move_particles(const mrpt::obs::CActionCollection& action) {
     const double c = std::cos(p.d.phi), s = std::sin(p.d.phi);
     p.d.x += c * increment.x() - s * increment.y();
     p.d.y += s * increment.x() + c * increment.y();
-    p.d.phi = mrpt::math::wrapToPi(p.d.phi + increment.phi());
+    // One increment seldom leaves (-pi, pi]: the fmod only when it does.
+    const double phi = p.d.phi + increment.phi();
+    p.d.phi = std::abs(phi) < std::numbers::pi ? phi : mrpt::math::wrapToPi(phi);
   }
 }
 
@@ -145,9 +149,13 @@ void SonarMcl::update_weights(double power) {
     sensors[i] = {oracle, dynamic_cast<const ExpectedRangeTable*>(oracle), mount.x, mount.y,
                   mount.theta};
   }
-  for (std::size_t k = 0; k < count; ++k) {
-    const mrpt::math::TPose2D& pose = m_particles[k].d;
-    prior_[k] = std::exp(m_particles[k].log_w - max_log_w);
+  // Particles by iterator: m_particles is a deque, where indexing costs a division.
+  std::size_t k = 0;
+  for (const auto& particle : m_particles) {
+    const mrpt::math::TPose2D& pose = particle.d;
+    // After a resampling every weight is the same: no exponential to take.
+    const double log_prior = particle.log_w - max_log_w;
+    prior_[k] = log_prior == 0 ? 1.0 : std::exp(log_prior);
     const double c = std::cos(pose.phi), s = std::sin(pose.phi);
     float* out = expected_.data() + k * n;
     bool off = false;
@@ -161,7 +169,7 @@ void SonarMcl::update_weights(double power) {
       off = off || e <= 0;
       out[i] = static_cast<float>(e);
     }
-    off_map_[k] = off ? 1 : 0;
+    off_map_[k++] = off ? 1 : 0;
   }
 
   std::vector<const SonarModel*> models(n);
@@ -189,7 +197,8 @@ void SonarMcl::update_weights(double power) {
   if (used == 0)
     return;
   double weighted = 0, prior_sum = 0;
-  for (std::size_t k = 0; k < count; ++k) {
+  k = 0;
+  for (auto& particle : m_particles) {
     double log_lik = kOffMapLogLikelihood;
     if (!off_map_[k]) {
       // One log per particle rather than one per reading: the product of a scan's likelihoods
@@ -208,9 +217,12 @@ void SonarMcl::update_weights(double power) {
       }
       log_lik += std::log(product);
     }
-    m_particles[k].log_w += power * log_lik;
-    weighted += prior_[k] * std::exp(log_lik / static_cast<double>(used));
-    prior_sum += prior_[k];
+    particle.log_w += power * log_lik;
+    if (want_mean_likelihood_) {
+      weighted += prior_[k] * std::exp(log_lik / static_cast<double>(used));
+      prior_sum += prior_[k];
+    }
+    ++k;
   }
   report_.mean_likelihood = prior_sum > 0 ? weighted / prior_sum : 0.0;
 }

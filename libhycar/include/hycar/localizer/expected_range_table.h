@@ -59,12 +59,14 @@ class ExpectedRangeTable final : public RangeOracle {
     // Also false for NaN.
     if (!(fx >= 0 && fy >= 0 && fx < width_ && fy < height_) || !std::isfinite(heading))
       return 0;
+    // Through int, which is one instruction: double to size_t is a branchy sequence on x86-64.
+    const int cx = static_cast<int>(fx), cy = static_cast<int>(fy);
     if (stride_ != 1)
-      return lookup_strided(static_cast<int>(fx), static_cast<int>(fy), heading);
+      return lookup_strided(cx, cy, heading);
     // At stride 1 the sample index already says which cells are occupied.
     const std::uint32_t slot =
-        slots_[static_cast<std::size_t>(fy) * static_cast<std::size_t>(samples_x_) +
-               static_cast<std::size_t>(fx)];
+        slots_[static_cast<std::size_t>(cy) * static_cast<std::size_t>(samples_x_) +
+               static_cast<std::size_t>(cx)];
     return slot == kNoSlot ? 0.0 : range_at(slot, heading);
   }
 

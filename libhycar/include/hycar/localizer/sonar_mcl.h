@@ -33,9 +33,10 @@ class SonarMcl : public mrpt::slam::CMonteCarloLocalization2D {
     std::vector<double> p_short;  // distance filter's P_short (0 when it did not run)
     bool filtered = false;        // the distance filter ran
     // Prior-weighted mean over particles of the per-reading geometric mean likelihood; the
-    // augmented-MCL renewal averages it.
+    // augmented-MCL renewal averages it. 0 unless asked for (an exponential per particle).
     double mean_likelihood = 0;
   };
+  void report_mean_likelihood(bool on) { want_mean_likelihood_ = on; }
   const UpdateReport& last_update() const { return report_; }
 
   // MRPT's CRTP base reaches the particles through a dynamic_cast on every access, in the
@@ -60,6 +61,7 @@ class SonarMcl : public mrpt::slam::CMonteCarloLocalization2D {
   const ObservationModel& model_;
   std::vector<RangeReading> pending_;
   bool run_filter_ = false;
+  bool want_mean_likelihood_ = false;
   double gamma_ = 0.99;
   UpdateReport report_;
   // Scratch kept between updates so the hot loop does not allocate: expected[k * n + i].

@@ -44,8 +44,10 @@ class SonarModel {
     // predictor would miss on about every other particle.
     const double short_part =
         reading.range <= e && e > min_range_ ? reading.short_term * n.short_ : 0.0;
-    return (options_.z_hit * n.hit * std::exp(-0.5 * z * z) + reading.max_term + z_rand_term_ +
-            short_part) *
+    // The Gaussian in single precision, which glibc evaluates faster: its 1e-7 relative error
+    // is far below what the mixture's parameters are known to.
+    return (options_.z_hit * n.hit * std::exp(static_cast<float>(-0.5 * z * z)) + reading.max_term +
+            z_rand_term_ + short_part) *
            inv_weight_sum_;
   }
   // log of the above; -infinity when the likelihood is 0 (possible only with z_rand = 0).
