@@ -255,8 +255,9 @@ const LocalizerState& Localizer::update(const Odometry& odometry,
 void Localizer::refresh_state(bool scored) {
   std::vector<WeightedPose> cloud;
   cloud.reserve(pdf_->size());
+  // Resampling leaves every log-weight at 0: no exponential to take then.
   for (const auto& p : pdf_->m_particles)
-    cloud.push_back({p.d, std::exp(p.log_w)});
+    cloud.push_back({p.d, p.log_w == 0 ? 1.0 : std::exp(p.log_w)});
   state_.estimate =
       estimate_pose(cloud, {.cluster_radius = options_.cluster_radius,
                             .certainty_radius = options_.certainty_radius,

@@ -196,27 +196,37 @@ void SonarMcl::update_weights(double power) {
   const std::size_t used = used_.size();
   if (used == 0)
     return;
+  // Robots mostly carry one kind of range sensor: then the model is fixed for the whole loop
+  // and its parameters stay in registers instead of being reloaded for every reading.
+  bool one_model = true;
+  for (const UsedReading& u : used_)
+    one_model = one_model && u.model == used_.front().model;
+  const auto scan_log_likelihood = [&](const float* e, const auto& model_of) {
+    // One log per particle rather than one per reading: the product of a scan's likelihoods
+    // (each of order 0.01..100) stays in double range for dozens of readings.
+    double product = 1, log_lik = 0;
+    for (std::size_t j = 0; j < used; ++j) {
+      product *= model_of(j).likelihood(prepared_[j], e[used_[j].reading]);
+      // Long scans (hundreds of laser beams) would leave double range; fold into the log sum
+      // long before.
+      if (product < 1e-200 || product > 1e200) {
+        log_lik += std::log(product);
+        product = 1;
+      }
+    }
+    return log_lik + std::log(product);
+  };
+  const SonarModel& first = *used_.front().model;
   double weighted = 0, prior_sum = 0;
   k = 0;
   for (auto& particle : m_particles) {
-    double log_lik = kOffMapLogLikelihood;
-    if (!off_map_[k]) {
-      // One log per particle rather than one per reading: the product of a scan's likelihoods
-      // (each of order 0.01..100) stays in double range for dozens of readings.
-      double product = 1;
-      log_lik = 0;
-      const float* e = expected_.data() + k * n;
-      for (std::size_t j = 0; j < used; ++j) {
-        product *= used_[j].model->likelihood(prepared_[j], e[used_[j].reading]);
-        // Long scans (hundreds of laser beams) would leave double range; fold into the log
-        // sum long before.
-        if (product < 1e-200 || product > 1e200) {
-          log_lik += std::log(product);
-          product = 1;
-        }
-      }
-      log_lik += std::log(product);
-    }
+    const float* e = expected_.data() + k * n;
+    const double log_lik =
+        off_map_[k] ? kOffMapLogLikelihood
+        : one_model
+            ? scan_log_likelihood(e, [&](std::size_t) -> const SonarModel& { return first; })
+            : scan_log_likelihood(
+                  e, [&](std::size_t j) -> const SonarModel& { return *used_[j].model; });
     particle.log_w += power * log_lik;
     if (want_mean_likelihood_) {
       weighted += prior_[k] * std::exp(log_lik / static_cast<double>(used));
