@@ -29,6 +29,8 @@ double DistanceField::march(double ox, double oy, double dx, double dy, double l
   // No point of a cell lies farther than half a diagonal from its centre, so no occupied cell is
   // nearer to a point than the centres' distance less a diagonal.
   constexpr double kDiagonal = std::numbers::sqrt2;
+  // Divided once per ray, not at every cell boundary: table builds cast millions of rays.
+  const double inv_dx = 1.0 / dx, inv_dy = 1.0 / dy;
   double t = 0;
   while (t < limit) {
     const double px = ox + t * dx;
@@ -43,11 +45,11 @@ double DistanceField::march(double ox, double oy, double dx, double dy, double l
       t += safe;
       continue;
     }
-    const double tx = dx > 0   ? (ix + 1 - px) / dx
-                      : dx < 0 ? (ix - px) / dx
+    const double tx = dx > 0   ? (ix + 1 - px) * inv_dx
+                      : dx < 0 ? (ix - px) * inv_dx
                                : std::numeric_limits<double>::infinity();
-    const double ty = dy > 0   ? (iy + 1 - py) / dy
-                      : dy < 0 ? (iy - py) / dy
+    const double ty = dy > 0   ? (iy + 1 - py) * inv_dy
+                      : dy < 0 ? (iy - py) * inv_dy
                                : std::numeric_limits<double>::infinity();
     // The nudge puts the point inside the next cell rather than on its boundary.
     t += std::min(tx, ty) + 1e-9;
