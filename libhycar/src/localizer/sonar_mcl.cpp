@@ -11,6 +11,8 @@ using mrpt::bayes::INVALID_LIKELIHOOD_VALUE;
 }
 #include <mrpt/slam/PF_implementations.h>
 
+#include <Eigen/Core>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -19,6 +21,7 @@ using mrpt::bayes::INVALID_LIKELIHOOD_VALUE;
 
 #include "hycar/localizer/distance_filter.h"
 #include "hycar/localizer/expected_range_table.h"
+#include "hycar/localizer/pose_increment_sampler.h"
 
 // Defined in MRPT for its 2-D localization; declared here so that the KLD loop instantiated
 // below uses it rather than the undefined primary template.
@@ -74,6 +77,18 @@ double SonarMcl::ESS() const {
   return squares == 0 ? 0.0 : sum * sum / (static_cast<double>(m_particles.size()) * squares);
 }
 
+void SonarMcl::performSubstitution(const std::vector<std::size_t>& indices) {
+  sorted_ = indices;
+  // Systematic and stratified resampling give them sorted already.
+  if (!std::is_sorted(sorted_.begin(), sorted_.end()))
+    std::sort(sorted_.begin(), sorted_.end());
+  resampled_.resize(sorted_.size());
+  auto out = resampled_.begin();
+  for (const std::size_t i : sorted_)
+    *out++ = m_particles.at(i);
+  std::swap(m_particles, resampled_);
+}
+
 void SonarMcl::set_readings(const std::vector<RangeReading>& readings, bool run_filter,
                             double gamma) {
   pending_ = readings;
@@ -94,22 +109,34 @@ void SonarMcl::prediction_and_update_pfStandardProposal(
 }
 
 void SonarMcl::move_particles(const mrpt::obs::CActionCollection& action) {
-  // The same draws from MRPT's sampler as its fixed-size loop, composed in 2-D: that loop turns
-  // every particle and increment into a 3-D pose (rotation matrices, then atan2 back to the
-  // yaw), which cost a quarter of a whole update.
+  // Composed in 2-D: MRPT's fixed-size loop turns every particle and increment into a 3-D pose
+  // (rotation matrices, then atan2 back to the yaw), which cost a quarter of a whole update.
   const auto movement = action.getBestMovementEstimation();
   if (!movement || !movement->poseChange)
     throw std::logic_error("SonarMcl: the action holds no 2-D robot movement");
+  const auto compose = [](mrpt::math::TPose2D& p, double dx, double dy, double dphi) {
+    const double c = std::cos(p.phi), s = std::sin(p.phi);
+    p.x += c * dx - s * dy;
+    p.y += s * dx + c * dy;
+    // One increment seldom leaves (-pi, pi]: the fmod only when it does.
+    const double phi = p.phi + dphi;
+    p.phi = std::abs(phi) < std::numbers::pi ? phi : mrpt::math::wrapToPi(phi);
+  };
+  if (const auto* gaussian =
+          dynamic_cast<const mrpt::poses::CPosePDFGaussian*>(movement->poseChange.get())) {
+    PoseIncrementSampler sampler(*gaussian);
+    auto& generator = mrpt::random::getRandomGenerator();
+    for (auto& p : m_particles) {
+      const PoseIncrementSampler::Increment d = sampler.draw(generator);
+      compose(p.d, d.x, d.y, d.phi);
+    }
+    return;
+  }
   m_movementDrawer.setPosePDF(*movement->poseChange);
   mrpt::poses::CPose2D increment;
   for (auto& p : m_particles) {
     m_movementDrawer.drawSample(increment);
-    const double c = std::cos(p.d.phi), s = std::sin(p.d.phi);
-    p.d.x += c * increment.x() - s * increment.y();
-    p.d.y += s * increment.x() + c * increment.y();
-    // One increment seldom leaves (-pi, pi]: the fmod only when it does.
-    const double phi = p.d.phi + increment.phi();
-    p.d.phi = std::abs(phi) < std::numbers::pi ? phi : mrpt::math::wrapToPi(phi);
+    compose(p.d, increment.x(), increment.y(), increment.phi());
   }
 }
 
@@ -201,32 +228,53 @@ void SonarMcl::update_weights(double power) {
   bool one_model = true;
   for (const UsedReading& u : used_)
     one_model = one_model && u.model == used_.front().model;
-  const auto scan_log_likelihood = [&](const float* e, const auto& model_of) {
-    // One log per particle rather than one per reading: the product of a scan's likelihoods
-    // (each of order 0.01..100) stays in double range for dozens of readings.
-    double product = 1, log_lik = 0;
-    for (std::size_t j = 0; j < used; ++j) {
-      product *= model_of(j).likelihood(prepared_[j], e[used_[j].reading]);
-      // Long scans (hundreds of laser beams) would leave double range; fold into the log sum
-      // long before.
-      if (product < 1e-200 || product > 1e200) {
-        log_lik += std::log(product);
-        product = 1;
+  // In three passes: the mixture's terms for every particle and reading; all the
+  // exponentials at once, which Eigen vectorises; the product per particle. A call to expf
+  // inside the product loop spilled the registers around every call: 3 % of an update.
+  const std::size_t cells = count * used;
+  exponent_.resize(cells);
+  hit_.resize(cells);
+  rest_.resize(cells);
+  const auto split = [&](const auto& model_of) {
+    std::size_t c = 0;
+    for (std::size_t p = 0; p < count; ++p) {
+      const float* e = expected_.data() + p * n;
+      for (std::size_t j = 0; j < used; ++j, ++c) {
+        const SonarModel::Terms t = model_of(j).terms(prepared_[j], e[used_[j].reading]);
+        exponent_[c] = t.exponent;
+        hit_[c] = t.hit;
+        rest_[c] = t.rest;
       }
     }
-    return log_lik + std::log(product);
   };
   const SonarModel& first = *used_.front().model;
+  if (one_model)
+    split([&](std::size_t) -> const SonarModel& { return first; });
+  else
+    split([&](std::size_t j) -> const SonarModel& { return *used_[j].model; });
+  Eigen::Map<Eigen::ArrayXf> gaussian(exponent_.data(), static_cast<Eigen::Index>(cells));
+  gaussian = gaussian.exp();
+
   double weighted = 0, prior_sum = 0;
   k = 0;
   for (auto& particle : m_particles) {
-    const float* e = expected_.data() + k * n;
-    const double log_lik =
-        off_map_[k] ? kOffMapLogLikelihood
-        : one_model
-            ? scan_log_likelihood(e, [&](std::size_t) -> const SonarModel& { return first; })
-            : scan_log_likelihood(
-                  e, [&](std::size_t j) -> const SonarModel& { return *used_[j].model; });
+    double log_lik = kOffMapLogLikelihood;
+    if (!off_map_[k]) {
+      // One log per particle rather than one per reading: the product of a scan's
+      // likelihoods (each of order 0.01..100) stays in double range for dozens of readings.
+      double product = 1;
+      log_lik = 0;
+      for (std::size_t c = k * used; c < (k + 1) * used; ++c) {
+        product *= hit_[c] * exponent_[c] + rest_[c];
+        // Long scans (hundreds of laser beams) would leave double range; fold into the log
+        // sum long before.
+        if (product < 1e-200 || product > 1e200) {
+          log_lik += std::log(product);
+          product = 1;
+        }
+      }
+      log_lik += std::log(product);
+    }
     particle.log_w += power * log_lik;
     if (want_mean_likelihood_) {
       weighted += prior_[k] * std::exp(log_lik / static_cast<double>(used));

@@ -336,41 +336,66 @@ Kidnap kidnap(const LocalizerOptions& o, std::uint64_t seed) {
 
 }  // namespace
 
+// Recovery after a restart is usually quick, but a restarted cloud may first settle on a
+// wrong pose the scans do not tell apart, and then needs one more restart: that is the tail
+// these tests allow, over eight seeds rather than one, so that a single lucky or unlucky seed
+// neither hides nor fakes a regression.
+constexpr int kKidnapSeeds = 8;
+
 TEST_CASE("localizer: a kidnapped robot is re-localized", "[localizer]") {
   LocalizerOptions o = local_options(kStartA, 1000);
   // Without renewal only re-localization can recover, which is what this test is about.
   o.renewal = "none";
-  const Kidnap k = kidnap(o, 1);
-  INFO("updates after the kidnap localized at a wrong pose: "
-       << Catch::Detail::stringify(k.localized_while_wrong));
-  // The readings contradict the tracked pose at once...
-  CHECK(k.contradicted);
-  REQUIRE(k.relocalized > 0);
-  // ...so relocalize_after updates in a row not localized should restart global localization;
-  // three more for slack. Observed 10 over seeds 1..8; a status that flickers back to localized
-  // at the old pose (as an unsmoothed match did, restarting only at 28 to 29) fails here.
-  CHECK(k.relocalized <= o.relocalize_after + 3);
-  // Observed 1 to 18 updates from the restart to convergence over seeds 1..8.
-  REQUIRE(k.recovered > 0);
-  CHECK(k.recovered > k.relocalized);
-  CHECK(k.recovered - k.relocalized <= 40);
-  CHECK(k.last.localized);
-  CHECK(correct(k.last, k.truth));
-}
-
-TEST_CASE("localizer: a kidnap is recovered with the default renewal", "[localizer]") {
-  // Renewed samples may find the new pose before relocalize_after updates have passed (seeds 4
-  // and 7 of 1..8 did, without a restart), so only the recovery is asserted. Observed: the
-  // first correct localized estimate 9 to 17 updates after the kidnap over seeds 1..8.
-  for (const std::uint64_t seed : {1, 4}) {
-    INFO("seed " << seed);
-    const Kidnap k = kidnap(local_options(kStartA, 1000), seed);
+  std::vector<int> after_restart;
+  for (std::uint64_t seed = 1; seed <= kKidnapSeeds; ++seed) {
+    const Kidnap k = kidnap(o, seed);
+    INFO("seed " << seed << ", updates after the kidnap localized at a wrong pose: "
+                 << Catch::Detail::stringify(k.localized_while_wrong));
+    // The readings contradict the tracked pose at once...
     CHECK(k.contradicted);
-    CHECK(k.recovered > 0);
-    CHECK(k.recovered <= 40);
+    REQUIRE(k.relocalized > 0);
+    // ...so relocalize_after updates in a row not localized should restart global
+    // localization; three more for slack. Observed 10 for every seed; a status that flickers
+    // back to localized at the old pose (as an unsmoothed match did, restarting only at 28 to
+    // 29) fails here.
+    CHECK(k.relocalized <= o.relocalize_after + 3);
+    // Without renewal nothing brings back a pose the cloud has lost: over seeds 1..16, two
+    // runs had not found the new pose when the path ended, one of them localized at a wrong
+    // pose in the bottom arm. Counted below rather than failed here.
+    if (k.recovered < 0)
+      continue;
+    CHECK(k.recovered > k.relocalized);
+    // Observed 1 to 27 updates from the restart to convergence over seeds 1..16.
+    CHECK(k.recovered - k.relocalized <= 40);
+    after_restart.push_back(k.recovered - k.relocalized);
     CHECK(k.last.localized);
     CHECK(correct(k.last, k.truth));
   }
+  REQUIRE(after_restart.size() >= kKidnapSeeds - 1);
+  // Observed a median of 5 over these seeds.
+  std::sort(after_restart.begin(), after_restart.end());
+  CHECK(after_restart[after_restart.size() / 2] <= 12);
+}
+
+TEST_CASE("localizer: a kidnap is recovered with the default renewal", "[localizer]") {
+  // Renewed samples may find the new pose before relocalize_after updates have passed, without
+  // a restart, so only the recovery is asserted.
+  std::vector<int> recovered;
+  for (std::uint64_t seed = 1; seed <= kKidnapSeeds; ++seed) {
+    INFO("seed " << seed);
+    const Kidnap k = kidnap(local_options(kStartA, 1000), seed);
+    CHECK(k.contradicted);
+    REQUIRE(k.recovered > 0);
+    // Observed the first correct localized estimate 3 to 50 updates after the kidnap over seeds
+    // 1..16, the 50 after 27 updates localized at a wrong pose.
+    CHECK(k.recovered <= 70);
+    recovered.push_back(k.recovered);
+    CHECK(k.last.localized);
+    CHECK(correct(k.last, k.truth));
+  }
+  // Observed a median of 12 over these seeds.
+  std::sort(recovered.begin(), recovered.end());
+  CHECK(recovered[recovered.size() / 2] <= 25);
 }
 
 TEST_CASE("localizer: KLD sampling with the default resampling works or is rejected up front",

@@ -6,7 +6,7 @@
 #include <mrpt/obs/CActionRobotMovement2D.h>
 #include <mrpt/poses/CPose2D.h>
 #include <mrpt/poses/CPose3D.h>
-#include <mrpt/poses/CPoseRandomSampler.h>
+#include <mrpt/poses/CPosePDFGaussian.h>
 #include <mrpt/random/RandomGenerators.h>
 #include <catch2/catch.hpp>
 
@@ -17,9 +17,11 @@
 #include <vector>
 
 #include "hycar/localizer/observation_model.h"
+#include "hycar/localizer/pose_increment_sampler.h"
 #include "hycar/localizer/sonar_model_options.h"
 
 using hycar::localizer::ObservationModel;
+using hycar::localizer::PoseIncrementSampler;
 using hycar::localizer::RangeOracle;
 using hycar::localizer::SonarMcl;
 
@@ -35,8 +37,8 @@ class OpenSpace : public RangeOracle {
 }  // namespace
 
 TEST_CASE(
-    "fixed sample size: every particle moves by its own draw from MRPT's sampler, as MRPT's 3-D "
-    "loop would move it",
+    "fixed sample size: every particle moves by its own draw of the motion model, as MRPT's 3-D "
+    "composition would move it",
     "[localizer]") {
   const ObservationModel model({{0, 0, 0, 0, 0.5, 0.01, 1.0}}, {},
                                [](double, double, double) -> std::shared_ptr<const RangeOracle> {
@@ -66,14 +68,17 @@ TEST_CASE(
   mrpt::random::getRandomGenerator().randomize(42);
   mcl.prediction_and_update_pfStandardProposal(&actions, nullptr, options);
 
-  mrpt::random::getRandomGenerator().randomize(42);
-  mrpt::poses::CPoseRandomSampler sampler;
-  sampler.setPosePDF(*actions.getBestMovementEstimation()->poseChange);
+  auto& generator = mrpt::random::getRandomGenerator();
+  generator.randomize(42);
+  const auto* change = dynamic_cast<const mrpt::poses::CPosePDFGaussian*>(
+      actions.getBestMovementEstimation()->poseChange.get());
+  REQUIRE(change != nullptr);
+  PoseIncrementSampler sampler(*change);
   int off = 0;
   double largest_step = 0;
   for (std::size_t i = 0; i < before.size(); ++i) {
-    mrpt::poses::CPose2D increment;
-    sampler.drawSample(increment);
+    const PoseIncrementSampler::Increment d = sampler.draw(generator);
+    const mrpt::poses::CPose2D increment(d.x, d.y, d.phi);
     const mrpt::math::TPose3D want =
         (mrpt::poses::CPose3D(mrpt::poses::CPose2D(before[i].d)) + mrpt::poses::CPose3D(increment))
             .asTPose();

@@ -47,6 +47,9 @@ class SonarMcl : public mrpt::slam::CMonteCarloLocalization2D {
   std::size_t particlesCount() const override { return m_particles.size(); }
   double normalizeWeights(double* out_max_log_w = nullptr) override;
   double ESS() const override;
+  // The new set from the resampled indices, in ascending index order as the base builds it,
+  // into a container kept between updates.
+  void performSubstitution(const std::vector<std::size_t>& indices) override;
 
   void prediction_and_update_pfStandardProposal(
       const mrpt::obs::CActionCollection* action, const mrpt::obs::CSensoryFrame* observation,
@@ -74,6 +77,12 @@ class SonarMcl : public mrpt::slam::CMonteCarloLocalization2D {
     std::size_t reading;  // index into the update's readings
   };
   std::vector<UsedReading> used_;
+  // Per particle and used reading, [k * used + j]: the Gaussian's exponent (then its value),
+  // and the mixture's factor and remainder.
+  std::vector<float> exponent_;
+  std::vector<double> hit_, rest_;
+  std::vector<std::size_t> sorted_;
+  decltype(m_particles) resampled_;
 };
 
 }  // namespace hycar::localizer

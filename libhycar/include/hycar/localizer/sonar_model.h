@@ -37,6 +37,18 @@ class SonarModel {
   // p(reading | expected): the z-weighted sum of the four parts divided by the weights' sum.
   double likelihood(double reading, double expected) const;
   double likelihood(const Reading& reading, double expected) const {
+    const Terms t = terms(reading, expected);
+    return t.hit * std::exp(t.exponent) + t.rest;
+  }
+  // The likelihood split as hit * exp(exponent) + rest, so that a loop over many readings can
+  // take all the exponentials in one vectorised pass. The exponential in single precision:
+  // its 1e-7 relative error is far below what the mixture's parameters are known to.
+  struct Terms {
+    float exponent;  // -z^2 / 2 of the Gaussian hit
+    double hit;      // the hit part's factor, normalised
+    double rest;     // short, max and random parts, normalised
+  };
+  Terms terms(const Reading& reading, double expected) const {
     const double e = clamp(expected);
     const Norms n = norms(e);
     const double z = (reading.range - e) / options_.sigma(e);
@@ -44,11 +56,8 @@ class SonarModel {
     // predictor would miss on about every other particle.
     const double short_part =
         reading.range <= e && e > min_range_ ? reading.short_term * n.short_ : 0.0;
-    // The Gaussian in single precision, which glibc evaluates faster: its 1e-7 relative error
-    // is far below what the mixture's parameters are known to.
-    return (options_.z_hit * n.hit * std::exp(static_cast<float>(-0.5 * z * z)) + reading.max_term +
-            z_rand_term_ + short_part) *
-           inv_weight_sum_;
+    return {static_cast<float>(-0.5 * z * z), options_.z_hit * n.hit * inv_weight_sum_,
+            (reading.max_term + z_rand_term_ + short_part) * inv_weight_sum_};
   }
   // log of the above; -infinity when the likelihood is 0 (possible only with z_rand = 0).
   double log_likelihood(double reading, double expected) const;
