@@ -26,6 +26,8 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 # CGAL's own build-type check warns about Release on every configure; we set the type ourselves.
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL REQUIRED)
+# Header-only parts: the ziggurat normal distribution of Boost.Random.
+find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Catch2 2 REQUIRED)
 

@@ -14,7 +14,7 @@ target_include_directories(hycar PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)
 target_link_libraries(hycar
-  PUBLIC mrpt::maps mrpt::slam mrpt::config mrpt::io nlohmann_json::nlohmann_json
+  PUBLIC mrpt::maps mrpt::slam mrpt::config mrpt::io nlohmann_json::nlohmann_json Boost::headers
   PRIVATE PkgConfig::DXFLIB CGAL::CGAL ${OpenCV_LIBS})
 target_include_directories(hycar SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
