@@ -57,14 +57,27 @@ FilterDecision distance_filter(const std::vector<double>& readings, const float*
   }
   std::vector<double> sums(n, 0.0);
   const NormalCdf& cdf = NormalCdf::table();
-  for (std::size_t k = 0; k < particles; ++k) {
-    const double w = weights[k];
-    if (!(w > 0))
-      continue;
-    const float* e = expected + k * n;
-    for (std::size_t i : tested)
-      sums[i] += w * models[i]->prob_shorter(readings[i], e[i], cdf);
-  }
+  const auto accumulate = [&](const auto& model_of) {
+    // Through a restrict pointer: a sum stored might otherwise be a field of the model, which
+    // then would be reloaded for every reading.
+    double* __restrict sum = sums.data();
+    for (std::size_t k = 0; k < particles; ++k) {
+      const double w = weights[k];
+      if (!(w > 0))
+        continue;
+      const float* e = expected + k * n;
+      for (std::size_t i : tested)
+        sum[i] += w * model_of(i).prob_shorter(readings[i], e[i], cdf);
+    }
+  };
+  // One kind of sensor, as on most robots: its model stays in registers for the whole loop.
+  const SonarModel* shared = tested.empty() ? nullptr : models[tested.front()];
+  for (std::size_t i : tested)
+    shared = models[i] == shared ? shared : nullptr;
+  if (shared)
+    accumulate([shared](std::size_t) -> const SonarModel& { return *shared; });
+  else
+    accumulate([&](std::size_t i) -> const SonarModel& { return *models[i]; });
   for (std::size_t i : tested) {
     d.p_short[i] = sums[i] / weight_sum;
     d.keep[i] = d.p_short[i] <= gamma;

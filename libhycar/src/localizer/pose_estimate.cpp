@@ -86,8 +86,11 @@ PoseEstimate estimate_pose(const std::vector<WeightedPose>& particles,
   }
   std::vector<double> cos_phi(particles.size()), sin_phi(particles.size());
   for (std::size_t i = 0; i < particles.size(); ++i) {
-    cos_phi[i] = std::cos(particles[i].pose.phi);
-    sin_phi[i] = std::sin(particles[i].pose.phi);
+    // Read once: after the store of the cosine, which might alias it, the compiler would read
+    // the heading again and could not take both from one sincos.
+    const double phi = particles[i].pose.phi;
+    cos_phi[i] = std::cos(phi);
+    sin_phi[i] = std::sin(phi);
   }
   Mean m = mean_near(particles, cos_phi, sin_phi, (best_ix + 0.5) * cell, (best_iy + 0.5) * cell,
                      1.5 * cell);

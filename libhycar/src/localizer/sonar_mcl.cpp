@@ -236,14 +236,19 @@ void SonarMcl::update_weights(double power) {
   hit_.resize(cells);
   rest_.resize(cells);
   const auto split = [&](const auto& model_of) {
+    // Written through restrict pointers: a double stored into hit_ or rest_ might otherwise
+    // be a field of the model, which then would be reloaded for every reading.
+    float* __restrict exponent = exponent_.data();
+    double* __restrict hit = hit_.data();
+    double* __restrict rest = rest_.data();
     std::size_t c = 0;
     for (std::size_t p = 0; p < count; ++p) {
       const float* e = expected_.data() + p * n;
       for (std::size_t j = 0; j < used; ++j, ++c) {
         const SonarModel::Terms t = model_of(j).terms(prepared_[j], e[used_[j].reading]);
-        exponent_[c] = t.exponent;
-        hit_[c] = t.hit;
-        rest_[c] = t.rest;
+        exponent[c] = t.exponent;
+        hit[c] = t.hit;
+        rest[c] = t.rest;
       }
     }
   };

@@ -137,3 +137,43 @@ TEST_CASE("distance filter: inconsistent inputs are rejected", "[localizer]") {
   CHECK_THROWS_AS(distance_filter({0.4, 0.4}, expected, {1, 1}, model, 1.0), std::invalid_argument);
   CHECK_THROWS_AS(distance_filter({0.4, 0.4}, expected, {1, 1}, model, 0.0), std::invalid_argument);
 }
+
+TEST_CASE("distance filter: each reading is judged by its own sensor's model", "[localizer]") {
+  // A sonar and a short-range infrared sensor side by side, as on a robot with both rings.
+  const SonarModel sonar(SonarModelOptions{}, kMin, kMax);
+  SonarModelOptions ir_options;
+  ir_options.sigma_hit = 0.002;
+  ir_options.sigma_hit_relative = 0.01;
+  const SonarModel ir(ir_options, 0.04, 0.3);
+  const std::vector<double> readings{0.19, 0.19, 0.25, 0.3};
+  const std::vector<const SonarModel*> models{&sonar, &ir, &sonar, &ir};
+  const auto rows = cluster({0.21, 0.21, 0.6, 0.3}, 40, 5);
+  std::vector<float> flat;
+  for (const auto& row : rows)
+    flat.insert(flat.end(), row.begin(), row.end());
+  std::vector<double> weights(40);
+  for (int k = 0; k < 40; ++k)
+    weights[k] = 1.0 + 0.05 * k;
+
+  const FilterDecision d =
+      distance_filter(readings, flat.data(), weights.data(), rows.size(), models, 0.99);
+  double weight_sum = 0;
+  for (double w : weights)
+    weight_sum += w;
+  for (std::size_t i = 0; i < readings.size(); ++i) {
+    INFO("reading " << i);
+    if (models[i]->is_max_reading(readings[i])) {
+      CHECK(d.p_short[i] == 0.0);
+      continue;
+    }
+    double want = 0;
+    for (std::size_t k = 0; k < rows.size(); ++k)
+      want += weights[k] * models[i]->prob_shorter(readings[i], flat[k * readings.size() + i]);
+    CHECK(d.p_short[i] == Approx(want / weight_sum).margin(1e-12));
+  }
+  // 2 cm short of 0.21 m is under one sonar sigma but about five infrared sigmas.
+  CHECK(d.p_short[0] < 0.9);
+  CHECK(d.p_short[1] > 0.99);
+  CHECK_FALSE(d.keep[1]);
+  CHECK_FALSE(d.keep[2]);
+}
