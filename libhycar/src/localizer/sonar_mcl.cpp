@@ -39,6 +39,9 @@ namespace {
 // if every reading were at the model's floor would let it survive next to good ones.
 constexpr double kOffMapLogLikelihood = -50.0;
 
+// Mixture terms scored per pass: 80 KB of scratch, which stays in the L2 cache.
+constexpr std::size_t kChunkCells = 4096;
+
 }  // namespace
 
 SonarMcl::SonarMcl(const ObservationModel& model) : model_(model) {}
@@ -228,21 +231,23 @@ void SonarMcl::update_weights(double power) {
   bool one_model = true;
   for (const UsedReading& u : used_)
     one_model = one_model && u.model == used_.front().model;
-  // In three passes: the mixture's terms for every particle and reading; all the
-  // exponentials at once, which Eigen vectorises; the product per particle. A call to expf
-  // inside the product loop spilled the registers around every call: 3 % of an update.
-  const std::size_t cells = count * used;
-  exponent_.resize(cells);
-  hit_.resize(cells);
-  rest_.resize(cells);
-  const auto split = [&](const auto& model_of) {
+  // In chunks of particles, three passes each: the mixture's terms for every particle and
+  // reading; all the exponentials at once, which Eigen vectorises; the product per particle. A
+  // call to expf inside the product loop spilled the registers around every call: 3 % of an
+  // update. The chunks keep the terms in cache when tens of thousands of particles score a
+  // scan, as at the start of a global localization.
+  const std::size_t chunk = std::max<std::size_t>(1, kChunkCells / used);
+  exponent_.resize(chunk * used);
+  hit_.resize(chunk * used);
+  rest_.resize(chunk * used);
+  const auto split = [&](std::size_t begin, std::size_t end, const auto& model_of) {
     // Written through restrict pointers: a double stored into hit_ or rest_ might otherwise
     // be a field of the model, which then would be reloaded for every reading.
     float* __restrict exponent = exponent_.data();
     double* __restrict hit = hit_.data();
     double* __restrict rest = rest_.data();
     std::size_t c = 0;
-    for (std::size_t p = 0; p < count; ++p) {
+    for (std::size_t p = begin; p < end; ++p) {
       const float* e = expected_.data() + p * n;
       for (std::size_t j = 0; j < used; ++j, ++c) {
         const SonarModel::Terms t = model_of(j).terms(prepared_[j], e[used_[j].reading]);
@@ -253,39 +258,43 @@ void SonarMcl::update_weights(double power) {
     }
   };
   const SonarModel& first = *used_.front().model;
-  if (one_model)
-    split([&](std::size_t) -> const SonarModel& { return first; });
-  else
-    split([&](std::size_t j) -> const SonarModel& { return *used_[j].model; });
-  Eigen::Map<Eigen::ArrayXf> gaussian(exponent_.data(), static_cast<Eigen::Index>(cells));
-  gaussian = gaussian.exp();
 
   double weighted = 0, prior_sum = 0;
-  k = 0;
-  for (auto& particle : m_particles) {
-    double log_lik = kOffMapLogLikelihood;
-    if (!off_map_[k]) {
-      // One log per particle rather than one per reading: the product of a scan's
-      // likelihoods (each of order 0.01..100) stays in double range for dozens of readings.
-      double product = 1;
-      log_lik = 0;
-      for (std::size_t c = k * used; c < (k + 1) * used; ++c) {
-        product *= hit_[c] * exponent_[c] + rest_[c];
-        // Long scans (hundreds of laser beams) would leave double range; fold into the log
-        // sum long before.
-        if (product < 1e-200 || product > 1e200) {
-          log_lik += std::log(product);
-          product = 1;
+  auto particle = m_particles.begin();
+  for (std::size_t begin = 0; begin < count; begin += chunk) {
+    const std::size_t end = std::min(count, begin + chunk);
+    if (one_model)
+      split(begin, end, [&](std::size_t) -> const SonarModel& { return first; });
+    else
+      split(begin, end, [&](std::size_t j) -> const SonarModel& { return *used_[j].model; });
+    Eigen::Map<Eigen::ArrayXf> gaussian(exponent_.data(),
+                                        static_cast<Eigen::Index>((end - begin) * used));
+    gaussian = gaussian.exp();
+    for (std::size_t p = begin; p < end; ++p, ++particle) {
+      double log_lik = kOffMapLogLikelihood;
+      if (!off_map_[p]) {
+        // One log per particle rather than one per reading: the product of a scan's
+        // likelihoods (each of order 0.01..100) stays in double range for dozens of readings.
+        double product = 1;
+        log_lik = 0;
+        const std::size_t from = (p - begin) * used;
+        for (std::size_t c = from; c < from + used; ++c) {
+          product *= hit_[c] * exponent_[c] + rest_[c];
+          // Long scans (hundreds of laser beams) would leave double range; fold into the log
+          // sum long before.
+          if (product < 1e-200 || product > 1e200) {
+            log_lik += std::log(product);
+            product = 1;
+          }
         }
+        log_lik += std::log(product);
       }
-      log_lik += std::log(product);
+      particle->log_w += power * log_lik;
+      if (want_mean_likelihood_) {
+        weighted += prior_[p] * std::exp(log_lik / static_cast<double>(used));
+        prior_sum += prior_[p];
+      }
     }
-    particle.log_w += power * log_lik;
-    if (want_mean_likelihood_) {
-      weighted += prior_[k] * std::exp(log_lik / static_cast<double>(used));
-      prior_sum += prior_[k];
-    }
-    ++k;
   }
   report_.mean_likelihood = prior_sum > 0 ? weighted / prior_sum : 0.0;
 }
