@@ -4,14 +4,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <istream>
 #include <limits>
 #include <mutex>
 #include <numbers>
+#include <ostream>
 #include <sstream>
 #include <string>
 
 #include "hycar/core/input_error.h"
 #include "hycar/localizer/distance_field.h"
+#include "hycar/localizer/table_cache.h"
 #include "hycar/maps/grid_map.h"
 
 namespace hycar::localizer {
@@ -89,6 +93,19 @@ std::size_t bit_words(const maps::GridMap& grid) {
   return (grid.cell_count() + 63) / 64;
 }
 
+std::vector<std::uint64_t> free_bits_of(const maps::GridMap& grid) {
+  std::vector<std::uint64_t> bits(bit_words(grid), 0);
+  for (int cy = 0; cy < grid.height(); ++cy) {
+    for (int cx = 0; cx < grid.width(); ++cx) {
+      if (grid.is_free(cx, cy)) {
+        const std::size_t i = grid.index(cx, cy);
+        bits[i / 64] |= std::uint64_t{1} << (i % 64);
+      }
+    }
+  }
+  return bits;
+}
+
 Layout layout_for(const maps::GridMap& grid, int stride, int headings) {
   Layout l;
   l.stride = stride;
@@ -137,19 +154,12 @@ ExpectedRangeTable ExpectedRangeTable::build(const maps::GridMap& grid, double a
   table.aperture_ = aperture;
   table.max_range_ = max_range;
   table.headings_ = headings;
+  table.max_bytes_ = max_bytes;
   table.stride_ = layout.stride;
   table.samples_x_ = layout.samples_x;
   table.samples_y_ = layout.samples_y;
 
-  table.free_bits_.assign(bit_words(grid), 0);
-  for (int cy = 0; cy < grid.height(); ++cy) {
-    for (int cx = 0; cx < grid.width(); ++cx) {
-      if (grid.is_free(cx, cy)) {
-        const std::size_t i = grid.index(cx, cy);
-        table.free_bits_[i / 64] |= std::uint64_t{1} << (i % 64);
-      }
-    }
-  }
+  table.free_bits_ = free_bits_of(grid);
 
   std::vector<cv::Point> samples;
   samples.reserve(layout.free_samples);
@@ -208,20 +218,20 @@ struct TableKey {
 
 TableKey key_of(const maps::GridMap& grid, double aperture, double max_range, int headings,
                 std::size_t max_bytes) {
-  // FNV-1a over the free-cell mask; collisions are further guarded by the geometry fields.
-  std::uint64_t h = 1469598103934665603ull;
-  for (const std::uint8_t c : grid.free_cells())
-    h = (h ^ c) * 1099511628211ull;
-  return {grid.width(), grid.height(), grid.resolution(), grid.x_min(), grid.y_min(),
-          aperture,     max_range,     headings,          max_bytes,    h};
+  // The fingerprint may collide; the geometry fields guard further.
+  return {
+      grid.width(),      grid.height(),
+      grid.resolution(), grid.x_min(),
+      grid.y_min(),      aperture,
+      max_range,         headings,
+      max_bytes,         TableCache::fingerprint(grid, aperture, max_range, headings, max_bytes)};
 }
 
 }  // namespace
 
-std::shared_ptr<const ExpectedRangeTable> ExpectedRangeTable::shared(const maps::GridMap& grid,
-                                                                     double aperture,
-                                                                     double max_range, int headings,
-                                                                     std::size_t max_bytes) {
+std::shared_ptr<const ExpectedRangeTable> ExpectedRangeTable::shared(
+    const maps::GridMap& grid, double aperture, double max_range, int headings,
+    std::size_t max_bytes, const std::filesystem::path& cache_dir) {
   constexpr std::size_t kKept = 4;
   static std::mutex mutex;
   static std::vector<std::pair<TableKey, std::shared_ptr<const ExpectedRangeTable>>> kept;
@@ -233,12 +243,157 @@ std::shared_ptr<const ExpectedRangeTable> ExpectedRangeTable::shared(const maps:
         return table;
     }
   }
-  auto table = std::make_shared<const ExpectedRangeTable>(
-      build(grid, aperture, max_range, headings, max_bytes));
+  std::shared_ptr<const ExpectedRangeTable> table;
+  if (!cache_dir.empty()) {
+    const TableCache cache(cache_dir);
+    table = cache.load(grid, aperture, max_range, headings, max_bytes);
+    if (!table) {
+      table = std::make_shared<const ExpectedRangeTable>(
+          build(grid, aperture, max_range, headings, max_bytes));
+      cache.store(*table, grid);
+    }
+  } else {
+    table = std::make_shared<const ExpectedRangeTable>(
+        build(grid, aperture, max_range, headings, max_bytes));
+  }
   std::lock_guard lock(mutex);
   if (kept.size() == kKept)
     kept.erase(kept.begin());
   kept.emplace_back(key, table);
+  return table;
+}
+
+namespace {
+
+// The file format: this header, then free_bits_, slots_ and ranges_ as stored in memory.
+struct FileHeader {
+  char magic[8] = {'H', 'Y', 'C', 'E', 'R', 'T', '0', '1'};  // the last two: format version
+  std::uint32_t byte_order = 0x01020304;
+  std::int32_t width, height, headings, stride, samples_x, samples_y;
+  double resolution, x_min, y_min, aperture, max_range;
+  std::uint64_t max_bytes, free_words, slots, ranges;
+  std::uint64_t ranges_hash;  // of the range data, which nothing else checks
+};
+
+std::uint64_t hash_bytes(const void* data, std::size_t size) {
+  // FNV-1a, eight bytes at a time: a damaged file, not an adversary, is what it must catch.
+  std::uint64_t h = 1469598103934665603ull;
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  std::size_t i = 0;
+  for (; i + 8 <= size; i += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, bytes + i, 8);
+    h = (h ^ word) * 1099511628211ull;
+  }
+  for (; i < size; ++i)
+    h = (h ^ bytes[i]) * 1099511628211ull;
+  return h;
+}
+
+template <class T>
+void write_vector(std::ostream& out, const std::vector<T>& v) {
+  out.write(reinterpret_cast<const char*>(v.data()),
+            static_cast<std::streamsize>(v.size() * sizeof(T)));
+}
+
+template <class T>
+bool read_vector(std::istream& in, std::vector<T>& v, std::uint64_t count) {
+  v.resize(count);
+  const auto bytes = static_cast<std::streamsize>(count * sizeof(T));
+  in.read(reinterpret_cast<char*>(v.data()), bytes);
+  return in.gcount() == bytes;
+}
+
+}  // namespace
+
+void ExpectedRangeTable::write(std::ostream& out) const {
+  const FileHeader h{
+      .width = width_,
+      .height = height_,
+      .headings = headings_,
+      .stride = stride_,
+      .samples_x = samples_x_,
+      .samples_y = samples_y_,
+      .resolution = resolution_,
+      .x_min = x_min_,
+      .y_min = y_min_,
+      .aperture = aperture_,
+      .max_range = max_range_,
+      .max_bytes = max_bytes_,
+      .free_words = free_bits_.size(),
+      .slots = slots_.size(),
+      .ranges = ranges_.size(),
+      .ranges_hash = hash_bytes(ranges_.data(), ranges_.size() * sizeof(std::uint16_t)),
+  };
+  out.write(reinterpret_cast<const char*>(&h), sizeof h);
+  write_vector(out, free_bits_);
+  write_vector(out, slots_);
+  write_vector(out, ranges_);
+}
+
+std::shared_ptr<const ExpectedRangeTable> ExpectedRangeTable::read(std::istream& in,
+                                                                   const maps::GridMap& grid,
+                                                                   double aperture,
+                                                                   double max_range, int headings,
+                                                                   std::size_t max_bytes) {
+  const FileHeader ours{};
+  FileHeader h{};
+  in.read(reinterpret_cast<char*>(&h), sizeof h);
+  if (in.gcount() != sizeof h || std::memcmp(h.magic, ours.magic, sizeof h.magic) != 0 ||
+      h.byte_order != ours.byte_order)
+    return nullptr;
+  // Built for this grid and these parameters, and so with the stride a build would choose:
+  // checked before any size from the file is trusted for an allocation.
+  if (h.width != grid.width() || h.height != grid.height() || h.resolution != grid.resolution() ||
+      h.x_min != grid.x_min() || h.y_min != grid.y_min() || h.aperture != aperture ||
+      h.max_range != max_range || h.headings != headings || h.max_bytes != max_bytes)
+    return nullptr;
+  Layout layout;
+  try {
+    layout = choose_layout(grid, headings, max_bytes);
+  } catch (const InputError&) {
+    return nullptr;
+  }
+  if (h.stride != layout.stride || h.samples_x != layout.samples_x ||
+      h.samples_y != layout.samples_y || h.free_words != bit_words(grid) ||
+      h.slots != static_cast<std::uint64_t>(layout.samples_x) * layout.samples_y ||
+      h.ranges != layout.free_samples * static_cast<std::uint64_t>(headings))
+    return nullptr;
+
+  auto table = std::make_shared<ExpectedRangeTable>();
+  if (!read_vector(in, table->free_bits_, h.free_words) ||
+      !read_vector(in, table->slots_, h.slots) || !read_vector(in, table->ranges_, h.ranges))
+    return nullptr;
+  if (table->free_bits_ != free_bits_of(grid) ||
+      hash_bytes(table->ranges_.data(), table->ranges_.size() * sizeof(std::uint16_t)) !=
+          h.ranges_hash)
+    return nullptr;
+  // Every free sample has its own row, in scan order, as build assigns them.
+  std::uint32_t next = 0;
+  for (int sy = 0; sy < layout.samples_y; ++sy) {
+    for (int sx = 0; sx < layout.samples_x; ++sx) {
+      const std::uint32_t slot =
+          table->slots_[static_cast<std::size_t>(sy) * layout.samples_x + sx];
+      const bool free = grid.is_free(sx * layout.stride, sy * layout.stride);
+      if (slot != (free ? next : kNoSlot))
+        return nullptr;
+      next += free ? 1 : 0;
+    }
+  }
+  table->width_ = h.width;
+  table->height_ = h.height;
+  table->resolution_ = h.resolution;
+  table->inv_resolution_ = 1.0 / h.resolution;
+  table->unit_ = h.max_range / 65535.0;
+  table->x_min_ = h.x_min;
+  table->y_min_ = h.y_min;
+  table->aperture_ = h.aperture;
+  table->max_range_ = h.max_range;
+  table->headings_ = h.headings;
+  table->max_bytes_ = h.max_bytes;
+  table->stride_ = h.stride;
+  table->samples_x_ = h.samples_x;
+  table->samples_y_ = h.samples_y;
   return table;
 }
 

@@ -51,8 +51,9 @@ ObservationModel::OracleFactory table_factory(const LocalizerOptions& o, const m
   const auto cap =
       static_cast<std::size_t>(o.table_max_memory_mib * 1048576.0 / static_cast<double>(kinds));
   const int headings = o.table_headings;
-  return [&grid, cap, headings](double aperture, double, double max_range) {
-    return ExpectedRangeTable::shared(grid, aperture, max_range, headings, cap);
+  const std::filesystem::path cache = o.table_cache_dir;
+  return [&grid, cap, headings, cache](double aperture, double, double max_range) {
+    return ExpectedRangeTable::shared(grid, aperture, max_range, headings, cap, cache);
   };
 }
 

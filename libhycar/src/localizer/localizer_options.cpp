@@ -217,6 +217,12 @@ const config::SectionSchema<LocalizerOptions>& LocalizerOptions::schema() {
            "headings of the expected-range tables"},
           {"table_max_memory_mib", &O::table_max_memory_mib, "MiB", Range::above(0),
            "memory cap for the expected-range tables; coarser tables are built to fit"},
+          {"table_cache_dir",
+           &O::table_cache_dir,
+           "",
+           {},
+           "directory that keeps expected-range tables between runs, relative to the working "
+           "directory; empty: none (a large map's tables take tens of seconds to build)"},
           {"correct_xy", &O::correct_xy, "m", Range::above(0),
            "scoring: an estimate within this distance of the truth..."},
           {"correct_heading_deg", &O::correct_heading_deg, "deg", Range::above(0),

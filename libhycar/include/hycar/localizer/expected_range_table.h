@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
+#include <iosfwd>
 #include <memory>
 #include <vector>
 
@@ -42,9 +44,21 @@ class ExpectedRangeTable final : public RangeOracle {
   // again, and a build costs seconds. The last few tables built in the process are kept, keyed
   // by the grid's contents and the parameters, so equal inputs give the very table `build`
   // would. Thread-safe; two threads asking for the same new table may both build it.
-  static std::shared_ptr<const ExpectedRangeTable> shared(const maps::GridMap& grid,
-                                                          double aperture, double max_range,
-                                                          int headings, std::size_t max_bytes);
+  //
+  // With a cache directory, tables are also kept there between processes (TableCache): a table
+  // found there is the one `build` would give, checked against the grid cell by cell.
+  static std::shared_ptr<const ExpectedRangeTable> shared(
+      const maps::GridMap& grid, double aperture, double max_range, int headings,
+      std::size_t max_bytes, const std::filesystem::path& cache_dir = {});
+
+  // The table as bytes, in this machine's byte order, for TableCache.
+  void write(std::ostream& out) const;
+  // A table written by `write`, if it is one built from this grid with these parameters;
+  // nullptr for a stream from another grid, other parameters, another byte order or format
+  // version, or one cut short.
+  static std::shared_ptr<const ExpectedRangeTable> read(std::istream& in, const maps::GridMap& grid,
+                                                        double aperture, double max_range,
+                                                        int headings, std::size_t max_bytes);
 
   // The stored reading for the nearest stored heading (no interpolation: the cone minimum is not
   // linear in the heading, and interpolating would blur edges the filter wants sharp). 0 for a
@@ -74,6 +88,8 @@ class ExpectedRangeTable final : public RangeOracle {
   int headings() const { return headings_; }
   double max_range() const { return max_range_; }
   double aperture() const { return aperture_; }
+  // The memory cap the table was built under, which chose its stride.
+  std::size_t max_bytes_cap() const { return max_bytes_; }
   // Memory the table keeps (ranges, sample index and occupancy bits); not the transient
   // distance transform of the build.
   std::size_t bytes() const override;
@@ -91,6 +107,7 @@ class ExpectedRangeTable final : public RangeOracle {
   double aperture_ = 0;
   double max_range_ = 0;
   int headings_ = 0;
+  std::size_t max_bytes_ = 0;  // the cap it was built under, which chose the stride
   int stride_ = 1;
   int samples_x_ = 0;
   int samples_y_ = 0;

@@ -63,6 +63,7 @@ struct LocalizerOptions {
   // Expected-range tables.
   int table_headings = 72;
   double table_max_memory_mib = 1024;
+  std::string table_cache_dir = "";  // empty: tables are not kept between processes
 
   // Scoring against ground truth (only the experiment harness reads these).
   double correct_xy = 0.05;

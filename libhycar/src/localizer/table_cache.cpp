@@ -1,0 +1,83 @@
+#include "hycar/localizer/table_cache.h"
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <system_error>
+
+#include "hycar/core/atomic_file.h"
+#include "hycar/localizer/expected_range_table.h"
+#include "hycar/maps/grid_map.h"
+
+namespace hycar::localizer {
+namespace {
+
+constexpr std::uint64_t kFnvOffset = 1469598103934665603ull;
+constexpr std::uint64_t kFnvPrime = 1099511628211ull;
+
+template <class T>
+std::uint64_t mix(std::uint64_t h, const T& value) {
+  unsigned char bytes[sizeof(T)];
+  std::memcpy(bytes, &value, sizeof(T));
+  for (const unsigned char b : bytes)
+    h = (h ^ b) * kFnvPrime;
+  return h;
+}
+
+}  // namespace
+
+std::uint64_t TableCache::fingerprint(const maps::GridMap& grid, double aperture, double max_range,
+                                      int headings, std::size_t max_bytes) {
+  std::uint64_t h = kFnvOffset;
+  for (const std::uint8_t c : grid.free_cells())
+    h = (h ^ c) * kFnvPrime;
+  h = mix(h, grid.width());
+  h = mix(h, grid.height());
+  h = mix(h, grid.resolution());
+  h = mix(h, grid.x_min());
+  h = mix(h, grid.y_min());
+  h = mix(h, aperture);
+  h = mix(h, max_range);
+  h = mix(h, headings);
+  return mix(h, static_cast<std::uint64_t>(max_bytes));
+}
+
+std::filesystem::path TableCache::file_for(const maps::GridMap& grid, double aperture,
+                                           double max_range, int headings,
+                                           std::size_t max_bytes) const {
+  char name[64];
+  std::snprintf(
+      name, sizeof name, "expected-ranges-%016llx.bin",
+      static_cast<unsigned long long>(fingerprint(grid, aperture, max_range, headings, max_bytes)));
+  return dir_ / name;
+}
+
+std::shared_ptr<const ExpectedRangeTable> TableCache::load(const maps::GridMap& grid,
+                                                           double aperture, double max_range,
+                                                           int headings,
+                                                           std::size_t max_bytes) const {
+  std::ifstream in(file_for(grid, aperture, max_range, headings, max_bytes), std::ios::binary);
+  if (!in)
+    return nullptr;
+  return ExpectedRangeTable::read(in, grid, aperture, max_range, headings, max_bytes);
+}
+
+void TableCache::store(const ExpectedRangeTable& table, const maps::GridMap& grid) const {
+  const std::filesystem::path file =
+      file_for(grid, table.aperture(), table.max_range(), table.headings(), table.max_bytes_cap());
+  // The temporary name is per process: two threads of one must not write it at once.
+  static std::mutex mutex;
+  std::lock_guard lock(mutex);
+  try {
+    std::error_code ec;
+    std::filesystem::create_directories(dir_, ec);
+    write_atomically(file, [&](std::ostream& out) { table.write(out); });
+  } catch (const std::exception& e) {
+    std::cerr << "warning: expected-range table cache " << dir_.string()
+              << ": cannot keep the table (" << e.what() << "); the next run builds it again\n";
+  }
+}
+
+}  // namespace hycar::localizer

@@ -1,0 +1,174 @@
+#include "hycar/localizer/table_cache.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <sstream>
+#include <vector>
+
+#include "hycar/localizer/expected_range_table.h"
+#include "hycar/maps/grid_map.h"
+#include "support/sonar_robot.h"
+#include "support/temp_dir.h"
+
+using hycar::localizer::ExpectedRangeTable;
+using hycar::localizer::TableCache;
+using hycar::maps::GridMap;
+
+namespace {
+
+constexpr double kAperture = std::numbers::pi / 6;
+constexpr double kRange = 1.0;
+constexpr int kHeadings = 72;
+constexpr std::size_t kNoCap = std::numeric_limits<std::size_t>::max();
+
+// The L-room without its pillar: the same geometry, other cells.
+GridMap without_pillar() {
+  hycar::maps::PolygonWithHoles p = hycar::test::l_room().free_space().front();
+  p.holes.clear();
+  return hycar::test::grid_of(hycar::maps::PolygonMap({p}));
+}
+
+// The L-room with one more occupied cell, (27, 13), which no coarse table samples: only the
+// occupancy bits tell the two apart.
+GridMap with_speck() {
+  hycar::maps::PolygonWithHoles p = hycar::test::l_room().free_space().front();
+  p.holes.push_back(mrpt::math::TPolygon2D(
+      std::vector<mrpt::math::TPoint2D>{{0.50, 0.22}, {0.50, 0.24}, {0.52, 0.24}, {0.52, 0.22}}));
+  return hycar::test::grid_of(hycar::maps::PolygonMap({p}));
+}
+
+// Whether two tables answer alike everywhere a particle could ask.
+bool same_answers(const ExpectedRangeTable& a, const ExpectedRangeTable& b, const GridMap& g) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> x(g.x_min(), g.x_min() + g.width() * g.resolution());
+  std::uniform_real_distribution<double> y(g.y_min(), g.y_min() + g.height() * g.resolution());
+  std::uniform_real_distribution<double> heading(-std::numbers::pi, std::numbers::pi);
+  for (int i = 0; i < 20000; ++i) {
+    const double px = x(rng), py = y(rng), ph = heading(rng);
+    if (a.expected(px, py, ph) != b.expected(px, py, ph))
+      return false;
+  }
+  return a.bytes() == b.bytes() && a.stride() == b.stride();
+}
+
+}  // namespace
+
+TEST_CASE("table cache: a stored table comes back as the same table", "[localizer]") {
+  const hycar::test::TempDir dir;
+  const GridMap g = hycar::test::grid_of(hycar::test::l_room());
+  const ExpectedRangeTable built =
+      ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap);
+  const TableCache cache(dir.path() / "tables");
+  CHECK(cache.load(g, kAperture, kRange, kHeadings, kNoCap) == nullptr);
+  cache.store(built, g);
+  REQUIRE(std::filesystem::exists(cache.file_for(g, kAperture, kRange, kHeadings, kNoCap)));
+  const auto loaded = cache.load(g, kAperture, kRange, kHeadings, kNoCap);
+  REQUIRE(loaded != nullptr);
+  CHECK(same_answers(built, *loaded, g));
+
+  SECTION("at a coarser stride too") {
+    const std::size_t cap = built.bytes() / 3;
+    const ExpectedRangeTable coarse =
+        ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, cap);
+    REQUIRE(coarse.stride() > 1);
+    cache.store(coarse, g);
+    const auto back = cache.load(g, kAperture, kRange, kHeadings, cap);
+    REQUIRE(back != nullptr);
+    CHECK(same_answers(coarse, *back, g));
+  }
+}
+
+TEST_CASE("table cache: a table is used only for its own grid and parameters", "[localizer]") {
+  const GridMap g = hycar::test::grid_of(hycar::test::l_room());
+  const ExpectedRangeTable built =
+      ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap);
+  std::stringstream bytes;
+  built.write(bytes);
+  const std::string file = bytes.str();
+  const auto read = [&](const std::string& data, const GridMap& grid, double aperture, double range,
+                        int headings) {
+    std::istringstream in(data);
+    return ExpectedRangeTable::read(in, grid, aperture, range, headings, kNoCap);
+  };
+  REQUIRE(read(file, g, kAperture, kRange, kHeadings) != nullptr);
+  // Read as if the fingerprint had collided: the cells themselves are compared.
+  const GridMap other = without_pillar();
+  REQUIRE(other.width() == g.width());
+  REQUIRE(other.height() == g.height());
+  CHECK(read(file, other, kAperture, kRange, kHeadings) == nullptr);
+  CHECK(read(file, g, kAperture / 2, kRange, kHeadings) == nullptr);
+  CHECK(read(file, g, kAperture, 2 * kRange, kHeadings) == nullptr);
+  CHECK(read(file, g, kAperture, kRange, 36) == nullptr);
+  {
+    std::istringstream in(file);
+    CHECK(ExpectedRangeTable::read(in, g, kAperture, kRange, kHeadings, built.bytes() / 3) ==
+          nullptr);
+  }
+  {
+    const GridMap speck = with_speck();
+    REQUIRE(speck.free_cell_count() + 1 == g.free_cell_count());
+    REQUIRE_FALSE(speck.is_free(27, 13));
+    const std::size_t cap = built.bytes() / 3;
+    std::stringstream coarse;
+    ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, cap).write(coarse);
+    std::istringstream same(coarse.str()), other_cells(coarse.str());
+    CHECK(ExpectedRangeTable::read(same, g, kAperture, kRange, kHeadings, cap) != nullptr);
+    CHECK(ExpectedRangeTable::read(other_cells, speck, kAperture, kRange, kHeadings, cap) ==
+          nullptr);
+  }
+  CHECK(TableCache::fingerprint(g, kAperture, kRange, kHeadings, kNoCap) !=
+        TableCache::fingerprint(other, kAperture, kRange, kHeadings, kNoCap));
+
+  SECTION("a damaged or truncated file is not used") {
+    std::string damaged = file;
+    damaged[damaged.size() - 5] ^= 0x10;  // in the range data, which only the hash covers
+    CHECK(read(damaged, g, kAperture, kRange, kHeadings) == nullptr);
+    CHECK(read(file.substr(0, file.size() - 1), g, kAperture, kRange, kHeadings) == nullptr);
+    CHECK(read(file.substr(0, 40), g, kAperture, kRange, kHeadings) == nullptr);
+    CHECK(read("", g, kAperture, kRange, kHeadings) == nullptr);
+    std::string other_magic = file;
+    other_magic[0] = 'X';
+    CHECK(read(other_magic, g, kAperture, kRange, kHeadings) == nullptr);
+  }
+}
+
+TEST_CASE("table cache: shared tables fill the cache, and a damaged entry is rebuilt",
+          "[localizer]") {
+  const hycar::test::TempDir dir;
+  // A grid of its own, so that no table an earlier test kept in this process answers first.
+  const GridMap g = hycar::test::grid_of(hycar::test::l_room(), 0.025);
+  const TableCache cache(dir.path());
+  const auto file = cache.file_for(g, kAperture, kRange, kHeadings, kNoCap);
+  const auto table =
+      ExpectedRangeTable::shared(g, kAperture, kRange, kHeadings, kNoCap, dir.path());
+  REQUIRE(std::filesystem::exists(file));
+  const auto size = std::filesystem::file_size(file);
+  {
+    std::ofstream out(file, std::ios::binary | std::ios::in | std::ios::out);
+    out.seekp(static_cast<std::streamoff>(size) - 3);
+    out.put('\x7f');
+  }
+  CHECK(cache.load(g, kAperture, kRange, kHeadings, kNoCap) == nullptr);
+  cache.store(ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap), g);
+  const auto back = cache.load(g, kAperture, kRange, kHeadings, kNoCap);
+  REQUIRE(back != nullptr);
+  CHECK(same_answers(*table, *back, g));
+  // Only the table: no temporary left behind.
+  CHECK(dir.files() == std::vector<std::string>{file.filename().string()});
+}
+
+TEST_CASE("table cache: a cache that cannot be written costs a warning, not the run",
+          "[localizer]") {
+  const GridMap g = hycar::test::grid_of(hycar::test::l_room());
+  const ExpectedRangeTable built =
+      ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap);
+  const TableCache cache("/proc/hycar-no-such-cache");
+  CHECK_NOTHROW(cache.store(built, g));
+  CHECK(cache.load(g, kAperture, kRange, kHeadings, kNoCap) == nullptr);
+}
