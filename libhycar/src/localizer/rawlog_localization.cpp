@@ -55,15 +55,15 @@ ObservationModel::OracleFactory oracle_factory(const RawlogJob& job, const maps:
   const auto cap = static_cast<std::size_t>(job.localizer.table_max_memory_mib * 1048576.0 /
                                             std::max(tables, 1));
   const int headings = job.localizer.table_headings;
-  return [&grid, &built, ray_cast, cap, headings](
+  const std::filesystem::path cache = job.localizer.table_cache_dir;
+  return [&grid, &built, ray_cast, cap, headings, cache](
              double aperture, double, double max_range) -> std::shared_ptr<const RangeOracle> {
     if (ray_cast && aperture == 0) {
       auto oracle = std::make_shared<const RayCastOracle>(grid, max_range);
       built.push_back({"ray_cast", aperture, max_range, oracle->bytes(), 1});
       return oracle;
     }
-    auto table = std::make_shared<const ExpectedRangeTable>(
-        ExpectedRangeTable::build(grid, aperture, max_range, headings, cap));
+    auto table = ExpectedRangeTable::shared(grid, aperture, max_range, headings, cap, cache);
     built.push_back({"table", aperture, max_range, table->bytes(), table->stride()});
     return table;
   };
