@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <future>
 #include <istream>
 #include <limits>
 #include <mutex>
@@ -232,35 +233,52 @@ TableKey key_of(const maps::GridMap& grid, double aperture, double max_range, in
 std::shared_ptr<const ExpectedRangeTable> ExpectedRangeTable::shared(
     const maps::GridMap& grid, double aperture, double max_range, int headings,
     std::size_t max_bytes, const std::filesystem::path& cache_dir) {
+  using Table = std::shared_ptr<const ExpectedRangeTable>;
   constexpr std::size_t kKept = 4;
   static std::mutex mutex;
-  static std::vector<std::pair<TableKey, std::shared_ptr<const ExpectedRangeTable>>> kept;
+  // A table being built is kept too, as the future of its result: the runs of a batch start
+  // together, and each would otherwise build the same table on the same cores.
+  static std::vector<std::pair<TableKey, std::shared_future<Table>>> kept;
   const TableKey key = key_of(grid, aperture, max_range, headings, max_bytes);
+  std::promise<Table> promise;
   {
-    std::lock_guard lock(mutex);
-    for (const auto& [k, table] : kept) {
-      if (k == key)
-        return table;
+    std::unique_lock lock(mutex);
+    for (const auto& [k, result] : kept) {
+      if (k == key) {
+        const std::shared_future<Table> wait = result;
+        lock.unlock();
+        return wait.get();
+      }
     }
+    if (kept.size() == kKept)
+      kept.erase(kept.begin());
+    kept.emplace_back(key, promise.get_future().share());
   }
-  std::shared_ptr<const ExpectedRangeTable> table;
-  if (!cache_dir.empty()) {
-    const TableCache cache(cache_dir);
-    table = cache.load(grid, aperture, max_range, headings, max_bytes);
-    if (!table) {
+  try {
+    Table table;
+    if (!cache_dir.empty()) {
+      const TableCache cache(cache_dir);
+      table = cache.load(grid, aperture, max_range, headings, max_bytes);
+      if (!table) {
+        table = std::make_shared<const ExpectedRangeTable>(
+            build(grid, aperture, max_range, headings, max_bytes));
+        cache.store(*table, grid);
+      }
+    } else {
       table = std::make_shared<const ExpectedRangeTable>(
           build(grid, aperture, max_range, headings, max_bytes));
-      cache.store(*table, grid);
     }
-  } else {
-    table = std::make_shared<const ExpectedRangeTable>(
-        build(grid, aperture, max_range, headings, max_bytes));
+    promise.set_value(table);
+    return table;
+  } catch (...) {
+    // The threads already waiting get the same error; later callers try again.
+    {
+      std::lock_guard lock(mutex);
+      std::erase_if(kept, [&](const auto& entry) { return entry.first == key; });
+    }
+    promise.set_exception(std::current_exception());
+    throw;
   }
-  std::lock_guard lock(mutex);
-  if (kept.size() == kKept)
-    kept.erase(kept.begin());
-  kept.emplace_back(key, table);
-  return table;
 }
 
 namespace {

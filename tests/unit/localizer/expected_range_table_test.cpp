@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include "hycar/core/input_error.h"
@@ -233,4 +235,26 @@ TEST_CASE("expected-range table: shared tables are reused for equal inputs only"
     for (double heading = -3; heading < 3; heading += 0.7)
       CHECK(b->expected(x, 0.55, heading) == fresh.expected(x, 0.55, heading));
   }
+}
+
+TEST_CASE("expected-range table: threads asking at once for a new table get one build",
+          "[localizer]") {
+  // Parameters no other test asks for, so that the table is new here.
+  const GridMap g = grid_of(room(true));
+  std::shared_ptr<const ExpectedRangeTable> first, second;
+  std::thread a([&] { first = ExpectedRangeTable::shared(g, kAperture, 1.25, kHeadings, kNoCap); });
+  std::thread b(
+      [&] { second = ExpectedRangeTable::shared(g, kAperture, 1.25, kHeadings, kNoCap); });
+  a.join();
+  b.join();
+  REQUIRE(first != nullptr);
+  CHECK(first == second);
+}
+
+TEST_CASE("expected-range table: a shared build that fails fails every caller, and is retried",
+          "[localizer]") {
+  const GridMap g = grid_of(room(false));
+  // A cap no stride fits.
+  CHECK_THROWS_AS(ExpectedRangeTable::shared(g, kAperture, kRange, kHeadings, 64), InputError);
+  CHECK_THROWS_AS(ExpectedRangeTable::shared(g, kAperture, kRange, kHeadings, 64), InputError);
 }

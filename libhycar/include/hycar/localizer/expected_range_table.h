@@ -43,7 +43,7 @@ class ExpectedRangeTable final : public RangeOracle {
   // The same table, shared: the runs of a batch build the same map and sensors again and
   // again, and a build costs seconds. The last few tables built in the process are kept, keyed
   // by the grid's contents and the parameters, so equal inputs give the very table `build`
-  // would. Thread-safe; two threads asking for the same new table may both build it.
+  // would. Thread-safe: a thread asking for a table another is building waits for that one.
   //
   // With a cache directory, tables are also kept there between processes (TableCache): a table
   // found there is the one `build` would give, checked against the grid cell by cell.

@@ -10,13 +10,13 @@
 namespace hycar::localizer {
 
 // MRPT's 2-D Monte Carlo localization with our observation update. MRPT keeps the particles,
-// draws the motion (fixed sample size, or Fox's KLD adaptive size), normalises and resamples
-// (CParticleFilter::executeOn); the update stage here scores range readings with the beam
-// mixture against expected ranges from the observation model and leaves out what Fox's distance
-// filter calls short.
+// normalises and resamples (CParticleFilter::executeOn) and, with Fox's KLD adaptive sample
+// size, draws the motion; at a fixed size the motion is drawn here (PoseIncrementSampler). The
+// update stage scores range readings with the beam mixture against expected ranges from the
+// observation model and leaves out what Fox's distance filter calls short.
 //
-// MRPT draws from its thread-local generator; callers that need reproducible runs seed it (the
-// Localizer swaps its own generator in for every update).
+// Every draw comes from MRPT's thread-local generator; callers that need reproducible runs seed
+// it (the Localizer swaps its own generator in for every update).
 class SonarMcl : public mrpt::slam::CMonteCarloLocalization2D {
  public:
   explicit SonarMcl(const ObservationModel& model);
