@@ -237,6 +237,9 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
   std::unique_ptr<hycar::experiment::LocalizationScore> score;
   if (sc.localizer.enabled) {
     localizer_sensors = std::make_unique<LocalizerSensors>(sensors);
+    // Its tables can take tens of seconds on a large map, before the first cycle.
+    if (progress)
+      progress->advance(0, "expected-range tables");
     try {
       localizer = std::make_unique<hycar::localizer::Localizer>(sc.localizer, sc.sonar_model,
                                                                 env.grid, localizer_sensors->mounts,
@@ -254,6 +257,8 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
         std::make_unique<hycar::experiment::LocalizationScore>(hycar::experiment::ScoringOptions{
             sc.localizer.correct_xy, sc.localizer.correct_heading_deg * M_PI / 180,
             sc.localizer.found_cycles});
+    if (progress)
+      progress->advance(0, "simulating");
   }
 
   std::ostringstream csv;
