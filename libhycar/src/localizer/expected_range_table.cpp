@@ -293,21 +293,6 @@ struct FileHeader {
   std::uint64_t ranges_hash;  // of the range data, which nothing else checks
 };
 
-std::uint64_t hash_bytes(const void* data, std::size_t size) {
-  // FNV-1a, eight bytes at a time: a damaged file, not an adversary, is what it must catch.
-  std::uint64_t h = 1469598103934665603ull;
-  const auto* bytes = static_cast<const unsigned char*>(data);
-  std::size_t i = 0;
-  for (; i + 8 <= size; i += 8) {
-    std::uint64_t word;
-    std::memcpy(&word, bytes + i, 8);
-    h = (h ^ word) * 1099511628211ull;
-  }
-  for (; i < size; ++i)
-    h = (h ^ bytes[i]) * 1099511628211ull;
-  return h;
-}
-
 template <class T>
 void write_vector(std::ostream& out, const std::vector<T>& v) {
   out.write(reinterpret_cast<const char*>(v.data()),
@@ -341,7 +326,7 @@ void ExpectedRangeTable::write(std::ostream& out) const {
       .free_words = free_bits_.size(),
       .slots = slots_.size(),
       .ranges = ranges_.size(),
-      .ranges_hash = hash_bytes(ranges_.data(), ranges_.size() * sizeof(std::uint16_t)),
+      .ranges_hash = TableCache::digest(ranges_.data(), ranges_.size() * sizeof(std::uint16_t)),
   };
   out.write(reinterpret_cast<const char*>(&h), sizeof h);
   write_vector(out, free_bits_);
@@ -383,7 +368,7 @@ std::shared_ptr<const ExpectedRangeTable> ExpectedRangeTable::read(std::istream&
       !read_vector(in, table->slots_, h.slots) || !read_vector(in, table->ranges_, h.ranges))
     return nullptr;
   if (table->free_bits_ != free_bits_of(grid) ||
-      hash_bytes(table->ranges_.data(), table->ranges_.size() * sizeof(std::uint16_t)) !=
+      TableCache::digest(table->ranges_.data(), table->ranges_.size() * sizeof(std::uint16_t)) !=
           h.ranges_hash)
     return nullptr;
   // Every free sample has its own row, in scan order, as build assigns them.

@@ -14,25 +14,30 @@
 namespace hycar::localizer {
 namespace {
 
-constexpr std::uint64_t kFnvOffset = 1469598103934665603ull;
-constexpr std::uint64_t kFnvPrime = 1099511628211ull;
-
 template <class T>
 std::uint64_t mix(std::uint64_t h, const T& value) {
-  unsigned char bytes[sizeof(T)];
-  std::memcpy(bytes, &value, sizeof(T));
-  for (const unsigned char b : bytes)
-    h = (h ^ b) * kFnvPrime;
-  return h;
+  return TableCache::digest(&value, sizeof value, h);
 }
 
 }  // namespace
 
+std::uint64_t TableCache::digest(const void* data, std::size_t size, std::uint64_t h) {
+  constexpr std::uint64_t kPrime = 1099511628211ull;
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  std::size_t i = 0;
+  for (; i + 8 <= size; i += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, bytes + i, 8);
+    h = (h ^ word) * kPrime;
+  }
+  for (; i < size; ++i)
+    h = (h ^ bytes[i]) * kPrime;
+  return h;
+}
+
 std::uint64_t TableCache::fingerprint(const maps::GridMap& grid, double aperture, double max_range,
                                       int headings, std::size_t max_bytes) {
-  std::uint64_t h = kFnvOffset;
-  for (const std::uint8_t c : grid.free_cells())
-    h = (h ^ c) * kFnvPrime;
+  std::uint64_t h = digest(grid.free_cells().data(), grid.free_cells().size());
   h = mix(h, grid.width());
   h = mix(h, grid.height());
   h = mix(h, grid.resolution());

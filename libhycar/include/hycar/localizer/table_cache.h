@@ -36,6 +36,10 @@ class TableCache {
   std::filesystem::path file_for(const maps::GridMap& grid, double aperture, double max_range,
                                  int headings, std::size_t max_bytes) const;
 
+  // FNV-1a over bytes, continuing from `h`, eight at a time: the digests of the cache, which
+  // must catch a damaged file or another grid, not an adversary.
+  static constexpr std::uint64_t kDigestStart = 1469598103934665603ull;
+  static std::uint64_t digest(const void* data, std::size_t size, std::uint64_t h = kDigestStart);
   // A 64-bit digest of the grid's geometry and cells and the build parameters.
   static std::uint64_t fingerprint(const maps::GridMap& grid, double aperture, double max_range,
                                    int headings, std::size_t max_bytes);
