@@ -7,6 +7,8 @@
 #include "hycar/core/input_error.h"
 #include "hycar/core/progress.h"
 #include "hycar/core/version.h"
+#include "hycar/deliberative/planner_options.h"
+#include "hycar/experiment/planning_experiment.h"
 #include "hycar/localizer/rawlog_options.h"
 #include "hycar/maps/environment.h"
 #include "hycar/maps/map_outputs.h"
@@ -69,6 +71,8 @@ config::SchemaRegistry all_sections() {
   config::SchemaRegistry registry;
   simrob3d::Scenario::register_sections(registry);
   registry.add(localizer::RawlogOptions::schema());
+  registry.add(deliberative::PlannerOptions::schema());
+  registry.add(experiment::PlanningOptions::schema());
   return registry;
 }
 

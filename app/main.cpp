@@ -8,6 +8,7 @@
 #include "hycar/maps/environment.h"
 #include "hycar/maps/map_outputs.h"
 #include "localize_command.h"
+#include "plan_command.h"
 #include "simrob3d/batch.h"
 #include "simrob3d/scenario.h"
 #include "simrob3d/simulation.h"
@@ -127,10 +128,18 @@ int main(int argc, char** argv) {
 
   cli::LocalizeArgs localize_args;
   auto* localize_cmd = cli::add_localize_command(app, localize_args);
+  cli::PlanArgs plan_args;
+  auto* plan_cmd = cli::add_plan_command(app, plan_args);
+  cli::PlanBatchArgs plan_batch_args;
+  auto* plan_batch_cmd = cli::add_plan_batch_command(app, plan_batch_args);
 
   return cli::run(argc, argv, app, [&]() -> int {
     if (*localize_cmd)
       return cli::run_localize(localize_args);
+    if (*plan_cmd)
+      return cli::run_plan(plan_args);
+    if (*plan_batch_cmd)
+      return cli::run_plan_batch(plan_batch_args);
     if (*config_cmd) {
       if (reference) {
         cli::all_sections().write_reference(std::cout);

@@ -1,6 +1,6 @@
 # One library, one folder per module; sources are picked up per module so adding a file to a
 # module needs no edit here.
-set(HYCAR_MODULES core config maps localizer experiment)
+set(HYCAR_MODULES core config maps localizer deliberative experiment)
 
 set(HYCAR_SOURCES)
 foreach(module IN LISTS HYCAR_MODULES)
@@ -14,7 +14,7 @@ target_include_directories(hycar PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)
 target_link_libraries(hycar
-  PUBLIC mrpt::maps mrpt::slam mrpt::config mrpt::io nlohmann_json::nlohmann_json Boost::headers
+  PUBLIC mrpt::maps mrpt::slam mrpt::nav mrpt::config mrpt::io nlohmann_json::nlohmann_json Boost::headers
   PRIVATE PkgConfig::DXFLIB CGAL::CGAL ${OpenCV_LIBS})
 target_include_directories(hycar SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 

@@ -6,6 +6,10 @@
 
 namespace simrob3d {
 
+double AckermannKinematics::min_turn_radius() const {
+  return spec_.wheelbase / std::tan(spec_.max_turn);
+}
+
 Motion AckermannKinematics::advance(const SR3_Command& command, double dt, std::mt19937_64& rng) {
   speed_ = executed_speed(command.speed, speed_, dt, rng);
   // The linkage has a mechanical stop at max_turn: noise moves the wheels short of it, never

@@ -18,6 +18,8 @@ class AckermannKinematics final : public Kinematics {
   Motion advance(const SR3_Command& command, double dt, std::mt19937_64& rng) override;
   Motion odometry(const Motion& truth, std::mt19937_64& rng) const override;
   double speed() const override { return speed_; }
+  // wheelbase / tan(max steering)
+  double min_turn_radius() const override;
   // The steering angle the wheels are at (rad, positive to the left).
   double steering() const { return steering_; }
 

@@ -17,6 +17,7 @@ class DifferentialKinematics final : public Kinematics {
   Motion advance(const SR3_Command& command, double dt, std::mt19937_64& rng) override;
   Motion odometry(const Motion& truth, std::mt19937_64& rng) const override;
   double speed() const override { return speed_; }
+  double min_turn_radius() const override { return 0; }
 
  private:
   double speed_ = 0;

@@ -40,6 +40,9 @@ class Kinematics {
   virtual Motion odometry(const Motion& truth, std::mt19937_64& rng) const = 0;
   // Current speed after limits (m/s), for the record.
   virtual double speed() const = 0;
+  // The smallest radius the robot can drive a curve with (m): 0 for one that turns on the spot.
+  // Planned paths are measured against it.
+  virtual double min_turn_radius() const = 0;
 
   const KinematicsSpec& spec() const { return spec_; }
 

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "hycar/maps/dxf_writer.h"
 #include "support/blueprints.h"
 #include "support/temp_dir.h"
@@ -560,4 +562,100 @@ TEST_CASE("cli: hycar batch summarises and skips finished runs", "[cli]") {
   const Result again = box.run(cmd);
   CHECK(again.exit_code == 0);
   CHECK_THAT(again.out, Contains("3 already finished"));
+}
+
+// hycar plan: the deliberative layer from the command line (issue 10).
+namespace {
+
+std::string plan_cmd(const std::string& args) {
+  return quote((kTools / "hycar").string()) + " plan " +
+         quote((kSource / "maps/trinity.dxf").string()) + " " + args;
+}
+
+}  // namespace
+
+TEST_CASE("cli: hycar plan writes plan.json and plan.png", "[cli][plan]") {
+  Sandbox box;
+  const auto r =
+      box.run(plan_cmd("--from 2.23,1.14 --to 'Room 1' --compare -o " + quote(box.out().string())));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(entries(box.out()) == std::set<std::string>{"config.ini", "plan.json", "plan.png"});
+  const auto j = nlohmann::json::parse(read_all(box.out("plan.json")));
+  CHECK(j["planner"] == "hierarchical");
+  CHECK(j["found"] == true);
+  CHECK(j["waypoints"].size() >= 2);
+  CHECK(j["length_m"].get<double>() > 1.0);
+  CHECK(j["min_clearance_m"].get<double>() >= 0.05);
+  for (const char* k : {"dijkstra", "astar", "smoothing", "total"})
+    CHECK(j["time_ms"].contains(k));
+  CHECK(j["region_route"].size() >= 2);
+  for (const char* p : {"hierarchical", "astar", "mrpt"})
+    CHECK(j["compare"][p]["found"] == true);
+}
+
+TEST_CASE("cli: hycar plan exits 3 naming the regions cut off", "[cli][plan]") {
+  Sandbox box;
+  // Room 3's doorway walled up.
+  const auto r = box.run(plan_cmd("--from 2.23,1.14 --to 'Room 3' --block 1.15,0.30,1.35,0.95 -o " +
+                                  quote(box.out().string())));
+  CHECK(r.exit_code == 3);
+  CHECK(line_count(r.err) == 1);
+  CHECK_THAT(r.err, Contains("cut off") && Contains("Room 3"));
+  const auto j = nlohmann::json::parse(read_all(box.out("plan.json")));
+  CHECK(j["found"] == false);
+}
+
+TEST_CASE("cli: hycar plan refuses bad places in one line, writing nothing", "[cli][plan]") {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--from 5,1 --to 1,1", "outside the map"},
+      {"--from 2.23,1.14 --to 0.0,0.0", "inside a wall"},
+      {"--from 2.23,1.14 --to 0.045,1.0", "closer than the robot radius"},
+      {"--from 2.23,1.14 --to 'Rom 3'", "did you mean 'Room 3'"},
+      {"--from 2.23,1.14x --to 1,1", "is not a point"},
+      {"--from 2.23,1.14 --to 1,1 --block 1,2,3", "is not a box"},
+  };
+  for (const auto& [args, message] : cases) {
+    Sandbox box;
+    const auto r = box.run(plan_cmd(args + " -o " + quote(box.out().string())));
+    INFO(args << ": " << r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(line_count(r.err) == 1);
+    CHECK_THAT(r.err, Contains(message));
+    CHECK(entries(box.out()).empty());
+  }
+  Sandbox box;
+  const auto r = box.run(plan_cmd("--from 2.23,1.14 --to 0.0,0.0 -o " + quote(box.out().string())));
+  CHECK_THAT(r.err, Contains("nearest free point"));
+}
+
+TEST_CASE("cli: hycar plan-batch reports every planner on every task", "[cli][plan]") {
+  Sandbox box;
+  write_text(box.in("tiny.ini"), "[planning]\nmap = " + (kSource / "maps/trinity.dxf").string() +
+                                     "\nstart = 2.23 1.14\ngoals = Room 1, 0.12 1.55\n"
+                                     "pairs = Room 4 -> Room 3\nrepeat = 2\n");
+  const auto r = box.run(quote((kTools / "hycar").string()) + " plan-batch " +
+                         quote(box.in("tiny.ini").string()) + " -o " + quote(box.out().string()));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(entries(box.out()) ==
+        std::set<std::string>{"REPORT.md", "config.ini", "summary.csv", "summary.json"});
+  const auto j = nlohmann::json::parse(read_all(box.out("summary.json")));
+  REQUIRE(j["tasks"].size() == 3);
+  for (const auto& t : j["tasks"]) {
+    CHECK(t["hierarchical"]["found"] == true);
+    CHECK(t["length_ratio"].get<double>() <= 1.05);
+  }
+}
+
+TEST_CASE("cli: hycar plan-batch names a bad task's key", "[cli][plan]") {
+  Sandbox box;
+  write_text(box.in("bad.ini"), "[planning]\nmap = " + (kSource / "maps/trinity.dxf").string() +
+                                    "\nstart = 2.23 1.14\ngoals = Room 1, Room 9\n");
+  const auto r = box.run(quote((kTools / "hycar").string()) + " plan-batch " +
+                         quote(box.in("bad.ini").string()) + " -o " + quote(box.out().string()));
+  CHECK(r.exit_code == 2);
+  CHECK(line_count(r.err) == 1);
+  CHECK_THAT(r.err, Contains("[planning] goals goal 2") && Contains("Room 9"));
+  CHECK(entries(box.out()).empty());
 }
