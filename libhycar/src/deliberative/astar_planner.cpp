@@ -7,11 +7,7 @@
 
 namespace hycar::deliberative {
 
-namespace {
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-}  // namespace
+using Clock = std::chrono::steady_clock;
 
 AstarPlanner::AstarPlanner(const PlannerOptions& options, std::shared_ptr<const PlanningMap> map)
     : map_(std::move(map)),
@@ -19,7 +15,7 @@ AstarPlanner::AstarPlanner(const PlannerOptions& options, std::shared_ptr<const 
       astar_(map_->grid().width(), map_->grid().height()) {}
 
 Path AstarPlanner::plan(const PlanRequest& request) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   Path path;
   const ObstacleOverlay* overlay = request.overlay.get();
   path.reason = endpoint_problem(*map_, overlay, request.start, request.goal);
@@ -30,7 +26,7 @@ Path AstarPlanner::plan(const PlanRequest& request) {
   const PlanningMap& map = *map_;
   const CellPath cells =
       astar_.search(start, goal, [&](std::uint32_t c) { return map.passable(c, overlay); });
-  path.time.astar = ms_since(t0);
+  path.time.astar = elapsed_ms(t0);
   path.expanded_cells = static_cast<std::int64_t>(cells.expanded);
   if (cells.found) {
     path.found = true;
@@ -41,7 +37,7 @@ Path AstarPlanner::plan(const PlanRequest& request) {
       inner.push_back(map.cell_centre(cells.cells[i]));
     finish_path(map, overlay, shortcut_, request.start, request.goal, std::move(inner), path);
   }
-  path.time.total = ms_since(t0);
+  path.time.total = elapsed_ms(t0);
   if (!path.found)
     path.reason = no_path_reason(map, overlay, start, goal);
   return path;

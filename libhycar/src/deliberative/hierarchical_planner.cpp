@@ -14,9 +14,6 @@ using mrpt::math::TPoint2D;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 double segment_distance(const TPoint2D& p, const TPoint2D& a, const TPoint2D& b) {
   const double vx = b.x - a.x, vy = b.y - a.y;
@@ -149,7 +146,7 @@ Path HierarchicalPlanner::plan(const PlanRequest& request) {
   std::vector<std::uint8_t> open(map.portals().size(), 0);
   for (std::size_t p = 0; p < open.size(); ++p)
     open[p] = map.portal_open(static_cast<int>(p), overlay) ? 1 : 0;
-  path.time.dijkstra += ms_since(td);
+  path.time.dijkstra += elapsed_ms(td);
 
   CellPath cells;
   std::int64_t expanded = 0;
@@ -157,12 +154,12 @@ Path HierarchicalPlanner::plan(const PlanRequest& request) {
     td = Clock::now();
     const RegionRoute route =
         router_.route(request.start, start_region, request.goal, goal_region, open);
-    path.time.dijkstra += ms_since(td);
+    path.time.dijkstra += elapsed_ms(td);
     if (!route.found)
       break;
     const auto tr = Clock::now();
     mark_route(route, request.goal);
-    path.time.reduced_grid += ms_since(tr);
+    path.time.reduced_grid += elapsed_ms(tr);
     const auto ta = Clock::now();
     const std::uint32_t gen = margin_generation_;
     // The route stage of a cell, or -1 outside the reduced grid.
@@ -184,7 +181,7 @@ Path HierarchicalPlanner::plan(const PlanRequest& request) {
           return static_cast<std::int64_t>(static_cast<double>(octile(dx, dy) + stage_rest_[s]) *
                                            weight);
         });
-    path.time.astar += ms_since(ta);
+    path.time.astar += elapsed_ms(ta);
     expanded += static_cast<std::int64_t>(cells.expanded);
     if (cells.found) {
       path.region_route = route.regions;
@@ -201,7 +198,7 @@ Path HierarchicalPlanner::plan(const PlanRequest& request) {
     // The last resort, so that no path is missed that the whole grid has.
     const auto ta = Clock::now();
     cells = astar_.search(start, goal, [&](std::uint32_t c) { return map.passable(c, overlay); });
-    path.time.astar += ms_since(ta);
+    path.time.astar += elapsed_ms(ta);
     expanded += static_cast<std::int64_t>(cells.expanded);
     path.whole_grid_fallback = true;
     path.region_route = regions_along(map, cells.cells);
@@ -216,7 +213,7 @@ Path HierarchicalPlanner::plan(const PlanRequest& request) {
     finish_path(map, overlay, options_.shortcut, request.start, request.goal, std::move(inner),
                 path);
   }
-  path.time.total = ms_since(t0);
+  path.time.total = elapsed_ms(t0);
   if (!path.found)
     path.reason = no_path_reason(map, overlay, start, goal);
   return path;

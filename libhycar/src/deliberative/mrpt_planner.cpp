@@ -10,12 +10,7 @@
 
 namespace hycar::deliberative {
 
-namespace {
 using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-}  // namespace
 
 MrptPlanner::MrptPlanner(const PlannerOptions& options, std::shared_ptr<const PlanningMap> map)
     : map_(std::move(map)), shortcut_(options.shortcut) {
@@ -44,7 +39,7 @@ double MrptPlanner::sync_grid(const std::shared_ptr<const ObstacleOverlay>& over
   grid_overlay_ = overlay;
   grid_version_ = version;
   grid_ready_ = true;
-  return ms_since(t0);
+  return elapsed_ms(t0);
 }
 
 Path MrptPlanner::plan(const PlanRequest& request) {
@@ -60,7 +55,7 @@ Path MrptPlanner::plan(const PlanRequest& request) {
   bool not_found = true;
   planner_.computePath(grid_, mrpt::poses::CPose2D(request.start.x, request.start.y, 0),
                        mrpt::poses::CPose2D(request.goal.x, request.goal.y, 0), points, not_found);
-  path.time.astar = ms_since(ta);
+  path.time.astar = elapsed_ms(ta);
   const PlanningMap& map = *map_;
   if (!not_found) {
     path.found = true;
@@ -73,7 +68,7 @@ Path MrptPlanner::plan(const PlanRequest& request) {
     finish_path(map, overlay, shortcut_, request.start, request.goal,
                 {points.begin(), points.end()}, path);
   }
-  path.time.total = ms_since(t0);
+  path.time.total = elapsed_ms(t0);
   if (!path.found) {
     path.reason =
         no_path_reason(map, overlay, static_cast<std::uint32_t>(map.cell_at(request.start)),

@@ -38,8 +38,7 @@ void finish_path(const PlanningMap& map, const ObstacleOverlay* overlay, bool do
   path.min_clearance_m = m.min_clearance_m;
   path.sharpest_turn_deg = m.sharpest_turn_deg;
   path.tightest_radius_m = m.tightest_radius_m;
-  path.time.smoothing =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  path.time.smoothing = elapsed_ms(t0);
 }
 
 std::vector<int> regions_along(const PlanningMap& map, const std::vector<std::uint32_t>& cells) {

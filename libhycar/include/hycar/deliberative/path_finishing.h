@@ -2,6 +2,7 @@
 
 #include <mrpt/math/TPoint2D.h>
 
+#include <chrono>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -12,6 +13,11 @@ namespace hycar::deliberative {
 
 class ObstacleOverlay;
 class PlanningMap;
+
+// Milliseconds since t0: the unit of every PlanTimes field.
+inline double elapsed_ms(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
 
 // What all planners do after their search: the cell path becomes points (the exact start, the
 // cell centres, the exact goal), shortcut when asked, then measured. Fills waypoints, length,
