@@ -36,7 +36,7 @@ std::int64_t octile(int dx, int dy) {
 
 HierarchicalPlanner::HierarchicalPlanner(const PlannerOptions& options,
                                          std::shared_ptr<const PlanningMap> map)
-    : map_(std::move(map)),
+    : GlobalPlanner(std::move(map), options.shortcut),
       options_(options),
       router_(*map_, options.route_cost_kind(),
               options.portal_point_spacing_radii * map_->grid().robot_radius()),
@@ -130,16 +130,10 @@ int HierarchicalPlanner::stuck_hop(const RegionRoute& route) const {
   return furthest < last ? furthest : last - 1;
 }
 
-Path HierarchicalPlanner::plan(const PlanRequest& request) {
-  const auto t0 = Clock::now();
-  Path path;
+void HierarchicalPlanner::search(const PlanRequest& request, const Endpoints& ends, Path& path) {
   const ObstacleOverlay* overlay = request.overlay.get();
-  path.reason = endpoint_problem(*map_, overlay, request.start, request.goal);
-  if (!path.reason.empty())
-    return path;
   const PlanningMap& map = *map_;
-  const auto start = static_cast<std::uint32_t>(map.cell_at(request.start));
-  const auto goal = static_cast<std::uint32_t>(map.cell_at(request.goal));
+  const std::uint32_t start = ends.start, goal = ends.goal;
   const int start_region = map.region_of_cell(start), goal_region = map.region_of_cell(goal);
 
   auto td = Clock::now();
@@ -204,19 +198,8 @@ Path HierarchicalPlanner::plan(const PlanRequest& request) {
     path.region_route = regions_along(map, cells.cells);
   }
   path.expanded_cells = expanded;
-  if (cells.found) {
-    path.found = true;
-    path.cells = cells.cells;
-    std::vector<TPoint2D> inner;
-    for (std::size_t i = 1; i + 1 < cells.cells.size(); ++i)
-      inner.push_back(map.cell_centre(cells.cells[i]));
-    finish_path(map, overlay, options_.shortcut, request.start, request.goal, std::move(inner),
-                path);
-  }
-  path.time.total = elapsed_ms(t0);
-  if (!path.found)
-    path.reason = no_path_reason(map, overlay, start, goal);
-  return path;
+  if (cells.found)
+    adopt_cells(request, std::move(cells.cells), path);
 }
 
 std::vector<std::uint32_t> HierarchicalPlanner::last_reduced_cells() const {

@@ -13,7 +13,7 @@ namespace hycar::deliberative {
 using Clock = std::chrono::steady_clock;
 
 MrptPlanner::MrptPlanner(const PlannerOptions& options, std::shared_ptr<const PlanningMap> map)
-    : map_(std::move(map)), shortcut_(options.shortcut) {
+    : GlobalPlanner(std::move(map), options.shortcut) {
   // The grid handed over is already the configuration space: growing it again would shrink
   // free space below what the other planners search.
   planner_.robotRadius = 0;
@@ -42,13 +42,8 @@ double MrptPlanner::sync_grid(const std::shared_ptr<const ObstacleOverlay>& over
   return elapsed_ms(t0);
 }
 
-Path MrptPlanner::plan(const PlanRequest& request) {
-  const auto t0 = Clock::now();
-  Path path;
+void MrptPlanner::search(const PlanRequest& request, const Endpoints&, Path& path) {
   const ObstacleOverlay* overlay = request.overlay.get();
-  path.reason = endpoint_problem(*map_, overlay, request.start, request.goal);
-  if (!path.reason.empty())
-    return path;
   path.time.reduced_grid = sync_grid(request.overlay);
   const auto ta = Clock::now();
   std::deque<mrpt::math::TPoint2D> points;
@@ -68,13 +63,6 @@ Path MrptPlanner::plan(const PlanRequest& request) {
     finish_path(map, overlay, shortcut_, request.start, request.goal,
                 {points.begin(), points.end()}, path);
   }
-  path.time.total = elapsed_ms(t0);
-  if (!path.found) {
-    path.reason =
-        no_path_reason(map, overlay, static_cast<std::uint32_t>(map.cell_at(request.start)),
-                       static_cast<std::uint32_t>(map.cell_at(request.goal)));
-  }
-  return path;
 }
 
 }  // namespace hycar::deliberative

@@ -12,12 +12,11 @@ class AstarPlanner final : public GlobalPlanner {
  public:
   AstarPlanner(const PlannerOptions& options, std::shared_ptr<const PlanningMap> map);
   PlannerType type() const override { return PlannerType::Astar; }
-  Path plan(const PlanRequest& request) override;
   std::vector<std::uint32_t> last_expanded() const override { return astar_.expanded(); }
 
  private:
-  std::shared_ptr<const PlanningMap> map_;
-  bool shortcut_;
+  void search(const PlanRequest& request, const Endpoints& ends, Path& path) override;
+
   GridAstar astar_;
 };
 

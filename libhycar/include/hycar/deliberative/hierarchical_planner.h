@@ -32,18 +32,17 @@ class HierarchicalPlanner final : public GlobalPlanner {
  public:
   HierarchicalPlanner(const PlannerOptions& options, std::shared_ptr<const PlanningMap> map);
   PlannerType type() const override { return PlannerType::Hierarchical; }
-  Path plan(const PlanRequest& request) override;
   std::vector<std::uint32_t> last_expanded() const override { return astar_.expanded(); }
 
   // The cells the last restricted search was allowed to enter, for drawing the reduced grid.
   std::vector<std::uint32_t> last_reduced_cells() const;
 
  private:
+  void search(const PlanRequest& request, const Endpoints& ends, Path& path) override;
   void mark_route(const RegionRoute& route, const mrpt::math::TPoint2D& goal);
   // The hop the failed search did not get past, or -1 when it cannot tell.
   int stuck_hop(const RegionRoute& route) const;
 
-  std::shared_ptr<const PlanningMap> map_;
   PlannerOptions options_;
   RegionRouter router_;
   GridAstar astar_;

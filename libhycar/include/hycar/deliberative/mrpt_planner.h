@@ -17,14 +17,12 @@ class MrptPlanner final : public GlobalPlanner {
  public:
   MrptPlanner(const PlannerOptions& options, std::shared_ptr<const PlanningMap> map);
   PlannerType type() const override { return PlannerType::Mrpt; }
-  Path plan(const PlanRequest& request) override;
 
  private:
+  void search(const PlanRequest& request, const Endpoints& ends, Path& path) override;
   // Rebuilds the MRPT grid when the overlay changed; the conversion is timed as reduced_grid.
   double sync_grid(const std::shared_ptr<const ObstacleOverlay>& overlay);
 
-  std::shared_ptr<const PlanningMap> map_;
-  bool shortcut_;
   mrpt::nav::PlannerSimple2D planner_;
   mrpt::maps::COccupancyGridMap2D grid_;
   std::shared_ptr<const ObstacleOverlay> grid_overlay_;  // held, so that its address stays its own
