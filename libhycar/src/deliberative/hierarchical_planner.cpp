@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "hycar/deliberative/path_finishing.h"
 #include "hycar/deliberative/planning_map.h"
@@ -40,6 +41,7 @@ HierarchicalPlanner::HierarchicalPlanner(const PlannerOptions& options,
       options_(options),
       router_(*map_, options.route_cost_kind(),
               options.portal_point_spacing_radii * map_->grid().robot_radius()),
+      distances_(*map_, router_),
       astar_(map_->grid().width(), map_->grid().height()),
       region_stage_(map_->topology().regions().size(), -1),
       margin_generation_of_(map_->grid().cell_count(), 0),
@@ -89,10 +91,12 @@ void HierarchicalPlanner::mark_route(const RegionRoute& route, const TPoint2D& g
     }
   }
 
-  // Stage i heads for the cell of hop i's crossing; the last stage for the goal's cell. Whole
-  // cells keep the estimate an exact integer: rounding a fractional one would put noise of a
-  // unit on f across the octile plateau, and A* would then expand all of the plateau instead of
-  // walking its deepest edge.
+  // Stage i heads for hop i's crossing cell, the last stage for the goal's cell. The estimate in
+  // stage i is the precomputed grid distance to that crossing (octile where its field does not
+  // reach), plus the route's grid length from there on. Whole cells and integer distances keep
+  // it an exact integer: rounding a fractional one would put noise of a
+  // unit on f across the octile plateau, and A* would then expand all of the plateau instead
+  // of walking its deepest edge.
   const maps::GridMap& g = map_->grid();
   const auto to_cells = [&](const TPoint2D& p, int& x, int& y) {
     x = std::clamp(g.cell_x(p.x), 0, g.width() - 1);
@@ -102,12 +106,88 @@ void HierarchicalPlanner::mark_route(const RegionRoute& route, const TPoint2D& g
   stage_x_.assign(stages, 0);
   stage_y_.assign(stages, 0);
   stage_rest_.assign(stages, 0);
+  stage_point_.assign(stages, -1);
   to_cells(goal, stage_x_[stages - 1], stage_y_[stages - 1]);
   for (std::size_t i = stages - 1; i-- > 0;) {
+    stage_point_[i] = route.hops[i].point;
     to_cells(route.hops[i].crossing, stage_x_[i], stage_y_[i]);
-    stage_rest_[i] =
-        stage_rest_[i + 1] + octile(stage_x_[i + 1] - stage_x_[i], stage_y_[i + 1] - stage_y_[i]);
+    // The leg from this crossing to the next one (or to the goal) through region i + 1, as the
+    // grid distance the crossings' fields give; octile where they do not reach.
+    std::int64_t leg = octile(stage_x_[i + 1] - stage_x_[i], stage_y_[i + 1] - stage_y_[i]);
+    std::uint32_t d = CrossingDistances::kUnreached;
+    if (stage_point_[i] >= 0 && stage_point_[i + 1] >= 0)
+      d = distances_.between(stage_point_[i], stage_point_[i + 1]);
+    else if (stage_point_[i] >= 0)
+      d = distances_.distance(
+          stage_point_[i], static_cast<std::uint32_t>(g.index(stage_x_[i + 1], stage_y_[i + 1])));
+    if (d != CrossingDistances::kUnreached)
+      leg = d;
+    stage_rest_[i] = stage_rest_[i + 1] + leg;
   }
+}
+
+CellPath HierarchicalPlanner::restricted_search(const RegionRoute& route,
+                                                const ObstacleOverlay* overlay, std::uint32_t start,
+                                                std::uint32_t goal) {
+  // Raw views of the tables, copied into the lambdas: through references the compiler must
+  // assume that the search's own stores (costs, stamps) may change them, and reloads every
+  // table at every cell.
+  const std::int32_t* const region_of = map_->topology().cell_regions().data();
+  const int* const region_stage = region_stage_.data();
+  const std::uint32_t* const margin_generation_of = margin_generation_of_.data();
+  const std::uint16_t* const margin_stage = margin_stage_.data();
+  const std::uint32_t generation = margin_generation_;
+  const std::uint8_t* const cspace = map_->grid().cspace_free_cells().data();
+  const std::uint32_t* const rank = distances_.rank();
+  const int* const stage_region = route.regions.data();
+  const int* const stage_point = stage_point_.data();
+  const int* const stage_x = stage_x_.data();
+  const int* const stage_y = stage_y_.data();
+  const std::int64_t* const stage_rest = stage_rest_.data();
+  // Each stage's own field over its own region, looked up once for the whole search.
+  own_field_.assign(route.regions.size(), nullptr);
+  for (std::size_t i = 0; i < own_field_.size(); ++i) {
+    if (stage_point_[i] >= 0)
+      own_field_[i] = distances_.field(stage_point_[i], route.regions[i]);
+  }
+  const std::uint32_t* const* const own_field = own_field_.data();
+  const CrossingDistances* const distances = &distances_;
+  const auto w = static_cast<std::uint32_t>(map_->grid().width());
+  // The weight in 1/1024ths: an integer product keeps the estimate off the floating-point unit.
+  const std::int64_t weight = std::llround(options_.route_heuristic_weight * 1024);
+
+  // The route stage of a cell, or -1 outside the reduced grid. The search asks for the
+  // heuristic of a cell right after asking whether it may enter it, so the last answer is kept.
+  struct Memo {
+    std::uint32_t cell = std::numeric_limits<std::uint32_t>::max();
+    int stage = -1, region = -1;
+  } memo;
+  const auto stage = [=, &memo](std::uint32_t c) {
+    if (c == memo.cell)
+      return memo.stage;
+    const int r = region_of[c];
+    int s = r >= 0 ? region_stage[r] : -1;
+    if (s < 0 && margin_generation_of[c] == generation)
+      s = margin_stage[c];
+    memo = {c, s, r};
+    return s;
+  };
+  const auto passable = [=](std::uint32_t c) {
+    return cspace[c] && !(overlay && overlay->blocks(c)) && stage(c) >= 0;
+  };
+  const auto heuristic = [=, &memo](std::uint32_t c) {
+    const int s = stage(c);
+    std::int64_t to_crossing = CrossingDistances::kUnreached;
+    if (own_field[s] && memo.region == stage_region[s])
+      to_crossing = own_field[s][rank[c]];
+    else if (stage_point[s] >= 0)
+      to_crossing = distances->distance(stage_point[s], c);
+    if (to_crossing == CrossingDistances::kUnreached)
+      to_crossing =
+          octile(static_cast<int>(c % w) - stage_x[s], static_cast<int>(c / w) - stage_y[s]);
+    return (to_crossing + stage_rest[s]) * weight / 1024;
+  };
+  return astar_.search(start, goal, passable, heuristic);
 }
 
 int HierarchicalPlanner::stuck_hop(const RegionRoute& route) const {
@@ -155,26 +235,7 @@ void HierarchicalPlanner::search(const PlanRequest& request, const Endpoints& en
     mark_route(route, request.goal);
     path.time.reduced_grid += elapsed_ms(tr);
     const auto ta = Clock::now();
-    const std::uint32_t gen = margin_generation_;
-    // The route stage of a cell, or -1 outside the reduced grid.
-    const auto stage = [&](std::uint32_t c) {
-      const int r = map.region_of_cell(c);
-      const int s = r >= 0 ? region_stage_[static_cast<std::size_t>(r)] : -1;
-      if (s >= 0)
-        return s;
-      return margin_generation_of_[c] == gen ? static_cast<int>(margin_stage_[c]) : -1;
-    };
-    const int w = map.grid().width();
-    const double weight = options_.route_heuristic_weight;
-    cells = astar_.search(
-        start, goal, [&](std::uint32_t c) { return map.passable(c, overlay) && stage(c) >= 0; },
-        [&](std::uint32_t c) {
-          const auto s = static_cast<std::size_t>(stage(c));
-          const int dx = static_cast<int>(c % static_cast<std::uint32_t>(w)) - stage_x_[s];
-          const int dy = static_cast<int>(c / static_cast<std::uint32_t>(w)) - stage_y_[s];
-          return static_cast<std::int64_t>(static_cast<double>(octile(dx, dy) + stage_rest_[s]) *
-                                           weight);
-        });
+    cells = restricted_search(route, overlay, start, goal);
     path.time.astar += elapsed_ms(ta);
     expanded += static_cast<std::int64_t>(cells.expanded);
     if (cells.found) {

@@ -75,8 +75,9 @@ const config::SectionSchema<PlannerOptions>& PlannerOptions::schema() {
            "route_cost = portals: spacing of the crossing points along a portal, from one jamb "
            "(inset by the robot radius) to the other; at most 9 a portal"},
           {"route_heuristic_weight", &O::route_heuristic_weight, "", Range::at_least(1),
-           "hierarchical: weight on the route's distance-to-go that guides the restricted A*; 1 "
-           "expands more, larger values trade path length for speed"},
+           "hierarchical: weight on the route's distance-to-go that guides the restricted A*; "
+           "nearer 1 expands more where the best path leaves the route's crossing points, "
+           "larger values trade path length for speed"},
           {"shortcut",
            &O::shortcut,
            "",

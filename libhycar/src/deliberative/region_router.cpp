@@ -127,40 +127,47 @@ RegionRoute RegionRouter::by_centroids(int start_region, int goal_region,
 RegionRoute RegionRouter::by_portals(const TPoint2D& start, int start_region, const TPoint2D& goal,
                                      int goal_region, const std::vector<std::uint8_t>& open) const {
   // Node 2k + s is crossing point k entered into side s (0: region_a, 1: region_b); the start
-  // is node S, the goal node G.
+  // is node S, the goal node G. A* with the straight line to the goal, which every leg's cost
+  // (a straight line itself) bounds, so the first time a node is settled it is settled right.
   const int points = static_cast<int>(points_.size());
   const int S = 2 * points, G = S + 1;
   std::vector<double> dist(static_cast<std::size_t>(G) + 1, kInf);
   std::vector<int> prev(dist.size(), -1);
+  std::vector<std::uint8_t> settled(dist.size(), 0);
   const auto region_of_node = [&](int node) {
     if (node == S)
       return start_region;
     const PortalRef& p = map_.portals()[static_cast<std::size_t>(point_portal_[node / 2])];
     return node % 2 == 0 ? p.region_a : p.region_b;
   };
-  const auto position = [&](int node) { return node == S ? start : points_[node / 2]; };
+  const auto position = [&](int node) {
+    return node == S ? start : node == G ? goal : points_[static_cast<std::size_t>(node / 2)];
+  };
+  const auto relax = [&](MinQueue& queue, int from, int to, double d) {
+    if (d < dist[static_cast<std::size_t>(to)]) {
+      dist[static_cast<std::size_t>(to)] = d;
+      prev[static_cast<std::size_t>(to)] = from;
+      queue.push({d + distance(position(to), goal), to});
+    }
+  };
 
   MinQueue queue;
   dist[static_cast<std::size_t>(S)] = 0;
-  queue.push({0.0, S});
+  queue.push({distance(start, goal), S});
   while (!queue.empty()) {
-    const auto [d, u] = queue.top();
+    const int u = queue.top().second;
     queue.pop();
-    if (d > dist[static_cast<std::size_t>(u)])
+    if (settled[static_cast<std::size_t>(u)])
       continue;
+    settled[static_cast<std::size_t>(u)] = 1;
     if (u == G)
       break;
+    const double d = dist[static_cast<std::size_t>(u)];
     const int region = region_of_node(u);
     const TPoint2D here = position(u);
     const int came_through = u == S ? -1 : point_portal_[u / 2];
-    if (region == goal_region) {
-      const double nd = d + distance(here, goal);
-      if (nd < dist[static_cast<std::size_t>(G)]) {
-        dist[static_cast<std::size_t>(G)] = nd;
-        prev[static_cast<std::size_t>(G)] = u;
-        queue.push({nd, G});
-      }
-    }
+    if (region == goal_region)
+      relax(queue, u, G, d + distance(here, goal));
     for (int p : map_.region_portals(region)) {
       if (!open[static_cast<std::size_t>(p)] || p == came_through)
         continue;
@@ -168,12 +175,8 @@ RegionRoute RegionRouter::by_portals(const TPoint2D& start, int start_region, co
       const int side = portal.region_a == region ? 1 : 0;  // entering the other region
       for (int k : portal_points_[static_cast<std::size_t>(p)]) {
         const int v = 2 * k + side;
-        const double nd = d + distance(here, points_[static_cast<std::size_t>(k)]);
-        if (nd < dist[static_cast<std::size_t>(v)]) {
-          dist[static_cast<std::size_t>(v)] = nd;
-          prev[static_cast<std::size_t>(v)] = u;
-          queue.push({nd, v});
-        }
+        if (!settled[static_cast<std::size_t>(v)])
+          relax(queue, u, v, d + distance(here, points_[static_cast<std::size_t>(k)]));
       }
     }
   }
@@ -189,8 +192,11 @@ RegionRoute RegionRouter::by_portals(const TPoint2D& start, int start_region, co
   out.regions.push_back(start_region);
   for (int v : nodes) {
     const int to = region_of_node(v);
-    out.hops.push_back(
-        {out.regions.back(), to, {point_portal_[v / 2]}, points_[static_cast<std::size_t>(v / 2)]});
+    out.hops.push_back({out.regions.back(),
+                        to,
+                        {point_portal_[v / 2]},
+                        points_[static_cast<std::size_t>(v / 2)],
+                        v / 2});
     out.regions.push_back(to);
   }
   return out;

@@ -14,10 +14,10 @@ enum class RouteCost { Portals, Centroids };
 struct PlannerOptions {
   std::string type = "hierarchical";
   std::string route_cost = "portals";
-  double portal_margin_radii = 4.0;
+  double portal_margin_radii = 2.0;
   int max_reroutes = 8;
   double portal_point_spacing_radii = 2.0;
-  double route_heuristic_weight = 1.05;
+  double route_heuristic_weight = 1.2;
   bool shortcut = true;
 
   PlannerType planner_type() const;

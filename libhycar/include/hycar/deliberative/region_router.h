@@ -19,6 +19,7 @@ struct RouteHop {
                                   // for centroid costing, the one crossed for portal costing
   mrpt::math::TPoint2D crossing;  // where the route expects to cross (a portal point or the
                                   // first open portal's midpoint)
+  int point = -1;                 // the crossing point's id (route_cost = portals), else -1
 };
 
 struct RegionRoute {
@@ -36,10 +37,16 @@ struct RegionRoute {
 // (one per side, so that a route really crosses each portal it uses) and the costs are straight
 // lines between the start, those points and the goal. Regions are nearly convex, so this is
 // close to the length a path through that sequence of regions will have, where centroid
-// weights misjudge large rooms and ignore where in its region the start or goal lies.
+// weights misjudge large rooms and ignore where in its region the start or goal lies. That
+// graph is searched with Dijkstra's algorithm ordered by the straight line to the goal (A*):
+// the same route, found after settling a fraction of the nodes of a large building.
 class RegionRouter {
  public:
   RegionRouter(const PlanningMap& map, RouteCost cost, double point_spacing);
+
+  // The crossing points along the portals, and the portal each lies on.
+  const std::vector<mrpt::math::TPoint2D>& points() const { return points_; }
+  int portal_of_point(int point) const { return point_portal_[static_cast<std::size_t>(point)]; }
 
   // `open[p]` says whether portal p may be used.
   RegionRoute route(const mrpt::math::TPoint2D& start, int start_region,
