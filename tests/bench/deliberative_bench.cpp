@@ -8,12 +8,15 @@
 // every planner over the whole task set.
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 
+#include "hycar/deliberative/crossing_distances.h"
 #include "hycar/deliberative/global_planner.h"
 #include "hycar/deliberative/planning_map.h"
+#include "hycar/deliberative/region_router.h"
 #include "hycar/experiment/planning_experiment.h"
 #include "hycar/maps/environment.h"
 
@@ -29,6 +32,18 @@ void bench_scenario(const char* file) {
       maps::Environment::build(sc.map_path, sc.maps, true));
   auto map = std::make_shared<const deliberative::PlanningMap>(env);
   const auto tasks = sc.tasks(*map);
+
+  // What the hierarchical planner precomputes for the map: the crossing points' distance fields.
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    const deliberative::RegionRouter router(
+        *map, sc.planner.route_cost_kind(),
+        sc.planner.portal_point_spacing_radii * map->grid().robot_radius());
+    const deliberative::CrossingDistances fields(*map, router);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("\n%s: %zu crossing points, distance fields %.1f MiB, built in %.3f s\n",
+                sc.name.c_str(), router.points().size(), fields.bytes() / 1048576.0, s);
+  }
 
   const auto results = experiment::run_planning_experiment(sc, map, 10);
   std::printf("\n%s (%zu regions, %zu portals, %d x %d cells): median of 10 calls, ms\n",
