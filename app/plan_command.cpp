@@ -57,9 +57,7 @@ PlanSetup load_setup(const PlanArgs& args) {
   s.maps = load_maps_config(args.map_options, &file);
   s.planner = deliberative::PlannerOptions::schema().load(file);
   if (args.planner)
-    s.planner.type = *args.planner;
-  (void)s.planner.planner_type();
-  (void)s.planner.route_cost_kind();
+    s.planner.type = deliberative::planner_type_from(*args.planner);
   const auto robot = simrob3d::RobotOptions::schema().load(file);
   s.robot_min_radius = simrob3d::Kinematics::create(robot.kinematics_spec())->min_turn_radius();
   return s;
@@ -121,7 +119,7 @@ int run_plan(const PlanArgs& args) {
   const auto goal =
       deliberative::resolve_place(*map, overlay.get(), args.to, {.entity = "--to"}, "goal");
 
-  const PlannerType chosen = setup.planner.planner_type();
+  const PlannerType chosen = setup.planner.type;
   std::vector<PlannerType> order{chosen};
   if (args.compare) {
     for (PlannerType t : {PlannerType::Hierarchical, PlannerType::Astar, PlannerType::Mrpt}) {
@@ -132,9 +130,10 @@ int run_plan(const PlanArgs& args) {
   std::vector<deliberative::PlanRecord> records;
   for (PlannerType t : order) {
     deliberative::PlannerOptions o = setup.planner;
-    o.type = deliberative::to_string(t);
+    o.type = t;
     auto planner = deliberative::GlobalPlanner::create(o, map);
-    deliberative::PlanRecord r{o.type, planner->plan({start, goal, overlay}), {}, {}};
+    deliberative::PlanRecord r{deliberative::to_string(t), planner->plan({start, goal, overlay}),
+                               {}, {}};
     r.expanded = planner->last_expanded();
     if (auto* h = dynamic_cast<deliberative::HierarchicalPlanner*>(planner.get()))
       r.reduced_cells = h->last_reduced_cells();

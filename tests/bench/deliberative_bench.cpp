@@ -37,7 +37,7 @@ void bench_scenario(const char* file) {
   {
     const auto t0 = std::chrono::steady_clock::now();
     const deliberative::RegionRouter router(
-        *map, sc.planner.route_cost_kind(),
+        *map, sc.planner.route_cost,
         sc.planner.portal_point_spacing_radii * map->grid().robot_radius());
     const deliberative::CrossingDistances fields(*map, router);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -75,10 +75,10 @@ void bench_scenario(const char* file) {
 
   for (PlannerType t : {PlannerType::Hierarchical, PlannerType::Astar, PlannerType::Mrpt}) {
     deliberative::PlannerOptions o = sc.planner;
-    o.type = deliberative::to_string(t);
+    o.type = t;
     auto planner = deliberative::GlobalPlanner::create(o, map);
     const std::string name =
-        sc.name + ": " + o.type + ", all " + std::to_string(tasks.size()) + " tasks";
+        sc.name + ": " + deliberative::to_string(t) + ", all " + std::to_string(tasks.size()) + " tasks";
     BENCHMARK(name.c_str()) {
       double length = 0;
       for (const auto& task : tasks)

@@ -225,7 +225,7 @@ TEST_CASE("localizer: one full update in the arena at 1 cm", "[bench][localizer]
   // whatever the effective sample size.
   o.resample_ess = 1.0;
   hycar::localizer::SonarModelOptions m;
-  m.filter_when = "always";
+  m.filter_when = hycar::localizer::FilterWhen::Always;
   hycar::localizer::Localizer localizer(o, m, env.grid, paper_sonars(), 1);
   Drive drive{localizer, {2.23, 1.14, kPi / 2}, 0.01};
   for (int i = 0; i < 50; ++i)
@@ -280,7 +280,7 @@ TEST_CASE("localizer: one update in office.dxf at 5 cm", "[bench][localizer]") {
   o.init_sigma_xy = 0.1;
   o.resample_ess = 1.0;
   hycar::localizer::SonarModelOptions m;
-  m.filter_when = "always";
+  m.filter_when = hycar::localizer::FilterWhen::Always;
   const auto build_start = std::chrono::steady_clock::now();
   hycar::localizer::Localizer localizer(o, m, env.grid, sonars, 1);
   const double build_s =

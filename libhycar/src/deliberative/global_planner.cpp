@@ -37,7 +37,7 @@ void GlobalPlanner::adopt_cells(const PlanRequest& request, std::vector<std::uin
 
 std::unique_ptr<GlobalPlanner> GlobalPlanner::create(const PlannerOptions& options,
                                                      std::shared_ptr<const PlanningMap> map) {
-  switch (options.planner_type()) {
+  switch (options.type) {
     case PlannerType::Hierarchical:
       return std::make_unique<HierarchicalPlanner>(options, std::move(map));
     case PlannerType::Astar:

@@ -39,7 +39,7 @@ HierarchicalPlanner::HierarchicalPlanner(const PlannerOptions& options,
                                          std::shared_ptr<const PlanningMap> map)
     : GlobalPlanner(std::move(map), options.shortcut),
       options_(options),
-      router_(*map_, options.route_cost_kind(),
+      router_(*map_, options.route_cost,
               options.portal_point_spacing_radii * map_->grid().robot_radius()),
       distances_(*map_, router_),
       astar_(map_->grid().width(), map_->grid().height()),

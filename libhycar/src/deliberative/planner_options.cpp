@@ -29,19 +29,6 @@ const char* to_string(PlannerType t) {
   return "?";
 }
 
-PlannerType PlannerOptions::planner_type() const {
-  return planner_type_from(type);
-}
-
-RouteCost PlannerOptions::route_cost_kind() const {
-  if (route_cost == "portals")
-    return RouteCost::Portals;
-  if (route_cost == "centroids")
-    return RouteCost::Centroids;
-  throw InputError({.section = "planner", .key = "route_cost"},
-                   "unknown route cost '" + route_cost + "'; expected portals or centroids");
-}
-
 const config::SectionSchema<PlannerOptions>& PlannerOptions::schema() {
   using O = PlannerOptions;
   static const config::SectionSchema<O> s{
@@ -49,7 +36,7 @@ const config::SectionSchema<PlannerOptions>& PlannerOptions::schema() {
       "Deliberative layer: global path planner (paper §2.1.5)",
       {
           {"type",
-           &O::type,
+           config::enum_member<&O::type>(),
            "",
            {},
            "hierarchical: Dijkstra over the topological regions, then A* on the grid reduced to "
@@ -57,7 +44,7 @@ const config::SectionSchema<PlannerOptions>& PlannerOptions::schema() {
            "PlannerSimple2D wavefront on the same grid, for reference",
            {"hierarchical", "astar", "mrpt"}},
           {"route_cost",
-           &O::route_cost,
+           config::enum_member<&O::route_cost>(),
            "",
            {},
            "how the region route is costed: portals: straight lines between the start, points "

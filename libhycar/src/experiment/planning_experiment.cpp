@@ -55,7 +55,6 @@ PlanningScenario PlanningScenario::load(const fs::path& path) {
   sc.maps = maps::MapsConfig::load(file);
   sc.planner = deliberative::PlannerOptions::schema().load(file);
   sc.planning = PlanningOptions::schema().load(file);
-  (void)sc.planner.route_cost_kind();
   if (sc.planning.goals.empty() && sc.planning.pairs.empty())
     file.fail("planning", "goals", "no tasks: give `goals` (with `start`) or `pairs`");
   if (!sc.planning.goals.empty() && sc.planning.start.empty())
@@ -145,7 +144,7 @@ PlanningResults run_planning_experiment(const PlanningScenario& scenario,
   const PlannerType types[3] = {PlannerType::Hierarchical, PlannerType::Astar, PlannerType::Mrpt};
   for (int k = 0; k < 3; ++k) {
     deliberative::PlannerOptions o = scenario.planner;
-    o.type = deliberative::to_string(types[k]);
+    o.type = types[k];
     planners[k] = deliberative::GlobalPlanner::create(o, map);
   }
   PlanningResults out;

@@ -57,14 +57,18 @@ ObservationModel::OracleFactory table_factory(const LocalizerOptions& o, const m
   };
 }
 
-mrpt::bayes::CParticleFilter::TParticleResamplingAlgorithm resampling_of(const std::string& s) {
+mrpt::bayes::CParticleFilter::TParticleResamplingAlgorithm resampling_of(Resampling r) {
   using PF = mrpt::bayes::CParticleFilter;
-  if (s == "multinomial")
-    return PF::prMultinomial;
-  if (s == "residual")
-    return PF::prResidual;
-  if (s == "stratified")
-    return PF::prStratified;
+  switch (r) {
+    case Resampling::Multinomial:
+      return PF::prMultinomial;
+    case Resampling::Residual:
+      return PF::prResidual;
+    case Resampling::Stratified:
+      return PF::prStratified;
+    case Resampling::Systematic:
+      return PF::prSystematic;
+  }
   return PF::prSystematic;
 }
 
@@ -99,7 +103,7 @@ Localizer::Localizer(const LocalizerOptions& options, const SonarModelOptions& m
                      "the map has no free cell the robot fits in: nowhere to localize");
   model_ = std::make_unique<ObservationModel>(std::move(sensors), model_options, oracles);
   pdf_ = std::make_unique<SonarMcl>(*model_);
-  pdf_->report_mean_likelihood(options_.renewal == "augmented");
+  pdf_->report_mean_likelihood(options_.renewal == Renewal::Augmented);
 
   auto& pf = filter_.m_options;
   pf.PF_algorithm = mrpt::bayes::CParticleFilter::pfStandardProposal;
@@ -115,7 +119,7 @@ Localizer::Localizer(const LocalizerOptions& options, const SonarModelOptions& m
   kld.KLD_minSampleSize = static_cast<unsigned>(options_.kld_min_particles);
   kld.KLD_maxSampleSize = static_cast<unsigned>(options_.kld_max_particles);
 
-  if (options_.init == "global")
+  if (options_.init == InitMode::Global)
     initialize_global();
   else
     initialize_local(options_.initial_pose());
@@ -225,7 +229,7 @@ const LocalizerState& Localizer::update(const Odometry& odometry,
   mrpt::obs::CActionCollection actions;
   actions.insert(motion);
 
-  const bool run_filter = state_.localized || model_options_.filter_when == "always";
+  const bool run_filter = state_.localized || model_options_.filter_when == FilterWhen::Always;
   pdf_->set_readings(readings, run_filter, model_options_.gamma);
   filter_.executeOn(*pdf_, &actions, nullptr);
   const SonarMcl::UpdateReport& report = pdf_->last_update();
@@ -235,7 +239,7 @@ const LocalizerState& Localizer::update(const Odometry& odometry,
   // enter the next update, where the readings weigh them like any other.
   refresh_state(scored);
   state_.renewed = 0;
-  if (scored && options_.renewal == "augmented") {
+  if (scored && options_.renewal == Renewal::Augmented) {
     const double w = report.mean_likelihood;
     if (w_slow_ == 0) {
       w_slow_ = w_fast_ = w;
@@ -245,7 +249,7 @@ const LocalizerState& Localizer::update(const Odometry& odometry,
     }
     const double share = w_slow_ > 0 ? std::max(0.0, 1.0 - w_fast_ / w_slow_) : 0.0;
     renew(static_cast<int>(std::lround(share * static_cast<double>(pdf_->size()))));
-  } else if (scored && options_.renewal == "fixed" && !state_.localized && !state_.relocalizing) {
+  } else if (scored && options_.renewal == Renewal::Fixed && !state_.localized && !state_.relocalizing) {
     renew(static_cast<int>(
         std::lround(options_.renewal_fraction * static_cast<double>(pdf_->size()))));
   }

@@ -33,9 +33,7 @@ void LocalizerOptions::validate() const {
                             std::to_string(particles));
   if (global_particles < 0 || global_particles > kMaxParticles)
     reject("global_particles", "must be in [0, " + std::to_string(kMaxParticles) + "]");
-  if (init != "local" && init != "global")
-    reject("init", "must be local or global");
-  if (init == "local") {
+  if (init == InitMode::Local) {
     if (init_pose.empty())
       reject("init_pose", "init = local needs the initial pose 'x y theta_deg'");
     initial_pose();
@@ -70,15 +68,12 @@ void LocalizerOptions::validate() const {
     if (!(v >= 0) || !std::isfinite(v))
       reject(key, "must be a finite number >= 0");
   }
-  if (resampling != "multinomial" && resampling != "residual" && resampling != "stratified" &&
-      resampling != "systematic")
-    reject("resampling", "must be multinomial, residual, stratified or systematic");
   if (!(likelihood_power > 0 && likelihood_power <= 1))
     reject("likelihood_power", "must be in (0, 1]");
   if (!(resample_ess > 0 && resample_ess <= 1))
     reject("resample_ess", "must be in (0, 1]");
   if (kld) {
-    if (resampling != "multinomial")
+    if (resampling != Resampling::Multinomial)
       reject("resampling",
              "kld = true needs resampling = multinomial: MRPT's KLD sampling draws "
              "multinomially");
@@ -92,8 +87,6 @@ void LocalizerOptions::validate() const {
     if (!(kld_epsilon > 0 && kld_epsilon < 1))
       reject("kld_epsilon", "must be in (0, 1)");
   }
-  if (renewal != "none" && renewal != "fixed" && renewal != "augmented")
-    reject("renewal", "must be none, fixed or augmented");
   if (!(renewal_fraction >= 0 && renewal_fraction <= 1))
     reject("renewal_fraction", "must be in [0, 1]");
   if (!(alpha_slow > 0 && alpha_slow < 1))
@@ -130,7 +123,7 @@ const config::SectionSchema<LocalizerOptions>& LocalizerOptions::schema() {
           {"global_particles", &O::global_particles, "", Range::between(0, kMaxParticles),
            "particles a global (re)initialisation draws, for kld to thin out; 0: particles"},
           {"init",
-           &O::init,
+           config::enum_member<&O::init>(),
            "",
            {},
            "local: Gaussian around init_pose; global: uniform over free "
@@ -161,7 +154,7 @@ const config::SectionSchema<LocalizerOptions>& LocalizerOptions::schema() {
            "exponent on each update's observation likelihood (MRPT powFactor); below 1 tempers "
            "readings that are not independent"},
           {"resampling",
-           &O::resampling,
+           config::enum_member<&O::resampling>(),
            "",
            {},
            "MRPT resampling scheme",
@@ -179,7 +172,7 @@ const config::SectionSchema<LocalizerOptions>& LocalizerOptions::schema() {
           {"kld_delta", &O::kld_delta, "", Range::open(0, 1), "KLD: 1 - confidence"},
           {"kld_epsilon", &O::kld_epsilon, "", Range::open(0, 1), "KLD: error bound"},
           {"renewal",
-           &O::renewal,
+           config::enum_member<&O::renewal>(),
            "",
            {},
            "samples renewal while not localized: none, fixed (renewal_fraction, paper) or "

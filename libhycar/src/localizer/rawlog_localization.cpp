@@ -40,7 +40,7 @@ struct OracleInfo {
 ObservationModel::OracleFactory oracle_factory(const RawlogJob& job, const maps::GridMap& grid,
                                                const std::vector<RangeSensorMount>& mounts,
                                                std::vector<OracleInfo>& built) {
-  const bool ray_cast = job.rawlog_options.laser_oracle == "ray_cast";
+  const bool ray_cast = job.rawlog_options.laser_oracle == LaserOracle::RayCast;
   int tables = 0;
   for (std::size_t i = 0; i < mounts.size(); ++i) {
     const RangeSensorMount& m = mounts[i];

@@ -14,13 +14,13 @@ const config::SectionSchema<RawlogOptions>& RawlogOptions::schema() {
            "beams taken from each laser scan, evenly spread over its aperture (more would "
            "underflow the particle weights)"},
           {"invalid_beams",
-           &O::invalid_beams,
+           config::enum_member<&O::invalid_beams>(),
            "",
            {},
            "laser beams MRPT marks invalid: skip them, or read them as max-range readings",
            {"skip", "max"}},
           {"laser_oracle",
-           &O::laser_oracle,
+           config::enum_member<&O::laser_oracle>(),
            "",
            {},
            "expected laser ranges: ray_cast at query time, or a precomputed table per cell and "

@@ -227,7 +227,7 @@ class RunBuilder {
         continue;
       }
       ++run_.invalid_beams;
-      if (options_.invalid_beams == "max")
+      if (options_.invalid_beams == InvalidBeams::Max)
         readings.push_back({id, static_cast<double>(scan.maxRange)});
     }
   }

@@ -43,8 +43,6 @@ void SonarModelOptions::validate() const {
     reject("max_range_tolerance", "must be >= 0");
   if (!(gamma > 0 && gamma < 1))
     reject("gamma", "must be in (0, 1)");
-  if (filter_when != "localized" && filter_when != "always")
-    reject("filter_when", "must be localized or always");
 }
 
 const config::SectionSchema<SonarModelOptions>& SonarModelOptions::schema() {
@@ -73,7 +71,7 @@ const config::SectionSchema<SonarModelOptions>& SonarModelOptions::schema() {
           {"gamma", &SonarModelOptions::gamma, "", Range::open(0, 1),
            "distance filter: readings whose probability of being short exceeds this are left out"},
           {"filter_when",
-           &SonarModelOptions::filter_when,
+           config::enum_member<&SonarModelOptions::filter_when>(),
            "",
            {},
            "localized: run the distance filter only once localized (paper); always: every update",

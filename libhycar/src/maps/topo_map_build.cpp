@@ -58,7 +58,7 @@ class Builder {
     mark_domain();
     find_rooms();
     make_pieces();
-    if (options_.decomposition == "convex")
+    if (options_.decomposition == Decomposition::Convex)
       merge_convex();
     merge_small_pieces();
     emit_regions(regions);
@@ -313,7 +313,7 @@ class Builder {
   // In "rooms" mode every room is one piece; in "convex" mode only the slivers below
   // min_region_area are folded into the neighbour they share most boundary with.
   void merge_small_pieces() {
-    const bool whole_rooms = options_.decomposition == "rooms";
+    const bool whole_rooms = options_.decomposition == Decomposition::Rooms;
     bool merged_any = true;
     while (merged_any) {
       merged_any = false;

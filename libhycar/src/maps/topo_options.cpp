@@ -8,7 +8,7 @@ const config::SectionSchema<TopoOptions>& TopoOptions::schema() {
       "Topological / semantic map: free space cut into regions joined by portals",
       {
           {"decomposition",
-           &TopoOptions::decomposition,
+           config::enum_member<&TopoOptions::decomposition>(),
            "",
            {},
            "rooms: one region per room (cut at doors and room outlines); convex: rooms further "

@@ -140,7 +140,7 @@ GridOptions unusual_grid() {
 
 TopoOptions unusual_topo() {
   TopoOptions o;
-  o.decomposition = "rooms";
+  o.decomposition = hycar::maps::Decomposition::Rooms;
   o.min_region_area = 0;
   o.convexity_tolerance = 1;
   return o;

@@ -41,7 +41,7 @@ const std::shared_ptr<const deliberative::PlanningMap>& office() {
 std::unique_ptr<deliberative::GlobalPlanner> make(
     PlannerType t, const std::shared_ptr<const deliberative::PlanningMap>& map) {
   PlannerOptions o;
-  o.type = deliberative::to_string(t);
+  o.type = t;
   return deliberative::GlobalPlanner::create(o, map);
 }
 

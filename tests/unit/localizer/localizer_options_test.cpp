@@ -154,7 +154,7 @@ TEST_CASE("localizer options: the initial pose", "[localizer]") {
   SECTION("init = local needs one") {
     rejects_ini("[localizer]\ninit = local\n", "init_pose");
     LocalizerOptions o;
-    o.init = "local";
+    o.init = hycar::localizer::InitMode::Local;
     o.init_pose = "";
     rejects_construction(o, {}, "localizer", "init_pose");
   }
@@ -196,7 +196,7 @@ TEST_CASE("localizer options: KLD bounds out of order", "[localizer]") {
               "kld_max_particles");
   LocalizerOptions o = valid();
   o.kld = true;
-  o.resampling = "multinomial";
+  o.resampling = hycar::localizer::Resampling::Multinomial;
   o.kld_min_particles = 500;
   o.kld_max_particles = 499;
   rejects_construction(o, {}, "localizer", "kld_max_particles");

@@ -49,7 +49,7 @@ std::string pose_text(const TPose2D& p) {
 LocalizerOptions local_options(const TPose2D& at, int particles = 500) {
   LocalizerOptions o;
   o.particles = particles;
-  o.init = "local";
+  o.init = hycar::localizer::InitMode::Local;
   o.init_pose = pose_text(at);
   return o;
 }
@@ -57,7 +57,7 @@ LocalizerOptions local_options(const TPose2D& at, int particles = 500) {
 LocalizerOptions global_options(int particles) {
   LocalizerOptions o;
   o.particles = particles;
-  o.init = "global";
+  o.init = hycar::localizer::InitMode::Global;
   return o;
 }
 
@@ -231,7 +231,7 @@ TEST_CASE("localizer: the distance filter leaves out readings of an unmapped box
 
   SECTION("filter_when = always filters from the first update") {
     SonarModelOptions m;
-    m.filter_when = "always";
+    m.filter_when = hycar::localizer::FilterWhen::Always;
     Localizer loc(local_options(truth), m, r.grid, hycar::test::sonar_ring(), 4);
     check_filtered(loc.update({}, blocked));
   }
@@ -345,7 +345,7 @@ constexpr int kKidnapSeeds = 8;
 TEST_CASE("localizer: a kidnapped robot is re-localized", "[localizer]") {
   LocalizerOptions o = local_options(kStartA, 1000);
   // Without renewal only re-localization can recover, which is what this test is about.
-  o.renewal = "none";
+  o.renewal = hycar::localizer::Renewal::None;
   std::vector<int> after_restart;
   for (std::uint64_t seed = 1; seed <= kKidnapSeeds; ++seed) {
     const Kidnap k = kidnap(o, seed);
@@ -420,7 +420,7 @@ TEST_CASE("localizer: KLD sampling shrinks the cloud once localized", "[localize
   const Rig& r = rig();
   LocalizerOptions o = global_options(2000);
   o.kld = true;
-  o.resampling = "multinomial";  // what MRPT's adaptive sample size requires
+  o.resampling = hycar::localizer::Resampling::Multinomial;  // what MRPT's adaptive sample size requires
   o.kld_min_particles = 200;
   o.kld_max_particles = 3000;
   Localizer loc(o, SonarModelOptions{}, r.grid, hycar::test::sonar_ring(), 1);

@@ -47,7 +47,7 @@ RawlogJob job_in(const TempDir& dir) {
   job.out_dir = dir.file("out");
   job.command = "test";
   job.maps.grid.robot_radius = 0.1;
-  job.localizer.init = "global";
+  job.localizer.init = hycar::localizer::InitMode::Global;
   job.localizer.particles = 4000;
   job.localizer.cluster_radius = 0.2;
   job.localizer.certainty_radius = 0.1;

@@ -105,7 +105,7 @@ TEST_CASE("read_rawlog skips invalid laser beams or reads them as max range",
   RawlogOptions options;
   options.laser_beams = 90;
   const RecordedRun skipped = read_rawlog(dir.file("run.rawlog"), options);
-  options.invalid_beams = "max";
+  options.invalid_beams = hycar::localizer::InvalidBeams::Max;
   const RecordedRun maxed = read_rawlog(dir.file("run.rawlog"), options);
   // Beams longer than the 5 m range see nothing in the 6 m room and are invalid.
   REQUIRE(skipped.invalid_beams > 0);

@@ -56,11 +56,11 @@ TEST_CASE("sonar model: defaults load and validate", "[localizer]") {
   CHECK(o.lambda_short == 5.0);
   CHECK(o.max_range_tolerance == 0.005);
   CHECK(o.gamma == 0.99);
-  CHECK(o.filter_when == "localized");
+  CHECK(o.filter_when == hycar::localizer::FilterWhen::Localized);
   CHECK_NOTHROW(o.validate());
   const auto a = SonarModelOptions::schema().load(
       ConfigFile::from_text("[sonar_model]\nfilter_when = always\ngamma = 0.5\n"));
-  CHECK(a.filter_when == "always");
+  CHECK(a.filter_when == hycar::localizer::FilterWhen::Always);
   CHECK(a.gamma == 0.5);
 }
 

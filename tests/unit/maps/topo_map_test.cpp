@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include "hycar/config/config_file.h"
+
 #include <cmath>
 #include <deque>
 #include <set>
@@ -34,8 +36,9 @@ Built build(const std::filesystem::path& dxf, const std::string& decomposition =
   g.resolution = 0.01;
   g.robot_radius = robot_radius;
   b.grid = GridMap::rasterize(b.polygons, g);
-  TopoOptions t;
-  t.decomposition = decomposition;
+  // Through the schema, as a scenario file would give it.
+  TopoOptions t = TopoOptions::schema().load(
+      hycar::config::ConfigFile::from_text("[topology]\ndecomposition = " + decomposition + "\n"));
   t.convexity_tolerance = tolerance;
   t.min_region_area = min_area;
   b.topo = TopoMap::build(b.polygons, b.grid, t);

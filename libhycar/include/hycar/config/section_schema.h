@@ -1,9 +1,10 @@
 #pragma once
 
+#include <algorithm>
+#include <functional>
 #include <ostream>
 #include <string>
 #include <type_traits>
-#include <variant>
 #include <vector>
 
 #include "hycar/config/config_file.h"
@@ -28,6 +29,34 @@ void check_keys(const ConfigFile& file, const std::string& section,
                 const std::vector<std::string>& known);
 }  // namespace detail
 
+// An enum member of an options struct, read as one of named choices. The choice names, listed
+// in the key's `choices` in the enum's own order (0, 1, ...), are the only spellings; the struct
+// holds the enum, so code switches on it instead of comparing strings at run time.
+template <class O>
+struct EnumMember {
+  void (*set)(O&, int) = nullptr;
+  int (*get)(const O&) = nullptr;
+};
+
+namespace detail {
+template <class O, class E, E O::*Field>
+void set_enum(O& o, int i) {
+  o.*Field = static_cast<E>(i);
+}
+template <class O, class E, E O::*Field>
+int get_enum(const O& o) {
+  return static_cast<int>(o.*Field);
+}
+}  // namespace detail
+
+// enum_member<&Options::field>() for a Key's member.
+template <auto Field>
+auto enum_member() {
+  return []<class O, class E>(E O::*) {
+    return EnumMember<O>{&detail::set_enum<O, E, Field>, &detail::get_enum<O, E, Field>};
+  }(Field);
+}
+
 // The section-independent face of a schema, for registries that validate whole files and print
 // the reference.
 class SectionSchemaBase {
@@ -44,25 +73,87 @@ class SectionSchemaBase {
 template <class O>
 class SectionSchema final : public SectionSchemaBase {
  public:
-  using Member = std::variant<bool O::*, int O::*, double O::*, std::string O::*,
-                              std::vector<std::string> O::*>;
-
+  // One key. Its constructor takes the member (bool, int, double, string, list of strings, or an
+  // enum through enum_member) and keeps only the code for that member's type, so that no
+  // options struct instantiates conversions for types it does not have.
   struct Key {
-    Key(std::string name_, Member member_, std::string unit_, Range range_,
-        std::string description_, std::vector<std::string> choices_ = {})
-        : name(std::move(name_)),
-          member(member_),
-          unit(std::move(unit_)),
-          range(range_),
-          description(std::move(description_)),
-          choices(std::move(choices_)) {}
+    template <class T>
+    Key(std::string name_, T O::*member, std::string unit_, Range range_, std::string description_,
+        std::vector<std::string> choices_ = {})
+        : Key(std::move(name_), std::move(unit_), range_, std::move(description_),
+              std::move(choices_)) {
+      if constexpr (std::is_same_v<T, bool>) {
+        type = ValueType::Bool;
+        assign = [member](const ConfigFile& f, const std::string& sec, const Key& k,
+                          const std::string& text,
+                          O& o) { o.*member = detail::parse_bool(f, sec, k.name, text); };
+        format = [member](const Key&, const O& o) -> std::string {
+          return o.*member ? "true" : "false";
+        };
+      } else if constexpr (std::is_same_v<T, int>) {
+        type = ValueType::Int;
+        assign = [member](const ConfigFile& f, const std::string& sec, const Key& k,
+                          const std::string& text,
+                          O& o) { o.*member = detail::parse_int(f, sec, k.name, text, k.range); };
+        format = [member](const Key&, const O& o) { return std::to_string(o.*member); };
+      } else if constexpr (std::is_same_v<T, double>) {
+        type = ValueType::Double;
+        assign = [member](const ConfigFile& f, const std::string& sec, const Key& k,
+                          const std::string& text, O& o) {
+          o.*member = detail::parse_double(f, sec, k.name, text, k.range);
+        };
+        format = [member](const Key&, const O& o) { return detail::format_double(o.*member); };
+      } else if constexpr (std::is_same_v<T, std::string>) {
+        type = choices.empty() ? ValueType::String : ValueType::Choice;
+        assign = [member](const ConfigFile& f, const std::string& sec, const Key& k,
+                          const std::string& text, O& o) {
+          o.*member =
+              k.choices.empty() ? text : detail::parse_choice(f, sec, k.name, text, k.choices);
+        };
+        format = [member](const Key&, const O& o) { return o.*member; };
+      } else {
+        static_assert(std::is_same_v<T, std::vector<std::string>>, "unsupported key type");
+        type = ValueType::List;
+        assign = [member](const ConfigFile&, const std::string&, const Key&,
+                          const std::string& text, O& o) { o.*member = detail::parse_list(text); };
+        format = [member](const Key&, const O& o) { return detail::format_list(o.*member); };
+      }
+    }
+
+    Key(std::string name_, EnumMember<O> member, std::string unit_, Range range_,
+        std::string description_, std::vector<std::string> choices_)
+        : Key(std::move(name_), std::move(unit_), range_, std::move(description_),
+              std::move(choices_)) {
+      type = ValueType::Choice;
+      assign = [member](const ConfigFile& f, const std::string& sec, const Key& k,
+                        const std::string& text, O& o) {
+        const std::string choice = detail::parse_choice(f, sec, k.name, text, k.choices);
+        const auto at = std::find(k.choices.begin(), k.choices.end(), choice);
+        member.set(o, static_cast<int>(at - k.choices.begin()));
+      };
+      format = [member](const Key& k, const O& o) {
+        return k.choices.at(static_cast<std::size_t>(member.get(o)));
+      };
+    }
 
     std::string name;
-    Member member;
     std::string unit;
     Range range;
     std::string description;
     std::vector<std::string> choices;
+    ValueType type = ValueType::String;
+    std::function<void(const ConfigFile&, const std::string&, const Key&, const std::string&, O&)>
+        assign;
+    std::function<std::string(const Key&, const O&)> format;
+
+   private:
+    Key(std::string name_, std::string unit_, Range range_, std::string description_,
+        std::vector<std::string> choices_)
+        : name(std::move(name_)),
+          unit(std::move(unit_)),
+          range(range_),
+          description(std::move(description_)),
+          choices(std::move(choices_)) {}
   };
 
   SectionSchema(std::string section, std::string description, std::vector<Key> keys)
@@ -84,7 +175,7 @@ class SectionSchema final : public SectionSchemaBase {
     detail::check_keys(file, section, names);
     for (const Key& k : keys_) {
       if (auto text = file.value(section, k.name))
-        assign(file, section, k, *text, options);
+        k.assign(file, section, k, *text, options);
     }
     return options;
   }
@@ -98,7 +189,7 @@ class SectionSchema final : public SectionSchemaBase {
       out << "; " << k.description;
       if (!k.unit.empty())
         out << " [" << k.unit << "]";
-      out << "\n" << k.name << " = " << format(k, options) << "\n";
+      out << "\n" << k.name << " = " << k.format(k, options) << "\n";
     }
   }
 
@@ -107,8 +198,8 @@ class SectionSchema final : public SectionSchemaBase {
     std::vector<KeySpec> specs;
     for (const Key& k : keys_) {
       specs.push_back({.name = k.name,
-                       .type = type_of(k),
-                       .default_text = format(k, defaults),
+                       .type = k.type,
+                       .default_text = k.format(k, defaults),
                        .unit = k.unit,
                        .range = k.range,
                        .choices = k.choices,
@@ -118,66 +209,6 @@ class SectionSchema final : public SectionSchemaBase {
   }
 
  private:
-  static ValueType type_of(const Key& k) {
-    return std::visit(
-        [&](auto member) {
-          using T = std::remove_cvref_t<decltype(std::declval<O&>().*member)>;
-          if constexpr (std::is_same_v<T, bool>)
-            return ValueType::Bool;
-          if constexpr (std::is_same_v<T, int>)
-            return ValueType::Int;
-          if constexpr (std::is_same_v<T, double>)
-            return ValueType::Double;
-          if constexpr (std::is_same_v<T, std::string>)
-            return k.choices.empty() ? ValueType::String : ValueType::Choice;
-          if constexpr (std::is_same_v<T, std::vector<std::string>>)
-            return ValueType::List;
-        },
-        k.member);
-  }
-
-  static void assign(const ConfigFile& file, const std::string& section, const Key& k,
-                     const std::string& text, O& options) {
-    std::visit(
-        [&](auto member) {
-          auto& field = options.*member;
-          using T = std::remove_cvref_t<decltype(field)>;
-          if constexpr (std::is_same_v<T, bool>) {
-            field = detail::parse_bool(file, section, k.name, text);
-          } else if constexpr (std::is_same_v<T, int>) {
-            field = detail::parse_int(file, section, k.name, text, k.range);
-          } else if constexpr (std::is_same_v<T, double>) {
-            field = detail::parse_double(file, section, k.name, text, k.range);
-          } else if constexpr (std::is_same_v<T, std::string>) {
-            field = k.choices.empty()
-                        ? text
-                        : detail::parse_choice(file, section, k.name, text, k.choices);
-          } else {
-            field = detail::parse_list(text);
-          }
-        },
-        k.member);
-  }
-
-  static std::string format(const Key& k, const O& options) {
-    return std::visit(
-        [&](auto member) -> std::string {
-          const auto& field = options.*member;
-          using T = std::remove_cvref_t<decltype(field)>;
-          if constexpr (std::is_same_v<T, bool>)
-            return field ? "true" : "false";
-          if constexpr (std::is_same_v<T, int>)
-            return std::to_string(field);
-          if constexpr (std::is_same_v<T, double>)
-            return detail::format_double(field);
-          if constexpr (std::is_same_v<T, std::string>)
-            return field;
-          if constexpr (std::is_same_v<T, std::vector<std::string>>)
-            return detail::format_list(field);
-        },
-        k.member);
-  }
-
   std::string section_;
   std::string description_;
   std::vector<Key> keys_;

@@ -6,6 +6,10 @@
 
 namespace hycar::localizer {
 
+enum class InitMode { Local, Global };
+enum class Resampling { Multinomial, Residual, Stratified, Systematic };
+enum class Renewal { None, Fixed, Augmented };
+
 // [localizer]: Monte Carlo localization on MRPT's particle filter. Distances in m, angles in
 // degrees where the key says so.
 struct LocalizerOptions {
@@ -14,7 +18,7 @@ struct LocalizerOptions {
   int global_particles = 0;  // drawn by a global (re)initialisation; 0: particles
 
   // Initialisation.
-  std::string init = "local";  // local | global
+  InitMode init = InitMode::Local;
   std::string init_pose = "";  // "x y theta_deg", for init = local
   double init_sigma_xy = 0.02;
   double init_sigma_theta_deg = 5.0;
@@ -32,7 +36,7 @@ struct LocalizerOptions {
   double likelihood_power = 0.25;
 
   // MRPT's particle filter.
-  std::string resampling = "systematic";  // multinomial | residual | stratified | systematic
+  Resampling resampling = Resampling::Systematic;
   double resample_ess = 0.5;
   bool kld = false;
   int kld_min_particles = 250;
@@ -43,7 +47,7 @@ struct LocalizerOptions {
   double kld_epsilon = 0.05;
 
   // Samples renewal while not localized.
-  std::string renewal = "fixed";  // none | fixed | augmented
+  Renewal renewal = Renewal::Fixed;
   double renewal_fraction = 0.05;
   double alpha_slow = 0.001;
   double alpha_fast = 0.1;

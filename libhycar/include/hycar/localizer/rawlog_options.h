@@ -6,6 +6,9 @@
 
 namespace hycar::localizer {
 
+enum class InvalidBeams { Skip, Max };
+enum class LaserOracle { RayCast, Table };
+
 // [rawlog]: how `hycar localize` turns an MRPT rawlog into the localizer's readings, and how it
 // builds a grid from a .simplemap (the resolution and robot radius come from [grid]).
 struct RawlogOptions {
@@ -13,8 +16,8 @@ struct RawlogOptions {
   static constexpr int kMaxLaserBeams = 1081;
 
   int laser_beams = 45;
-  std::string invalid_beams = "skip";     // skip | max
-  std::string laser_oracle = "ray_cast";  // ray_cast | table
+  InvalidBeams invalid_beams = InvalidBeams::Skip;
+  LaserOracle laser_oracle = LaserOracle::RayCast;
   int no_match_warning_steps = 50;
 
   // Building the grid from a .simplemap, as MRPT's pf-localization does (its [MetricMap]

@@ -6,6 +6,8 @@
 
 namespace hycar::localizer {
 
+enum class FilterWhen { Localized, Always };
+
 // [sonar_model]: the beam mixture that scores a sonar reading against an expected range, and the
 // distance filter that leaves out readings an unmapped obstacle probably caused.
 struct SonarModelOptions {
@@ -18,7 +20,7 @@ struct SonarModelOptions {
   double lambda_short = 5.0;
   double max_range_tolerance = 0.005;
   double gamma = 0.99;
-  std::string filter_when = "localized";
+  FilterWhen filter_when = FilterWhen::Localized;
 
   // sigma_hit + sigma_hit_relative * expected: sonar error grows with distance.
   double sigma(double expected) const { return sigma_hit + sigma_hit_relative * expected; }

@@ -6,9 +6,11 @@
 
 namespace hycar::maps {
 
+enum class Decomposition { Rooms, Convex };
+
 // [topology]: how free space is cut into regions.
 struct TopoOptions {
-  std::string decomposition = "convex";
+  Decomposition decomposition = Decomposition::Convex;
   double min_region_area = 0.05;
   double convexity_tolerance = 0.05;
 
