@@ -36,10 +36,7 @@ void require_fraction(const std::string& key, double value) {
 }
 
 void validate(const KinematicsSpec& spec) {
-  const bool ackermann = spec.model == "ackermann";
-  if (!ackermann && spec.model != "differential")
-    reject("model",
-           "unknown kinematic model '" + spec.model + "' (known: ackermann, differential)");
+  const bool ackermann = spec.model == KinematicsModel::Ackermann;
   require_positive("wheelbase", spec.wheelbase, "m");
   require_positive("max_speed", spec.max_speed, "m/s");
   require_positive("max_acceleration", spec.max_acceleration, "m/s^2");
@@ -65,9 +62,13 @@ void require_finite(const char* what, double value) {
 
 std::unique_ptr<Kinematics> Kinematics::create(const KinematicsSpec& spec) {
   validate(spec);
-  if (spec.model == "ackermann")
-    return std::make_unique<AckermannKinematics>(spec);
-  return std::make_unique<DifferentialKinematics>(spec);
+  switch (spec.model) {
+    case KinematicsModel::Ackermann:
+      return std::make_unique<AckermannKinematics>(spec);
+    case KinematicsModel::Differential:
+      return std::make_unique<DifferentialKinematics>(spec);
+  }
+  throw std::logic_error("kinematics: unhandled model");
 }
 
 double Kinematics::perturbed(double value, double sigma, std::mt19937_64& rng) {

@@ -73,7 +73,7 @@ SourceFrame source_frame(const aiScene& scene, const ModelImportOptions& options
     if (scene.mMetaData->Get(AI_METADATA_SOURCE_FORMAT, value))
       format = value.C_Str();
   }
-  SourceFrame frame{aiMatrix4x4(), options.metres_per_unit, options.up_axis == "y"};
+  SourceFrame frame{aiMatrix4x4(), options.metres_per_unit, options.up_axis == UpAxis::Y};
   if (format.find("3DS") != std::string::npos) {
     // The inverse of the importer's (x, y, z) -> (x, z, -y), so that a .3ds model's up axis is
     // the one its author used (Z in 3ds Max), like every format without an orientation of its own.
@@ -399,8 +399,6 @@ std::vector<std::uint32_t> without_collinear(std::vector<std::uint32_t> ring,
 }  // namespace
 
 std::vector<Ring> slice_model(const fs::path& model, const ModelImportOptions& options) {
-  if (options.up_axis != "y" && options.up_axis != "z")
-    fail(model, "unknown up axis '" + options.up_axis + "' (use y or z)");
   if (!(options.slice_height > 0) || !std::isfinite(options.slice_height))
     fail(model, "slice height must be > 0 m, got " + metres(options.slice_height));
   if (!(options.metres_per_unit > 0) || !std::isfinite(options.metres_per_unit))

@@ -60,7 +60,12 @@ const SectionSchema<WorldOptions>& WorldOptions::schema() {
         "a modified blueprint the world is built from; empty: the map itself"},
        {"model_metres_per_unit", &WorldOptions::model_metres_per_unit, "m", Range::above(0),
         "size of one model unit"},
-       {"model_up_axis", &WorldOptions::model_up_axis, "", {}, "the model's up axis", {"y", "z"}},
+       {"model_up_axis",
+        hycar::config::enum_member<&WorldOptions::model_up_axis>(),
+        "",
+        {},
+        "the model's up axis",
+        {"y", "z"}},
        {"sensor_height", &WorldOptions::sensor_height, "m", Range::above(0),
         "height of the plane the model is cut at"}}};
   return s;
@@ -71,7 +76,7 @@ const SectionSchema<RobotOptions>& RobotOptions::schema() {
       "robot",
       "The robot: kinematics, footprint, actuator and encoder error, start pose",
       {{"kinematics",
-        &RobotOptions::kinematics,
+        hycar::config::enum_member<&RobotOptions::kinematics>(),
         "",
         {},
         "drive model",
@@ -190,7 +195,7 @@ const SectionSchema<ControllerOptions>& ControllerOptions::schema() {
       "controller",
       "What drives the robot",
       {{"type",
-        &ControllerOptions::type,
+        hycar::config::enum_member<&ControllerOptions::type>(),
         "",
         {},
         "trajectory: the built-in driver (plays the operator, steers by ground truth); plugin: "
@@ -236,7 +241,7 @@ const SectionSchema<EventOptions>& EventOptions::schema() {
       {{"time", &EventOptions::time, "s", Range::at_least(0), "when it happens"},
        {"obstacle", &EventOptions::obstacle, "", {}, "NAME of the [obstacle.NAME] it acts on"},
        {"action",
-        &EventOptions::action,
+        hycar::config::enum_member<&EventOptions::action>(),
         "",
         {},
         "what happens",
@@ -318,10 +323,10 @@ Scenario Scenario::load(const std::filesystem::path& path) {
       file.fail(section, "obstacle", "no [obstacle." + e.obstacle + "] section");
     sc.events.push_back({e.time, e.obstacle, e.action, e.x, e.y});
   }
-  if (sc.controller.type == "plugin" && sc.controller.library.empty()) {
+  if (sc.controller.type == ControllerType::Plugin && sc.controller.library.empty()) {
     file.fail("controller", "library", "type = plugin needs the library's path");
   }
-  if (sc.controller.type == "trajectory") {
+  if (sc.controller.type == ControllerType::Trajectory) {
     sc.trajectory = parse_points(file, "controller", sc.controller.waypoints);
     if (sc.trajectory.size() < 2)
       file.fail("controller", "waypoints", "give at least two 'x y' pairs");

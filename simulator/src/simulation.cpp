@@ -206,7 +206,7 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
     infos.push_back(s.info());
 
   std::unique_ptr<Controller> controller;
-  const bool ground_truth_driver = sc.controller.type == "trajectory";
+  const bool ground_truth_driver = sc.controller.type == ControllerType::Trajectory;
   if (ground_truth_driver) {
     controller = std::make_unique<TrajectoryDriver>(world, sc.trajectory, sc.controller.speed);
   } else {
@@ -214,7 +214,8 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
   }
   SR3_RobotInfo robot{};
   robot.api_version = SR3_CONTROLLER_API_VERSION;
-  robot.kinematics = sc.robot.kinematics == "ackermann" ? SR3_ACKERMANN : SR3_DIFFERENTIAL;
+  robot.kinematics =
+      sc.robot.kinematics == KinematicsModel::Ackermann ? SR3_ACKERMANN : SR3_DIFFERENTIAL;
   robot.length = sc.robot.length;
   robot.width = sc.robot.width;
   robot.wheelbase = sc.robot.wheelbase;

@@ -305,12 +305,17 @@ void World::step(const std::vector<Motion>& motions, double dt) {
       if (obstacle_specs_[i].name != e.obstacle)
         continue;
       b2Body* body = impl_->obstacles[i];
-      if (e.action == "appear")
-        body->SetEnabled(true);
-      if (e.action == "disappear")
-        body->SetEnabled(false);
-      if (e.action == "move_to")
-        body->SetTransform(to_b2({e.x, e.y}), body->GetAngle());
+      switch (e.action) {
+        case EventAction::Appear:
+          body->SetEnabled(true);
+          break;
+        case EventAction::Disappear:
+          body->SetEnabled(false);
+          break;
+        case EventAction::MoveTo:
+          body->SetTransform(to_b2({e.x, e.y}), body->GetAngle());
+          break;
+      }
     }
   }
   for (std::size_t i = 0; i < impl_->obstacles.size(); ++i) {

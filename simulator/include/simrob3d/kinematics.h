@@ -13,15 +13,17 @@ struct Motion {
   double dx = 0, dy = 0, dtheta = 0;
 };
 
+enum class KinematicsModel { Ackermann, Differential };
+
 struct KinematicsSpec {
-  std::string model = "ackermann";  // "ackermann" or "differential"
-  double wheelbase = 0.06;          // m: axle distance (Ackermann) or wheel separation
-  double max_speed = 0.2;           // m/s
-  double max_acceleration = 1.0;    // m/s^2
-  double max_turn = 0.6;            // rad of steering (Ackermann) or rad/s (differential)
-  double command_noise = 0.01;      // sigma as a fraction of the commanded value (paper: 1 %)
-  double slip = 0.0;                // sigma of wheel slip, as a fraction of the distance driven
-  double encoder_noise = 0.10;      // sigma of encoder error, fraction of each increment (10 %)
+  KinematicsModel model = KinematicsModel::Ackermann;
+  double wheelbase = 0.06;        // m: axle distance (Ackermann) or wheel separation
+  double max_speed = 0.2;         // m/s
+  double max_acceleration = 1.0;  // m/s^2
+  double max_turn = 0.6;          // rad of steering (Ackermann) or rad/s (differential)
+  double command_noise = 0.01;    // sigma as a fraction of the commanded value (paper: 1 %)
+  double slip = 0.0;              // sigma of wheel slip, as a fraction of the distance driven
+  double encoder_noise = 0.10;    // sigma of encoder error, fraction of each increment (10 %)
 };
 
 // Robot kinematics with actuator error and encoders. Randomness comes only from the generator
@@ -30,7 +32,7 @@ class Kinematics {
  public:
   virtual ~Kinematics() = default;
 
-  // Throws hycar::InputError for an unknown model or a non-physical spec.
+  // Throws hycar::InputError for a non-physical spec.
   static std::unique_ptr<Kinematics> create(const KinematicsSpec& spec);
 
   // The motion the robot really makes when `command` is applied for `dt`, with command noise,

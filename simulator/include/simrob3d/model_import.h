@@ -8,11 +8,13 @@
 
 namespace simrob3d {
 
+enum class UpAxis { Y, Z };
+
 // How a 3-D environment model maps to the simulated plane.
 struct ModelImportOptions {
   double metres_per_unit = 1.0;  // models come in mm, cm or m
-  std::string up_axis = "z";     // "y" or "z"
-  double slice_height = 0.10;    // m above the model's floor (its lowest point): sensor height
+  UpAxis up_axis = UpAxis::Z;
+  double slice_height = 0.10;  // m above the model's floor (its lowest point): sensor height
 };
 
 // Reads any model assimp can (.3ds, .obj, .dae, .stl, .ply, ...) and cuts every mesh with the

@@ -11,6 +11,7 @@
 #include "hycar/localizer/sonar_model_options.h"
 #include "hycar/maps/maps_config.h"
 #include "simrob3d/kinematics.h"
+#include "simrob3d/model_import.h"
 #include "simrob3d/range_sensor.h"
 #include "simrob3d/world.h"
 
@@ -30,14 +31,14 @@ struct WorldOptions {
   std::string model = "";      // 3-D model of the world; "" extrudes world_dxf (or the map)
   std::string world_dxf = "";  // a modified blueprint for the world; "" is the map itself
   double model_metres_per_unit = 1.0;
-  std::string model_up_axis = "z";
+  UpAxis model_up_axis = UpAxis::Z;
   double sensor_height = 0.10;
   static const hycar::config::SectionSchema<WorldOptions>& schema();
 };
 
 // [robot]
 struct RobotOptions {
-  std::string kinematics = "ackermann";
+  KinematicsModel kinematics = KinematicsModel::Ackermann;
   double length = 0.08;
   double width = 0.06;
   double wheelbase = 0.06;
@@ -93,9 +94,10 @@ struct LaserOptions {
   static const hycar::config::SectionSchema<LaserOptions>& schema();
 };
 
-// [controller]
+// [controller]: the built-in trajectory driver (plays the operator) or a plug-in.
+enum class ControllerType { Trajectory, Plugin };
 struct ControllerOptions {
-  std::string type = "trajectory";  // "trajectory" (built-in, plays the operator) or "plugin"
+  ControllerType type = ControllerType::Trajectory;
   std::string library = "";
   std::string parameters = "";
   std::vector<std::string> waypoints = {};  // "x y" pairs, for the trajectory driver
@@ -117,7 +119,7 @@ struct ObstacleOptions {
 struct EventOptions {
   double time = 0;
   std::string obstacle = "";
-  std::string action = "appear";
+  EventAction action = EventAction::Appear;
   double x = 0, y = 0;
   static const hycar::config::SectionSchema<EventOptions>& schema();
 };

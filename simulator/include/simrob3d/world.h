@@ -30,10 +30,12 @@ struct ObstacleSpec {
 };
 
 // A change at a given time, so that "moving an obstacle during the run" is reproducible.
+enum class EventAction { Appear, Disappear, MoveTo };
+
 struct ObstacleEvent {
   double time = 0;
   std::string obstacle;
-  std::string action;  // "appear", "disappear", "move_to"
+  EventAction action = EventAction::Appear;
   double x = 0, y = 0;
 };
 

@@ -1,4 +1,5 @@
 #include "simrob3d/kinematics.h"
+#include "simrob3d/scenario.h"
 
 #include <catch2/catch.hpp>
 
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "hycar/config/config_file.h"
 #include "hycar/core/input_error.h"
 #include "simrob3d/ackermann_kinematics.h"
 #include "simrob3d/controller_api.h"
@@ -22,8 +24,10 @@ using simrob3d::arc_length;
 using simrob3d::arc_motion;
 using simrob3d::DifferentialKinematics;
 using simrob3d::Kinematics;
+using simrob3d::KinematicsModel;
 using simrob3d::KinematicsSpec;
 using simrob3d::Motion;
+using simrob3d::RobotOptions;
 
 namespace {
 
@@ -39,10 +43,14 @@ Pose compose(const Pose& p, const Motion& m) {
   return {p.x + c * m.dx - s * m.dy, p.y + s * m.dx + c * m.dy, p.theta + m.dtheta};
 }
 
+KinematicsModel model_of(const std::string& name) {
+  return name == "ackermann" ? KinematicsModel::Ackermann : KinematicsModel::Differential;
+}
+
 // No noise and an acceleration limit that never binds, so that geometry can be checked exactly.
 KinematicsSpec exact(const std::string& model) {
   KinematicsSpec spec;
-  spec.model = model;
+  spec.model = model_of(model);
   spec.max_acceleration = 1000;
   spec.command_noise = 0;
   spec.slip = 0;
@@ -387,7 +395,7 @@ TEST_CASE("The same seed gives the same motions and odometry", "[simulator][kine
   const std::string model = GENERATE("ackermann", "differential");
   CAPTURE(model);
   KinematicsSpec spec;
-  spec.model = model;
+  spec.model = model_of(model);
   spec.slip = 0.02;
   auto run = [&spec](std::uint64_t seed) {
     auto robot = Kinematics::create(spec);
@@ -436,7 +444,7 @@ TEST_CASE("Non-physical kinematics specs are refused, naming the key", "[simulat
       {"max_turn", [](auto& s) { s.max_turn = 2.0; }},
       {"max_turn",
        [](auto& s) {
-         s.model = "differential";
+         s.model = KinematicsModel::Differential;
          s.max_turn = -1;
        }},
       {"command_noise", [](auto& s) { s.command_noise = -0.01; }},
@@ -456,19 +464,22 @@ TEST_CASE("Non-physical kinematics specs are refused, naming the key", "[simulat
     }
   }
 
-  SECTION("an unknown model lists the known ones") {
-    KinematicsSpec spec;
-    spec.model = "tricycle";
-    const hycar::InputError e = rejection(spec);
-    CHECK(e.where().key == "model");
-    CHECK_THAT(e.what(), Catch::Contains("tricycle") && Catch::Contains("ackermann") &&
-                             Catch::Contains("differential"));
+  SECTION("an unknown model is refused where it is read, listing the known ones") {
+    try {
+      (void)RobotOptions::schema().load(
+          hycar::config::ConfigFile::from_text("[robot]\nkinematics = tricycle\n"));
+      FAIL("no error");
+    } catch (const hycar::InputError& e) {
+      CHECK(e.where().key == "kinematics");
+      CHECK_THAT(e.what(), Catch::Contains("tricycle") && Catch::Contains("ackermann") &&
+                               Catch::Contains("differential"));
+    }
   }
   SECTION("limits that are physical pass") {
     KinematicsSpec spec;
     spec.command_noise = spec.slip = spec.encoder_noise = 0;
     CHECK_NOTHROW(Kinematics::create(spec));
-    spec.model = "differential";
+    spec.model = KinematicsModel::Differential;
     spec.max_turn = 6.0;  // rad/s: no steering geometry to bound it
     CHECK_NOTHROW(Kinematics::create(spec));
   }

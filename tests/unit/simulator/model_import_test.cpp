@@ -1,4 +1,5 @@
 #include "simrob3d/model_import.h"
+#include "simrob3d/scenario.h"
 
 #include <catch2/catch.hpp>
 
@@ -26,6 +27,8 @@
 using simrob3d::ModelImportOptions;
 using simrob3d::Ring;
 using simrob3d::slice_model;
+using simrob3d::UpAxis;
+using simrob3d::WorldOptions;
 
 namespace {
 
@@ -224,7 +227,7 @@ TEST_CASE("a model in centimetres with Y up slices to its size in metres", "[sim
   write_obj(obj, room, 100.0, true);
 
   const auto rings =
-      slice_model(obj, {.metres_per_unit = 0.01, .up_axis = "y", .slice_height = 0.10});
+      slice_model(obj, {.metres_per_unit = 0.01, .up_axis = UpAxis::Y, .slice_height = 0.10});
   REQUIRE(rings.size() == 4);
   CHECK(all_counter_clockwise(rings));
   const auto areas = sorted_abs_areas(rings);
@@ -243,7 +246,7 @@ TEST_CASE("a model in centimetres with Y up slices to its size in metres", "[sim
 
   SECTION("read as Z up instead, the same file is a different world") {
     const auto wrong =
-        slice_model(obj, {.metres_per_unit = 0.01, .up_axis = "z", .slice_height = 0.10});
+        slice_model(obj, {.metres_per_unit = 0.01, .up_axis = UpAxis::Z, .slice_height = 0.10});
     CHECK(wrong.size() != 4);
   }
 }
@@ -384,11 +387,18 @@ TEST_CASE("bad models and options are input errors naming the file", "[simulator
   SECTION("options out of range") {
     const fs::path ok = dir.file("ok.obj");
     write_obj(ok, box({0, 0, 0}, {1, 1, 1}), 1.0, false);
-    CHECK_THAT(error_of(ok, {.up_axis = "x"}), Catch::Contains("unknown up axis 'x'"));
+    try {
+      (void)WorldOptions::schema().load(
+          hycar::config::ConfigFile::from_text("[world]\nmodel_up_axis = x\n"));
+      FAIL("no error");
+    } catch (const hycar::InputError& e) {
+      CHECK(e.where().key == "model_up_axis");
+      CHECK_THAT(e.what(), Catch::Contains("'x' is not one of: y, z"));
+    }
     CHECK_THAT(error_of(ok, {.slice_height = 0}), Catch::Contains("slice height must be > 0 m"));
     CHECK_THAT(error_of(ok, {.slice_height = -0.1}), Catch::Contains("slice height must be > 0 m"));
     CHECK_THAT(error_of(ok, {.metres_per_unit = 0}), Catch::Contains("metres per unit"));
-    CHECK_THAT(error_of(ok, {.up_axis = "x"}), Catch::StartsWith(ok.string()));
+    CHECK_THAT(error_of(ok, {.slice_height = 0}), Catch::StartsWith(ok.string()));
   }
 }
 

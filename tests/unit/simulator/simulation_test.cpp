@@ -53,7 +53,7 @@ std::string error_of(const fs::path& scenario) {
 TEST_CASE("the shipped scenario loads with the paper's robot", "[simulator][scenario]") {
   const Scenario s = Scenario::load(kSource + "/config/trinity-drive.ini");
   CHECK(s.name == "trinity-drive");
-  CHECK(s.robot.kinematics == "ackermann");
+  CHECK(s.robot.kinematics == KinematicsModel::Ackermann);
   CHECK(s.sensors().size() == 16);
   CHECK(s.sonar.aperture_deg == 30.0);
   REQUIRE(s.obstacles.size() == 1);

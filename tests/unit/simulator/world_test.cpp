@@ -136,9 +136,9 @@ TEST_CASE("scheduled events happen at their time", "[simulator][world]") {
   box.length = 0.1;
   box.width = 0.6;
   w.add_obstacle(box);
-  w.schedule({1.0, "door", "disappear"});
-  w.schedule({2.0, "door", "move_to", 1.5, 2.0});
-  w.schedule({2.0, "door", "appear"});
+  w.schedule({1.0, "door", EventAction::Disappear});
+  w.schedule({2.0, "door", EventAction::MoveTo, 1.5, 2.0});
+  w.schedule({2.0, "door", EventAction::Appear});
   w.place_robot(0.08, 0.06, {1.0, 2.0, 0.0});
   const auto sonar = forward_sensor(SR3_SONAR, 30 * kPi / 180);
   std::vector<double> seen;
