@@ -13,6 +13,14 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 add_compile_options(-Wall -Wextra)
 
+# Sanitizer builds: -DHYCAR_SANITIZE=thread runs the multithreaded tests under ThreadSanitizer,
+# -DHYCAR_SANITIZE=address,undefined the rest. MRPT and OpenCV stay uninstrumented.
+set(HYCAR_SANITIZE "" CACHE STRING "sanitizers to build with (thread, or address,undefined)")
+if(HYCAR_SANITIZE)
+  add_compile_options(-fsanitize=${HYCAR_SANITIZE} -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${HYCAR_SANITIZE})
+endif()
+
 # Before CGAL, whose CMake files declare BUILD_TESTING with a default of OFF.
 include(CTest)
 

@@ -3,7 +3,8 @@
 # into hycar_bench, which the default ctest run does not execute.
 file(GLOB_RECURSE unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(hycar_tests ${unit_sources})
-target_link_libraries(hycar_tests PRIVATE hycar simrob3d Catch2::Catch2 PkgConfig::DXFLIB ${OpenCV_LIBS})
+find_package(Threads REQUIRED)
+target_link_libraries(hycar_tests PRIVATE hycar simrob3d Catch2::Catch2 PkgConfig::DXFLIB ${OpenCV_LIBS} Threads::Threads)
 target_include_directories(hycar_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 target_compile_definitions(hycar_tests PRIVATE
   HYCAR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
