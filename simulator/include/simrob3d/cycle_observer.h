@@ -1,0 +1,40 @@
+#pragma once
+
+#include <mrpt/math/TPose2D.h>
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "simrob3d/controller_api.h"
+
+namespace simrob3d {
+
+// One cycle as the host ran it, for whatever watches the run.
+struct CycleRecord {
+  int cycle = 0;
+  mrpt::math::TPose2D truth;               // where the robot was when its sensors read
+  const SR3_SensorFrame* frame = nullptr;  // what the controller got; valid during the call
+  SR3_Command command{};                   // what it answered
+};
+
+// Something that watches a run without steering it, such as a localizer scored against ground
+// truth in the Table 1 runs. It sees every cycle once the controller has answered and adds to
+// the run's record: columns of cycles.csv, metrics, files and dots on the figure.
+class CycleObserver {
+ public:
+  virtual ~CycleObserver() = default;
+  // Its cycles.csv columns, each with its leading comma.
+  virtual std::string csv_header() const = 0;
+  // Appends this cycle's cells (each with its leading comma) to `cells`.
+  virtual void observe(const CycleRecord& cycle, std::string& cells) = 0;
+  virtual void add_metrics(std::map<std::string, double>& metrics) const = 0;
+  // Writes its own files into the run's staging directory.
+  virtual void write_files(const std::filesystem::path& dir) const = 0;
+  // Poses the figure shows as dots, and the legend's name for them.
+  virtual std::vector<mrpt::math::TPose2D> figure_dots() const = 0;
+  virtual std::string figure_label() const = 0;
+};
+
+}  // namespace simrob3d

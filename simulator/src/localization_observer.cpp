@@ -1,0 +1,84 @@
+#include "localization_observer.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "hycar/core/atomic_file.h"
+#include "hycar/core/input_error.h"
+#include "simrob3d/scenario.h"
+#include "simrob3d/simulation.h"
+#include "tum_line.h"
+
+namespace simrob3d {
+
+LocalizationObserver::LocalizationObserver(const Scenario& sc, const hycar::maps::GridMap& grid,
+                                           const std::vector<RangeSensorSpec>& sensors,
+                                           std::uint64_t seed) {
+  for (const auto& s : sensors) {
+    const int beams = s.kind == SR3_LASER ? s.beams : 1;
+    for (int b = 0; b < beams; ++b) {
+      double theta = s.theta;
+      if (s.kind == SR3_LASER && beams > 1)
+        theta = s.theta - s.aperture / 2 + s.aperture * b / (beams - 1);
+      const int id = static_cast<int>(mounts_.size());
+      mounts_.push_back(
+          {id, s.x, s.y, theta, s.kind == SR3_SONAR ? s.aperture : 0.0, s.min_range, s.max_range});
+      mount_of_[{s.id, b}] = id;
+    }
+  }
+  try {
+    localizer_ = std::make_unique<hycar::localizer::Localizer>(sc.localizer, sc.sonar_model, grid,
+                                                               mounts_, seed);
+  } catch (const hycar::InputError& e) {
+    // Checks against the map (an initial pose in a wall) can only run now; they still name the
+    // scenario file.
+    if (!e.where().file.empty())
+      throw;
+    hycar::InputLocation where = e.where();
+    where.file = sc.file;
+    throw hycar::InputError(where, e.problem());
+  }
+  score_ = std::make_unique<hycar::experiment::LocalizationScore>(hycar::experiment::ScoringOptions{
+      sc.localizer.correct_xy, sc.localizer.correct_heading_deg * M_PI / 180,
+      sc.localizer.found_cycles});
+}
+
+LocalizationObserver::~LocalizationObserver() = default;
+
+std::string LocalizationObserver::csv_header() const {
+  return ",est_x,est_y,est_theta,err_xy,err_theta,certainty,dispersion_xy,dispersion_theta,"
+         "grouped,match,localized,particles,filtered,renewed,relocalizing";
+}
+
+void LocalizationObserver::observe(const CycleRecord& c, std::string& cells) {
+  const SR3_SensorFrame& frame = *c.frame;
+  std::vector<hycar::localizer::RangeReading> readings;
+  readings.reserve(static_cast<std::size_t>(frame.reading_count));
+  for (int i = 0; i < frame.reading_count; ++i) {
+    const SR3_Reading& r = frame.readings[i];
+    readings.push_back({mount_of_.at({r.sensor_id, r.beam}), r.range});
+  }
+  const auto& est = localizer_->update({frame.odom_dx, frame.odom_dy, frame.odom_dtheta}, readings);
+  score_->add(c.cycle, est, c.truth);
+  estimates_.push_back(est.estimate.pose);
+  const auto& e = est.estimate;
+  char buf[256];
+  std::snprintf(
+      buf, sizeof buf, ",%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.6f,%.6f,%.4f,%.4f,%d,%d,%zu,%d,%d",
+      e.pose.x, e.pose.y, e.pose.phi, score_->last_error_xy(), score_->last_error_theta(),
+      e.certainty, e.dispersion_xy, e.dispersion_theta, e.grouped, est.match, est.localized ? 1 : 0,
+      est.particles, est.filtered.size(), est.renewed, est.relocalizing ? 1 : 0);
+  cells += buf;
+  tum_ += tum_line(frame.time, e.pose);
+}
+
+void LocalizationObserver::add_metrics(std::map<std::string, double>& metrics) const {
+  for (const auto& [key, value] : score_->metrics())
+    metrics[key] = value;
+}
+
+void LocalizationObserver::write_files(const std::filesystem::path& dir) const {
+  hycar::write_atomically(dir / "trajectory_est.tum", [&](std::ostream& o) { o << tum_; });
+}
+
+}  // namespace simrob3d

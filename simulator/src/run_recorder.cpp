@@ -1,0 +1,195 @@
+#include "run_recorder.h"
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "hycar/core/atomic_file.h"
+#include "hycar/core/staged_outputs.h"
+#include "hycar/maps/environment.h"
+#include "simrob3d/scenario.h"
+#include "simrob3d/world.h"
+#include "tum_line.h"
+
+namespace simrob3d {
+namespace fs = std::filesystem;
+using mrpt::math::TPoint2D;
+using mrpt::math::TPose2D;
+
+namespace {
+
+TPose2D compose(const TPose2D& p, const Motion& m) {
+  const double c = std::cos(p.phi), s = std::sin(p.phi);
+  return {p.x + c * m.dx - s * m.dy, p.y + s * m.dx + c * m.dy,
+          std::remainder(p.phi + m.dtheta, 2 * M_PI)};
+}
+
+void draw_figure(const fs::path& path, const hycar::maps::Environment& env, const World& world,
+                 const std::vector<TPose2D>& truth, const std::vector<TPose2D>& odom,
+                 const std::vector<CycleObserver*>& observers,
+                 const std::vector<std::vector<TPoint2D>>& obstacle_paths) {
+  const auto& g = env.grid;
+  const double scale = std::max(1.0, 900.0 / std::max(g.width(), g.height()));
+  const int w = static_cast<int>(g.width() * scale), h = static_cast<int>(g.height() * scale);
+  cv::Mat small(g.height(), g.width(), CV_8UC3);
+  for (int cy = 0; cy < g.height(); ++cy) {
+    for (int cx = 0; cx < g.width(); ++cx) {
+      small.at<cv::Vec3b>(g.height() - 1 - cy, cx) =
+          g.is_free(cx, cy) ? cv::Vec3b(255, 255, 255) : cv::Vec3b(90, 90, 90);
+    }
+  }
+  cv::Mat img;
+  cv::resize(small, img, cv::Size(w, h), 0, 0, cv::INTER_NEAREST);
+  auto px = [&](const TPoint2D& p) {
+    return cv::Point(static_cast<int>(std::lround((p.x - g.x_min()) / g.resolution() * scale)),
+                     static_cast<int>(std::lround(h - (p.y - g.y_min()) / g.resolution() * scale)));
+  };
+  // The world as it really is (it may differ from the map): its walls in red.
+  for (const auto& ring : world.walls()) {
+    std::vector<cv::Point> pts;
+    for (const auto& p : ring)
+      pts.push_back(px(p));
+    cv::polylines(img, pts, true, cv::Scalar(40, 40, 200), 1, cv::LINE_AA);
+  }
+  for (std::size_t i = 0; i < obstacle_paths.size(); ++i) {
+    std::vector<cv::Point> pts;
+    for (const auto& p : obstacle_paths[i])
+      pts.push_back(px(p));
+    cv::polylines(img, pts, false, cv::Scalar(0, 140, 255), 1, cv::LINE_AA);
+    if (!pts.empty())
+      cv::circle(img, pts.back(), 4, cv::Scalar(0, 140, 255), cv::FILLED);
+  }
+  auto path_of = [&](const std::vector<TPose2D>& poses, const cv::Scalar& colour) {
+    std::vector<cv::Point> pts;
+    for (const auto& p : poses)
+      pts.push_back(px({p.x, p.y}));
+    cv::polylines(img, pts, false, colour, 2, cv::LINE_AA);
+  };
+  path_of(odom, cv::Scalar(0, 180, 240));
+  path_of(truth, cv::Scalar(200, 80, 0));
+  // Dots rather than a line: during global localization the estimate jumps between hypotheses.
+  std::string dots;
+  for (const CycleObserver* o : observers) {
+    const auto poses = o->figure_dots();
+    for (const auto& p : poses)
+      cv::circle(img, px({p.x, p.y}), 1, cv::Scalar(180, 0, 180), cv::FILLED, cv::LINE_AA);
+    if (!poses.empty())
+      dots += o->figure_label() + ", ";
+  }
+  if (!truth.empty())
+    cv::circle(img, px({truth.front().x, truth.front().y}), 5, cv::Scalar(0, 160, 0), cv::FILLED);
+  for (const auto& c : world.collisions()) {
+    const cv::Point p = px(c.where);
+    cv::drawMarker(img, p, cv::Scalar(0, 0, 255), cv::MARKER_TILTED_CROSS, 12, 2);
+  }
+  cv::putText(
+      img, "true path (blue), odometry (yellow), " + dots + "world walls (red), obstacles (orange)",
+      cv::Point(8, 18), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  hycar::write_atomically_via_path(path, [&](const fs::path& tmp) {
+    if (!cv::imwrite(tmp.string(), img))
+      throw std::runtime_error("PNG encoder failed");
+  });
+}
+
+}  // namespace
+
+RunRecorder::RunRecorder(const std::vector<RangeSensorSpec>& sensors,
+                         const std::vector<CycleObserver*>& observers, const World& world,
+                         std::size_t obstacles)
+    : sensors_(sensors),
+      observers_(observers),
+      truth_{world.robot_pose()},
+      odom_path_{world.robot_pose()},
+      obstacle_paths_(obstacles) {
+  csv_ =
+      "cycle,time,true_x,true_y,true_theta,odom_dx,odom_dy,odom_dtheta,cmd_speed,cmd_turn,"
+      "collisions";
+  for (const CycleObserver* o : observers_)
+    csv_ += o->csv_header();
+  for (const auto& s : sensors_) {
+    for (int b = 0; b < s.info().beams; ++b) {
+      csv_ += ",r";
+      csv_ += std::to_string(s.id);
+      if (s.kind == SR3_LASER) {
+        csv_ += '_';
+        csv_ += std::to_string(b);
+      }
+    }
+  }
+  csv_ += "\n";
+}
+
+void RunRecorder::record(const CycleRecord& c, const std::string& observer_cells,
+                         const std::vector<SR3_Reading>& readings, const Motion& odom,
+                         const World& world) {
+  const SR3_SensorFrame& frame = *c.frame;
+  const TPose2D now = world.robot_pose();
+  distance_ += std::hypot(now.x - c.truth.x, now.y - c.truth.y);
+  truth_.push_back(now);
+  odom_path_.push_back(compose(odom_path_.back(), odom));
+  for (std::size_t i = 0; i < obstacle_paths_.size(); ++i)
+    obstacle_paths_[i].push_back(world.obstacle_position(i));
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "%d,%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%zu", c.cycle,
+                frame.time, c.truth.x, c.truth.y, c.truth.phi, frame.odom_dx, frame.odom_dy,
+                frame.odom_dtheta, c.command.speed, c.command.turn, world.collisions().size());
+  csv_ += buf;
+  csv_ += observer_cells;
+  // One column per beam of every sensor; empty where the sensor did not read this cycle.
+  std::size_t next = 0;
+  for (const auto& s : sensors_) {
+    const bool read = next < readings.size() && readings[next].sensor_id == s.id;
+    for (int b = 0; b < s.info().beams; ++b) {
+      if (read) {
+        std::snprintf(buf, sizeof buf, ",%.5f", readings[next++].range);
+        csv_ += buf;
+      } else {
+        csv_ += ",";
+      }
+    }
+  }
+  csv_ += "\n";
+  tum_true_ += tum_line(frame.time, c.truth);
+  tum_odom_ += tum_line(frame.time, odom_path_[odom_path_.size() - 2]);
+}
+
+void RunRecorder::write(const fs::path& run_dir, const Scenario& sc, std::uint64_t seed,
+                        const std::string& controller, const std::map<std::string, double>& m,
+                        double wall_s, const hycar::maps::Environment& env,
+                        const World& world) const {
+  nlohmann::json j;
+  j["scenario"] = sc.file;
+  j["seed"] = seed;
+  j["controller"] = controller;
+  j["metrics"] = m;
+  nlohmann::json collisions = nlohmann::json::array();
+  for (const auto& c : world.collisions()) {
+    collisions.push_back({{"time", c.time}, {"x", c.where.x}, {"y", c.where.y}, {"with", c.with}});
+  }
+  j["collision_log"] = collisions;
+  // Timing is kept apart from the metrics so that metrics.json stays identical across runs.
+  std::ostringstream timing;
+  timing << "{\"wall_time_s\": " << wall_s << ", \"cycles_per_second\": " << sc.run.cycles / wall_s
+         << "}\n";
+
+  hycar::ensure_writable_directory(run_dir);
+  hycar::write_all_or_nothing(run_dir, [&](const fs::path& dir) {
+    hycar::write_atomically(dir / "config.ini", [&](std::ostream& o) { sc.write(o); });
+    hycar::write_atomically(dir / "seed", [&](std::ostream& o) { o << seed << "\n"; });
+    hycar::write_atomically(dir / "cycles.csv", [&](std::ostream& o) { o << csv_; });
+    hycar::write_atomically(dir / "trajectory_true.tum", [&](std::ostream& o) { o << tum_true_; });
+    hycar::write_atomically(dir / "trajectory_odom.tum", [&](std::ostream& o) { o << tum_odom_; });
+    for (const CycleObserver* o : observers_)
+      o->write_files(dir);
+    hycar::write_atomically(dir / "timing.json", [&](std::ostream& o) { o << timing.str(); });
+    draw_figure(dir / "figure.png", env, world, truth_, odom_path_, observers_, obstacle_paths_);
+    // Last, so that a run directory with metrics.json is a finished run.
+    hycar::write_atomically(dir / "metrics.json", [&](std::ostream& o) { o << j.dump(1) << "\n"; });
+  });
+}
+
+}  // namespace simrob3d
