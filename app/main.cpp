@@ -5,13 +5,13 @@
 #include "cli_support.h"
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/progress.h"
+#include "hycar/experiment/batch.h"
+#include "hycar/experiment/scenario_run.h"
 #include "hycar/maps/environment.h"
 #include "hycar/maps/map_outputs.h"
 #include "localize_command.h"
 #include "plan_command.h"
-#include "simrob3d/batch.h"
 #include "simrob3d/scenario.h"
-#include "simrob3d/simulation.h"
 
 namespace fs = std::filesystem;
 using namespace hycar;
@@ -61,7 +61,7 @@ int run_scenario(const std::string& file, std::optional<std::uint64_t> seed,
                            : fs::path(out_arg);
   check_directory_creatable(out);
   Progress progress("run " + scenario.name, static_cast<std::size_t>(scenario.run.cycles));
-  const auto metrics = simrob3d::Simulation::run(scenario, s, out, &progress);
+  const auto metrics = experiment::run_scenario(scenario, s, out, &progress);
   progress.finish();
   std::printf(
       "%s seed %llu: %d cycles, %.2f m driven, %.0f collisions, odometry drift %.3f m -> %s\n",
@@ -78,7 +78,7 @@ int run_batch(const std::string& file, std::optional<std::uint64_t> seed, int ru
   const std::uint64_t base = seed.value_or(static_cast<std::uint64_t>(scenario.run.seed));
   const fs::path out = out_arg.empty() ? fs::path("results") / scenario.name : fs::path(out_arg);
   check_directory_creatable(out);
-  const auto outcome = simrob3d::run_batch(scenario, base, runs, jobs, out, std::cerr);
+  const auto outcome = experiment::run_batch(scenario, base, runs, jobs, out, std::cerr);
   std::printf("%s: %d runs done, %d already finished, %d failed -> %s\n", scenario.name.c_str(),
               outcome.completed, outcome.skipped, outcome.failed,
               (out / "summary.csv").string().c_str());

@@ -1,6 +1,6 @@
 # One library, one folder per module; sources are picked up per module so adding a file to a
 # module needs no edit here.
-set(HYCAR_MODULES core config maps localizer deliberative experiment)
+set(HYCAR_MODULES core config maps localizer deliberative)
 
 set(HYCAR_SOURCES)
 foreach(module IN LISTS HYCAR_MODULES)
@@ -19,3 +19,10 @@ target_link_libraries(hycar
 target_include_directories(hycar SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 configure_file(include/hycar/core/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/hycar/core/version.h @ONLY)
+
+# The experiments sit above both the library and the simulator: they run scenarios in SimRob3D
+# with HyCAR's modules riding along, and score and report them. SimRob3D itself knows neither.
+file(GLOB experiment_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/experiment/*.cpp)
+add_library(hycar_experiment ${experiment_sources})
+target_link_libraries(hycar_experiment PUBLIC hycar simrob3d PRIVATE ${OpenCV_LIBS})
+target_include_directories(hycar_experiment SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

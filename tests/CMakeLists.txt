@@ -4,7 +4,7 @@
 file(GLOB_RECURSE unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(hycar_tests ${unit_sources})
 find_package(Threads REQUIRED)
-target_link_libraries(hycar_tests PRIVATE hycar simrob3d Catch2::Catch2 PkgConfig::DXFLIB ${OpenCV_LIBS} Threads::Threads)
+target_link_libraries(hycar_tests PRIVATE hycar hycar_experiment simrob3d Catch2::Catch2 PkgConfig::DXFLIB ${OpenCV_LIBS} Threads::Threads)
 target_include_directories(hycar_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 target_compile_definitions(hycar_tests PRIVATE
   HYCAR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -17,7 +17,7 @@ catch_discover_tests(hycar_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
 add_executable(hycar_bench ${bench_sources})
-target_link_libraries(hycar_bench PRIVATE hycar simrob3d Catch2::Catch2)
+target_link_libraries(hycar_bench PRIVATE hycar hycar_experiment simrob3d Catch2::Catch2)
 target_compile_definitions(hycar_bench PRIVATE
   CATCH_CONFIG_ENABLE_BENCHMARKING HYCAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   HYCAR_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")

@@ -12,8 +12,8 @@
 #include "hycar/core/staged_outputs.h"
 #include "hycar/maps/environment.h"
 #include "simrob3d/scenario.h"
+#include "simrob3d/tum_line.h"
 #include "simrob3d/world.h"
-#include "tum_line.h"
 
 namespace simrob3d {
 namespace fs = std::filesystem;

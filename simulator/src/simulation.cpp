@@ -7,7 +7,6 @@
 
 #include "hycar/core/progress.h"
 #include "hycar/maps/environment.h"
-#include "localization_observer.h"
 #include "run_recorder.h"
 #include "simrob3d/controller_plugin.h"
 #include "simrob3d/model_import.h"
@@ -29,13 +28,8 @@ std::uint64_t module_seed(std::uint64_t run_seed, std::uint64_t module) {
 
 namespace {
 
-enum Module : std::uint64_t {
-  kActuators = 1,
-  kEncoders = 2,
-  kSensors = 3,
-  kController = 4,
-  kLocalizer = 5
-};
+enum Module : std::uint64_t { kActuators = 1, kEncoders = 2, kSensors = 3, kController = 4 };
+static_assert(kController < kFirstObserverModule);
 
 std::vector<Ring> rings_from_map(const hycar::maps::PolygonMap& map) {
   std::vector<Ring> rings;
@@ -107,7 +101,8 @@ SR3_RobotInfo robot_info(const Scenario& sc, const std::vector<SR3_SensorInfo>& 
 }  // namespace
 
 Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, const fs::path& run_dir,
-                                    hycar::Progress* progress) {
+                                    hycar::Progress* progress,
+                                    const ObserverFactory& make_observers) {
   const auto wall_start = std::chrono::steady_clock::now();
   const auto env = hycar::maps::Environment::build(sc.resolve(sc.world.map), sc.maps, false);
   World world;
@@ -126,15 +121,8 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
   std::mt19937_64 sensing(module_seed(seed, kSensors));
 
   std::vector<std::unique_ptr<CycleObserver>> owned;
-  if (sc.localizer.enabled) {
-    // Its tables can take tens of seconds on a large map, before the first cycle.
-    if (progress)
-      progress->advance(0, "expected-range tables");
-    owned.push_back(std::make_unique<LocalizationObserver>(sc, env.grid, sensors,
-                                                           module_seed(seed, kLocalizer)));
-    if (progress)
-      progress->advance(0, "simulating");
-  }
+  if (make_observers)
+    owned = make_observers({env, sensors, seed, progress});
   std::vector<CycleObserver*> observers;
   for (const auto& o : owned)
     observers.push_back(o.get());

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "hycar/core/input_error.h"
-#include "simrob3d/batch.h"
+#include "hycar/experiment/batch.h"
 #include "simrob3d/scenario.h"
 #include "simrob3d/simulation.h"
 #include "support/temp_dir.h"
@@ -101,8 +101,8 @@ TEST_CASE("batch runs give the same files whatever the number of jobs", "[simula
   hycar::test::TempDir dir;
   const Scenario s = Scenario::load(scenario_file(dir, kLoop));
   std::ostringstream log;
-  const auto one = run_batch(s, 100, 3, 1, dir.file("one"), log);
-  const auto two = run_batch(s, 100, 3, 2, dir.file("two"), log);
+  const auto one = hycar::experiment::run_batch(s, 100, 3, 1, dir.file("one"), log);
+  const auto two = hycar::experiment::run_batch(s, 100, 3, 2, dir.file("two"), log);
   CHECK(one.completed == 3);
   CHECK(two.completed == 3);
   for (const char* run : {"run-000", "run-001", "run-002"}) {
@@ -112,7 +112,7 @@ TEST_CASE("batch runs give the same files whatever the number of jobs", "[simula
   CHECK(slurp(dir.file("one") / "summary.csv") == slurp(dir.file("two") / "summary.csv"));
   CHECK(slurp(dir.file("one") / "summary.csv").find("distance_m,") != std::string::npos);
   // Finished runs are not run again.
-  const auto again = run_batch(s, 100, 3, 2, dir.file("two"), log);
+  const auto again = hycar::experiment::run_batch(s, 100, 3, 2, dir.file("two"), log);
   CHECK(again.completed == 0);
   CHECK(again.skipped == 3);
 }
@@ -124,7 +124,7 @@ TEST_CASE("a failing run is reported and the others go on", "[simulator][batch]"
       scenario_file(dir, "[controller]\ntype = plugin\nlibrary = " + std::string(HYCAR_PLUGIN_DIR) +
                              "/libwall_follower.so\nparameters = distance=abc\n"));
   std::ostringstream log;
-  const auto outcome = run_batch(s, 1, 2, 2, dir.file("out"), log);
+  const auto outcome = hycar::experiment::run_batch(s, 1, 2, 2, dir.file("out"), log);
   CHECK(outcome.failed == 2);
   CHECK_THAT(log.str(), Contains("run 0") && Contains("run 1"));
   CHECK(fs::exists(dir.file("out") / "summary.json"));

@@ -16,22 +16,24 @@ class GridMap;
 }
 
 namespace simrob3d {
-
 struct Scenario;
+}
+
+namespace hycar::experiment {
 
 // The localizer riding along a run: it reads the frames the controller reads and the map, never
-// the world, and is scored against ground truth (Table 1). It is the one piece of the simulator
-// that knows the localizer; the HyCAR controller will take it over.
-class LocalizationObserver final : public CycleObserver {
+// the world, and is scored against ground truth (Table 1). The simulator runs it without knowing
+// what it is; the HyCAR controller will carry the localizer itself.
+class LocalizationObserver final : public simrob3d::CycleObserver {
  public:
   // InputError naming the scenario file for options that only the map can refute (an initial
   // pose in a wall).
-  LocalizationObserver(const Scenario& scenario, const hycar::maps::GridMap& grid,
-                       const std::vector<RangeSensorSpec>& sensors, std::uint64_t seed);
+  LocalizationObserver(const simrob3d::Scenario& scenario, const hycar::maps::GridMap& grid,
+                       const std::vector<simrob3d::RangeSensorSpec>& sensors, std::uint64_t seed);
   ~LocalizationObserver() override;
 
   std::string csv_header() const override;
-  void observe(const CycleRecord& cycle, std::string& cells) override;
+  void observe(const simrob3d::CycleRecord& cycle, std::string& cells) override;
   void add_metrics(std::map<std::string, double>& metrics) const override;
   void write_files(const std::filesystem::path& dir) const override;
   std::vector<mrpt::math::TPose2D> figure_dots() const override { return estimates_; }
@@ -47,4 +49,4 @@ class LocalizationObserver final : public CycleObserver {
   std::string tum_;
 };
 
-}  // namespace simrob3d
+}  // namespace hycar::experiment

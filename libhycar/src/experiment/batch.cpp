@@ -1,4 +1,4 @@
-#include "simrob3d/batch.h"
+#include "hycar/experiment/batch.h"
 
 #include <nlohmann/json.hpp>
 
@@ -13,10 +13,10 @@
 #include "hycar/core/progress.h"
 #include "hycar/experiment/localization_plot.h"
 #include "hycar/experiment/localization_report.h"
+#include "hycar/experiment/scenario_run.h"
 #include "hycar/experiment/spread.h"
-#include "simrob3d/simulation.h"
 
-namespace simrob3d {
+namespace hycar::experiment {
 namespace fs = std::filesystem;
 
 namespace {
@@ -29,8 +29,8 @@ fs::path run_dir(const fs::path& out, int i) {
 
 }  // namespace
 
-BatchOutcome run_batch(const Scenario& scenario, std::uint64_t base_seed, int runs, int jobs,
-                       const fs::path& out, std::ostream& log) {
+BatchOutcome run_batch(const simrob3d::Scenario& scenario, std::uint64_t base_seed, int runs,
+                       int jobs, const fs::path& out, std::ostream& log) {
   hycar::ensure_writable_directory(out);
   BatchOutcome outcome;
   std::vector<std::string> errors(static_cast<std::size_t>(runs));
@@ -49,7 +49,7 @@ BatchOutcome run_batch(const Scenario& scenario, std::uint64_t base_seed, int ru
       }
       std::string error;
       try {
-        Simulation::run(scenario, base_seed + static_cast<std::uint64_t>(i), dir);
+        run_scenario(scenario, base_seed + static_cast<std::uint64_t>(i), dir);
       } catch (const std::exception& e) {
         error = e.what();
       }
@@ -98,7 +98,7 @@ BatchOutcome run_batch(const Scenario& scenario, std::uint64_t base_seed, int ru
   summary["failed"] = failed;
   std::string csv = "metric,mean,sd,min,max,n\n";
   for (const auto& [key, v] : values) {
-    const auto m = hycar::experiment::spread_of(v);
+    const auto m = spread_of(v);
     summary["metrics"][key] = {
         {"mean", m.mean}, {"sd", m.sd}, {"min", m.min}, {"max", m.max}, {"n", m.n}};
     char line[256];
@@ -111,17 +111,16 @@ BatchOutcome run_batch(const Scenario& scenario, std::uint64_t base_seed, int ru
   hycar::write_atomically(out / "summary.csv", [&](std::ostream& o) { o << csv; });
   if (values.count("loc_converged")) {
     hycar::write_atomically(out / "REPORT.md", [&](std::ostream& o) {
-      o << hycar::experiment::localization_report(scenario.name, values, finished);
+      o << localization_report(scenario.name, values, finished);
     });
     std::vector<std::vector<double>> tracks;
     for (int i = 0; i < runs; ++i) {
       if (errors[static_cast<std::size_t>(i)].empty())
-        tracks.push_back(hycar::experiment::read_position_errors(run_dir(out, i) / "cycles.csv"));
+        tracks.push_back(read_position_errors(run_dir(out, i) / "cycles.csv"));
     }
-    hycar::experiment::draw_localization_errors(out / "localization.png", tracks,
-                                                scenario.localizer.correct_xy);
+    draw_localization_errors(out / "localization.png", tracks, scenario.localizer.correct_xy);
   }
   return outcome;
 }
 
-}  // namespace simrob3d
+}  // namespace hycar::experiment

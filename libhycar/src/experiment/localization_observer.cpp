@@ -1,4 +1,4 @@
-#include "localization_observer.h"
+#include "hycar/experiment/localization_observer.h"
 
 #include <cmath>
 #include <cstdio>
@@ -6,10 +6,13 @@
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/input_error.h"
 #include "simrob3d/scenario.h"
-#include "simrob3d/simulation.h"
-#include "tum_line.h"
+#include "simrob3d/tum_line.h"
 
-namespace simrob3d {
+namespace hycar::experiment {
+
+using simrob3d::CycleRecord;
+using simrob3d::RangeSensorSpec;
+using simrob3d::Scenario;
 
 LocalizationObserver::LocalizationObserver(const Scenario& sc, const hycar::maps::GridMap& grid,
                                            const std::vector<RangeSensorSpec>& sensors,
@@ -69,7 +72,7 @@ void LocalizationObserver::observe(const CycleRecord& c, std::string& cells) {
       e.certainty, e.dispersion_xy, e.dispersion_theta, e.grouped, est.match, est.localized ? 1 : 0,
       est.particles, est.filtered.size(), est.renewed, est.relocalizing ? 1 : 0);
   cells += buf;
-  tum_ += tum_line(frame.time, e.pose);
+  tum_ += simrob3d::tum_line(frame.time, e.pose);
 }
 
 void LocalizationObserver::add_metrics(std::map<std::string, double>& metrics) const {
@@ -81,4 +84,4 @@ void LocalizationObserver::write_files(const std::filesystem::path& dir) const {
   hycar::write_atomically(dir / "trajectory_est.tum", [&](std::ostream& o) { o << tum_; });
 }
 
-}  // namespace simrob3d
+}  // namespace hycar::experiment

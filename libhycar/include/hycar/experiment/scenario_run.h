@@ -1,0 +1,16 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+
+#include "simrob3d/simulation.h"
+
+namespace hycar::experiment {
+
+// One run of a scenario as `hycar run` makes it: the simulation, with the localizer riding along
+// and scored against ground truth when [localizer] enabled is set.
+simrob3d::Simulation::Metrics run_scenario(const simrob3d::Scenario& scenario, std::uint64_t seed,
+                                           const std::filesystem::path& run_dir,
+                                           hycar::Progress* progress = nullptr);
+
+}  // namespace hycar::experiment
