@@ -8,11 +8,11 @@
 #include "hycar/core/progress.h"
 #include "hycar/core/version.h"
 #include "hycar/deliberative/planner_options.h"
+#include "hycar/experiment/experiment_scenario.h"
 #include "hycar/experiment/planning_experiment.h"
 #include "hycar/localizer/rawlog_options.h"
 #include "hycar/maps/environment.h"
 #include "hycar/maps/map_outputs.h"
-#include "simrob3d/scenario.h"
 
 namespace hycar::cli {
 
@@ -69,7 +69,7 @@ void add_map_options(CLI::App& app, MapOptions& options) {
 
 config::SchemaRegistry all_sections() {
   config::SchemaRegistry registry;
-  simrob3d::Scenario::register_sections(registry);
+  experiment::ExperimentScenario::register_sections(registry);
   registry.add(localizer::RawlogOptions::schema());
   registry.add(deliberative::PlannerOptions::schema());
   registry.add(experiment::PlanningOptions::schema());

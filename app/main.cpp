@@ -6,12 +6,12 @@
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/progress.h"
 #include "hycar/experiment/batch.h"
+#include "hycar/experiment/experiment_scenario.h"
 #include "hycar/experiment/scenario_run.h"
 #include "hycar/maps/environment.h"
 #include "hycar/maps/map_outputs.h"
 #include "localize_command.h"
 #include "plan_command.h"
-#include "simrob3d/scenario.h"
 
 namespace fs = std::filesystem;
 using namespace hycar;
@@ -54,14 +54,15 @@ int run_maps(const std::string& dxf_arg, const std::string& out_arg, const cli::
 // `hycar run`: one run of a scenario, recorded in its run directory.
 int run_scenario(const std::string& file, std::optional<std::uint64_t> seed,
                  const std::string& out_arg) {
-  const auto scenario = simrob3d::Scenario::load(file);
+  const auto experiment_scenario = experiment::ExperimentScenario::load(file);
+  const simrob3d::Scenario& scenario = experiment_scenario.sim;
   const std::uint64_t s = seed.value_or(static_cast<std::uint64_t>(scenario.run.seed));
   const fs::path out = out_arg.empty()
                            ? fs::path("results") / scenario.name / ("seed-" + std::to_string(s))
                            : fs::path(out_arg);
   check_directory_creatable(out);
   Progress progress("run " + scenario.name, static_cast<std::size_t>(scenario.run.cycles));
-  const auto metrics = experiment::run_scenario(scenario, s, out, &progress);
+  const auto metrics = experiment::run_scenario(experiment_scenario, s, out, &progress);
   progress.finish();
   std::printf(
       "%s seed %llu: %d cycles, %.2f m driven, %.0f collisions, odometry drift %.3f m -> %s\n",
@@ -74,11 +75,12 @@ int run_scenario(const std::string& file, std::optional<std::uint64_t> seed,
 // `hycar batch`: many seeds in parallel, with a summary.
 int run_batch(const std::string& file, std::optional<std::uint64_t> seed, int runs, int jobs,
               const std::string& out_arg) {
-  const auto scenario = simrob3d::Scenario::load(file);
+  const auto experiment_scenario = experiment::ExperimentScenario::load(file);
+  const simrob3d::Scenario& scenario = experiment_scenario.sim;
   const std::uint64_t base = seed.value_or(static_cast<std::uint64_t>(scenario.run.seed));
   const fs::path out = out_arg.empty() ? fs::path("results") / scenario.name : fs::path(out_arg);
   check_directory_creatable(out);
-  const auto outcome = experiment::run_batch(scenario, base, runs, jobs, out, std::cerr);
+  const auto outcome = experiment::run_batch(experiment_scenario, base, runs, jobs, out, std::cerr);
   std::printf("%s: %d runs done, %d already finished, %d failed -> %s\n", scenario.name.c_str(),
               outcome.completed, outcome.skipped, outcome.failed,
               (out / "summary.csv").string().c_str());

@@ -132,8 +132,8 @@ int run_plan(const PlanArgs& args) {
     deliberative::PlannerOptions o = setup.planner;
     o.type = t;
     auto planner = deliberative::GlobalPlanner::create(o, map);
-    deliberative::PlanRecord r{deliberative::to_string(t), planner->plan({start, goal, overlay}),
-                               {}, {}};
+    deliberative::PlanRecord r{
+        deliberative::to_string(t), planner->plan({start, goal, overlay}), {}, {}};
     r.expanded = planner->last_expanded();
     if (auto* h = dynamic_cast<deliberative::HierarchicalPlanner*>(planner.get()))
       r.reduced_cells = h->last_reduced_cells();

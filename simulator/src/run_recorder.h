@@ -5,7 +5,9 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -41,7 +43,8 @@ class RunRecorder {
 
   void write(const std::filesystem::path& run_dir, const Scenario& scenario, std::uint64_t seed,
              const std::string& controller, const std::map<std::string, double>& metrics,
-             double wall_s, const hycar::maps::Environment& env, const World& world) const;
+             double wall_s, const hycar::maps::Environment& env, const World& world,
+             const std::function<void(std::ostream&)>& write_config) const;
 
  private:
   const std::vector<RangeSensorSpec>& sensors_;

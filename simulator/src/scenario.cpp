@@ -260,8 +260,6 @@ void Scenario::register_sections(hycar::config::SchemaRegistry& registry) {
       .add(InfraredOptions::schema())
       .add(LaserOptions::schema())
       .add(ControllerOptions::schema())
-      .add(hycar::localizer::LocalizerOptions::schema())
-      .add(hycar::localizer::SonarModelOptions::schema())
       .add_family(ObstacleOptions::schema())
       .add_family(EventOptions::schema());
 }
@@ -271,7 +269,11 @@ Scenario Scenario::load(const std::filesystem::path& path) {
   hycar::config::SchemaRegistry registry;
   register_sections(registry);
   registry.check_sections(file);
+  return from_file(file, path);
+}
 
+Scenario Scenario::from_file(const hycar::config::ConfigFile& file,
+                             const std::filesystem::path& path) {
   Scenario sc;
   sc.file = path.string();
   sc.name = path.stem().string();
@@ -283,16 +285,6 @@ Scenario Scenario::load(const std::filesystem::path& path) {
   sc.infrared = InfraredOptions::schema().load(file);
   sc.laser = LaserOptions::schema().load(file);
   sc.controller = ControllerOptions::schema().load(file);
-  sc.localizer = hycar::localizer::LocalizerOptions::schema().load(file);
-  sc.sonar_model = hycar::localizer::SonarModelOptions::schema().load(file);
-  // The cross-key checks, reported at the offending line of this file.
-  try {
-    sc.sonar_model.validate();
-    if (sc.localizer.enabled)
-      sc.localizer.validate();
-  } catch (const hycar::InputError& e) {
-    file.fail(e.where().section, e.where().key, e.problem());
-  }
   for (const auto& section : file.sections()) {
     if (section.rfind("obstacle.", 0) == 0) {
       const ObstacleOptions o = ObstacleOptions::schema().load(file, section);
@@ -392,10 +384,6 @@ void Scenario::write(std::ostream& out) const {
   LaserOptions::schema().write(out, laser);
   out << "\n";
   ControllerOptions::schema().write(out, controller);
-  out << "\n";
-  hycar::localizer::LocalizerOptions::schema().write(out, localizer);
-  out << "\n";
-  hycar::localizer::SonarModelOptions::schema().write(out, sonar_model);
   for (const auto& o : obstacles) {
     ObstacleOptions opt;
     opt.shape = o.shape;

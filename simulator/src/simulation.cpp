@@ -102,7 +102,8 @@ SR3_RobotInfo robot_info(const Scenario& sc, const std::vector<SR3_SensorInfo>& 
 
 Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, const fs::path& run_dir,
                                     hycar::Progress* progress,
-                                    const ObserverFactory& make_observers) {
+                                    const ObserverFactory& make_observers,
+                                    const std::function<void(std::ostream&)>& write_config) {
   const auto wall_start = std::chrono::steady_clock::now();
   const auto env = hycar::maps::Environment::build(sc.resolve(sc.world.map), sc.maps, false);
   World world;
@@ -181,7 +182,9 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
   m["driver_uses_ground_truth"] = sc.controller.type == ControllerType::Trajectory ? 1.0 : 0.0;
   for (const CycleObserver* o : observers)
     o->add_metrics(m);
-  recorder.write(run_dir, sc, seed, controller->name(), m, wall_s, env, world);
+  recorder.write(
+      run_dir, sc, seed, controller->name(), m, wall_s, env, world,
+      write_config ? write_config : [&sc](std::ostream& o) { sc.write(o); });
   return m;
 }
 

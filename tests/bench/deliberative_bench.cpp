@@ -77,8 +77,8 @@ void bench_scenario(const char* file) {
     deliberative::PlannerOptions o = sc.planner;
     o.type = t;
     auto planner = deliberative::GlobalPlanner::create(o, map);
-    const std::string name =
-        sc.name + ": " + deliberative::to_string(t) + ", all " + std::to_string(tasks.size()) + " tasks";
+    const std::string name = sc.name + ": " + deliberative::to_string(t) + ", all " +
+                             std::to_string(tasks.size()) + " tasks";
     BENCHMARK(name.c_str()) {
       double length = 0;
       for (const auto& task : tasks)

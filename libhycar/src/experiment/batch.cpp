@@ -29,13 +29,13 @@ fs::path run_dir(const fs::path& out, int i) {
 
 }  // namespace
 
-BatchOutcome run_batch(const simrob3d::Scenario& scenario, std::uint64_t base_seed, int runs,
+BatchOutcome run_batch(const ExperimentScenario& scenario, std::uint64_t base_seed, int runs,
                        int jobs, const fs::path& out, std::ostream& log) {
   hycar::ensure_writable_directory(out);
   BatchOutcome outcome;
   std::vector<std::string> errors(static_cast<std::size_t>(runs));
   std::mutex mutex;
-  hycar::Progress progress("batch " + scenario.name, static_cast<std::size_t>(runs));
+  hycar::Progress progress("batch " + scenario.sim.name, static_cast<std::size_t>(runs));
   std::atomic<int> next{0};
   auto worker = [&] {
     for (int i = next++; i < runs; i = next++) {
@@ -91,7 +91,7 @@ BatchOutcome run_batch(const simrob3d::Scenario& scenario, std::uint64_t base_se
     ++finished;
   }
   nlohmann::json summary;
-  summary["scenario"] = scenario.file;
+  summary["scenario"] = scenario.sim.file;
   summary["base_seed"] = base_seed;
   summary["runs"] = runs;
   summary["finished"] = finished;
@@ -111,7 +111,7 @@ BatchOutcome run_batch(const simrob3d::Scenario& scenario, std::uint64_t base_se
   hycar::write_atomically(out / "summary.csv", [&](std::ostream& o) { o << csv; });
   if (values.count("loc_converged")) {
     hycar::write_atomically(out / "REPORT.md", [&](std::ostream& o) {
-      o << localization_report(scenario.name, values, finished);
+      o << localization_report(scenario.sim.name, values, finished);
     });
     std::vector<std::vector<double>> tracks;
     for (int i = 0; i < runs; ++i) {

@@ -5,16 +5,16 @@
 
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/input_error.h"
-#include "simrob3d/scenario.h"
+#include "hycar/experiment/experiment_scenario.h"
 #include "simrob3d/tum_line.h"
 
 namespace hycar::experiment {
 
 using simrob3d::CycleRecord;
 using simrob3d::RangeSensorSpec;
-using simrob3d::Scenario;
 
-LocalizationObserver::LocalizationObserver(const Scenario& sc, const hycar::maps::GridMap& grid,
+LocalizationObserver::LocalizationObserver(const ExperimentScenario& sc,
+                                           const hycar::maps::GridMap& grid,
                                            const std::vector<RangeSensorSpec>& sensors,
                                            std::uint64_t seed) {
   for (const auto& s : sensors) {
@@ -38,7 +38,7 @@ LocalizationObserver::LocalizationObserver(const Scenario& sc, const hycar::maps
     if (!e.where().file.empty())
       throw;
     hycar::InputLocation where = e.where();
-    where.file = sc.file;
+    where.file = sc.sim.file;
     throw hycar::InputError(where, e.problem());
   }
   score_ = std::make_unique<hycar::experiment::LocalizationScore>(hycar::experiment::ScoringOptions{

@@ -249,7 +249,8 @@ const LocalizerState& Localizer::update(const Odometry& odometry,
     }
     const double share = w_slow_ > 0 ? std::max(0.0, 1.0 - w_fast_ / w_slow_) : 0.0;
     renew(static_cast<int>(std::lround(share * static_cast<double>(pdf_->size()))));
-  } else if (scored && options_.renewal == Renewal::Fixed && !state_.localized && !state_.relocalizing) {
+  } else if (scored && options_.renewal == Renewal::Fixed && !state_.localized &&
+             !state_.relocalizing) {
     renew(static_cast<int>(
         std::lround(options_.renewal_fraction * static_cast<double>(pdf_->size()))));
   }

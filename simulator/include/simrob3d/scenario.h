@@ -7,8 +7,6 @@
 
 #include "hycar/config/config_file.h"
 #include "hycar/config/schema_registry.h"
-#include "hycar/localizer/localizer_options.h"
-#include "hycar/localizer/sonar_model_options.h"
 #include "hycar/maps/maps_config.h"
 #include "simrob3d/kinematics.h"
 #include "simrob3d/model_import.h"
@@ -136,14 +134,17 @@ struct Scenario {
   InfraredOptions infrared;
   LaserOptions laser;
   ControllerOptions controller;
-  hycar::localizer::LocalizerOptions localizer;
-  hycar::localizer::SonarModelOptions sonar_model;
   std::vector<ObstacleSpec> obstacles;
   std::vector<ObstacleEvent> events;
   std::vector<mrpt::math::TPoint2D> trajectory;  // [controller] waypoints, parsed
 
-  // Throws hycar::InputError naming the file, section and key for anything wrong.
+  // Throws hycar::InputError naming the file, section and key for anything wrong; a section the
+  // simulator does not know is refused.
   static Scenario load(const std::filesystem::path& path);
+  // The simulator's sections of a file whose sections the caller has checked (a scenario that
+  // also configures what rides along, such as the localizer).
+  static Scenario from_file(const hycar::config::ConfigFile& file,
+                            const std::filesystem::path& path);
   static void register_sections(hycar::config::SchemaRegistry& registry);
   void write(std::ostream& out) const;
 

@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -44,9 +45,11 @@ class Simulation {
  public:
   using Metrics = std::map<std::string, double>;
 
+  // `write_config` writes the run's config.ini; by default the scenario's own dump.
   static Metrics run(const Scenario& scenario, std::uint64_t seed,
                      const std::filesystem::path& run_dir, hycar::Progress* progress = nullptr,
-                     const ObserverFactory& observers = {});
+                     const ObserverFactory& observers = {},
+                     const std::function<void(std::ostream&)>& write_config = {});
 };
 
 // Per-module generators drawn from one run seed, so that adding a draw in one module does not

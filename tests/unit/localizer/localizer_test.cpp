@@ -420,7 +420,8 @@ TEST_CASE("localizer: KLD sampling shrinks the cloud once localized", "[localize
   const Rig& r = rig();
   LocalizerOptions o = global_options(2000);
   o.kld = true;
-  o.resampling = hycar::localizer::Resampling::Multinomial;  // what MRPT's adaptive sample size requires
+  o.resampling =
+      hycar::localizer::Resampling::Multinomial;  // what MRPT's adaptive sample size requires
   o.kld_min_particles = 200;
   o.kld_max_particles = 3000;
   Localizer loc(o, SonarModelOptions{}, r.grid, hycar::test::sonar_ring(), 1);

@@ -5,6 +5,7 @@
 
 #include "hycar/core/input_error.h"
 #include "hycar/experiment/batch.h"
+#include "hycar/experiment/experiment_scenario.h"
 #include "simrob3d/scenario.h"
 #include "simrob3d/simulation.h"
 #include "support/temp_dir.h"
@@ -99,7 +100,7 @@ TEST_CASE("a run writes its directory, and the same seed gives the same bytes",
 
 TEST_CASE("batch runs give the same files whatever the number of jobs", "[simulator][batch]") {
   hycar::test::TempDir dir;
-  const Scenario s = Scenario::load(scenario_file(dir, kLoop));
+  const auto s = hycar::experiment::ExperimentScenario::load(scenario_file(dir, kLoop));
   std::ostringstream log;
   const auto one = hycar::experiment::run_batch(s, 100, 3, 1, dir.file("one"), log);
   const auto two = hycar::experiment::run_batch(s, 100, 3, 2, dir.file("two"), log);
@@ -120,7 +121,7 @@ TEST_CASE("batch runs give the same files whatever the number of jobs", "[simula
 TEST_CASE("a failing run is reported and the others go on", "[simulator][batch]") {
   hycar::test::TempDir dir;
   // The plug-in refuses bad parameters, so every run fails at start; the batch still finishes.
-  const Scenario s = Scenario::load(
+  const auto s = hycar::experiment::ExperimentScenario::load(
       scenario_file(dir, "[controller]\ntype = plugin\nlibrary = " + std::string(HYCAR_PLUGIN_DIR) +
                              "/libwall_follower.so\nparameters = distance=abc\n"));
   std::ostringstream log;

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <ostream>
 
-#include "simrob3d/scenario.h"
+#include "hycar/experiment/experiment_scenario.h"
 
 namespace hycar::experiment {
 
@@ -19,7 +19,7 @@ struct BatchOutcome {
 // mean and standard deviation of every metric over the finished runs, and for localization
 // runs REPORT.md, the batch as a row of the paper's Table 1, and localization.png, every run's
 // position error over the cycles.
-BatchOutcome run_batch(const simrob3d::Scenario& scenario, std::uint64_t base_seed, int runs,
+BatchOutcome run_batch(const ExperimentScenario& scenario, std::uint64_t base_seed, int runs,
                        int jobs, const std::filesystem::path& out, std::ostream& log);
 
 }  // namespace hycar::experiment

@@ -15,11 +15,9 @@ namespace hycar::maps {
 class GridMap;
 }
 
-namespace simrob3d {
-struct Scenario;
-}
-
 namespace hycar::experiment {
+
+struct ExperimentScenario;
 
 // The localizer riding along a run: it reads the frames the controller reads and the map, never
 // the world, and is scored against ground truth (Table 1). The simulator runs it without knowing
@@ -28,7 +26,7 @@ class LocalizationObserver final : public simrob3d::CycleObserver {
  public:
   // InputError naming the scenario file for options that only the map can refute (an initial
   // pose in a wall).
-  LocalizationObserver(const simrob3d::Scenario& scenario, const hycar::maps::GridMap& grid,
+  LocalizationObserver(const ExperimentScenario& scenario, const hycar::maps::GridMap& grid,
                        const std::vector<simrob3d::RangeSensorSpec>& sensors, std::uint64_t seed);
   ~LocalizationObserver() override;
 

@@ -3,13 +3,14 @@
 #include <cstdint>
 #include <filesystem>
 
+#include "hycar/experiment/experiment_scenario.h"
 #include "simrob3d/simulation.h"
 
 namespace hycar::experiment {
 
 // One run of a scenario as `hycar run` makes it: the simulation, with the localizer riding along
 // and scored against ground truth when [localizer] enabled is set.
-simrob3d::Simulation::Metrics run_scenario(const simrob3d::Scenario& scenario, std::uint64_t seed,
+simrob3d::Simulation::Metrics run_scenario(const ExperimentScenario& scenario, std::uint64_t seed,
                                            const std::filesystem::path& run_dir,
                                            hycar::Progress* progress = nullptr);
 

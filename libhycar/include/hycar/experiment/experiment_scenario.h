@@ -1,0 +1,28 @@
+#pragma once
+
+#include <filesystem>
+#include <ostream>
+
+#include "hycar/config/schema_registry.h"
+#include "hycar/localizer/localizer_options.h"
+#include "hycar/localizer/sonar_model_options.h"
+#include "simrob3d/scenario.h"
+
+namespace hycar::experiment {
+
+// A scenario file as the experiments read it: what SimRob3D simulates, plus what rides along on
+// the robot's side of the controller boundary and is scored ([localizer], [sonar_model]). The
+// simulator reads only its own part.
+struct ExperimentScenario {
+  simrob3d::Scenario sim;
+  localizer::LocalizerOptions localizer;
+  localizer::SonarModelOptions sonar_model;
+
+  // Throws InputError naming the file, section and key for anything wrong.
+  static ExperimentScenario load(const std::filesystem::path& path);
+  static void register_sections(config::SchemaRegistry& registry);
+  // The effective configuration: the simulator's sections, then the localizer's.
+  void write(std::ostream& out) const;
+};
+
+}  // namespace hycar::experiment

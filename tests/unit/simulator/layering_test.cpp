@@ -1,0 +1,64 @@
+// The layers point one way (ARCHITECTURE.md): SimRob3D knows the world and the controller ABI,
+// never HyCAR's brain, so that a real robot can replace it; and HyCAR's modules do not know the
+// simulator, only the experiments above both do.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kSource = HYCAR_SOURCE_DIR;
+
+// "file:line: text" for every include under `dir` that matches `forbidden`.
+std::vector<std::string> includes_matching(const fs::path& dir, const std::regex& forbidden) {
+  std::vector<std::string> found;
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    const auto ext = entry.path().extension();
+    if (!entry.is_regular_file() || (ext != ".h" && ext != ".cpp" && ext != ".c"))
+      continue;
+    std::ifstream in(entry.path());
+    std::string line;
+    for (int n = 1; std::getline(in, line); ++n) {
+      if (std::regex_search(line, forbidden))
+        found.push_back(entry.path().string() + ":" + std::to_string(n) + ": " + line);
+    }
+  }
+  return found;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "layering: the simulator includes nothing of the localizer, experiments or control "
+    "layers",
+    "[layering]") {
+  const std::regex brain(
+      R"(#\s*include\s*["<]hycar/(localizer|experiment|deliberative|blackboard|vital|functional|controller)/)");
+  const auto found = includes_matching(kSource / "simulator", brain);
+  for (const auto& f : found)
+    UNSCOPED_INFO(f);
+  CHECK(found.empty());
+}
+
+TEST_CASE("layering: HyCAR's modules do not include the simulator", "[layering]") {
+  const std::regex simulator(R"(#\s*include\s*["<]simrob3d/)");
+  std::vector<std::string> found;
+  for (const char* module : {"core", "config", "maps", "localizer", "deliberative", "blackboard"}) {
+    for (const char* part : {"include/hycar", "src"}) {
+      const fs::path dir = kSource / "libhycar" / part / module;
+      if (!fs::exists(dir))
+        continue;
+      const auto more = includes_matching(dir, simulator);
+      found.insert(found.end(), more.begin(), more.end());
+    }
+  }
+  for (const auto& f : found)
+    UNSCOPED_INFO(f);
+  CHECK(found.empty());
+}
