@@ -9,8 +9,10 @@ uint32_t sr3_controller_api_version(void) {
 /* Any non-null handle will do: nothing is ever stored in it. */
 static char instance;
 
-void* sr3_controller_create(const SR3_RobotInfo* robot) {
+void* sr3_controller_create_v2(const SR3_RobotInfo* robot, char* error, uint32_t size) {
   (void)robot;
+  (void)error;
+  (void)size;
   return &instance;
 }
 

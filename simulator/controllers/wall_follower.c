@@ -10,6 +10,9 @@
  * backs out when it is about to touch it. An arc to the right finds the wall again after an
  * outside corner. Everything it remembers lives in the struct create() returns.
  *
+ * It speaks ABI version 2: a refused start (bad parameters, a robot it cannot follow a wall with)
+ * says why through sr3_controller_create_v2's error buffer, and the host prints that.
+ *
  * Step returns 0; 1 for a null argument; 2 for a reading from a sensor or beam the robot did not
  * declare, 3 for a reading that is not a number: both mean host and controller disagree about
  * the robot. */
@@ -82,7 +85,7 @@ static int on_right_side(const Ray* r) {
   return fabs(r->axis + WF_PI / 2) <= WF_PI / 4 + 1e-9;
 }
 
-static int parse_parameters(WallFollower* wf, const char* text) {
+static int parse_parameters(WallFollower* wf, const char* text, char* error, uint32_t size) {
   const char* p = text != NULL ? text : "";
   for (;;) {
     char key[32], value[64], *end = NULL;
@@ -93,13 +96,13 @@ static int parse_parameters(WallFollower* wf, const char* text) {
     if (*p == '\0')
       return 1;
     if (sscanf(p, "%31[^= \t\n]=%63s%n", key, value, &used) != 2 || used == 0) {
-      fprintf(stderr, "wall_follower: parameters must be key=value, got \"%s\"\n", p);
+      snprintf(error, size, "parameters must be key=value, got \"%s\"", p);
       return 0;
     }
     p += used;
     v = strtod(value, &end);
     if (*end != '\0' || !isfinite(v) || v <= 0) {
-      fprintf(stderr, "wall_follower: %s must be a positive number, got \"%s\"\n", key, value);
+      snprintf(error, size, "%s must be a positive number, got \"%s\"", key, value);
       return 0;
     }
     if (strcmp(key, "distance") == 0) {
@@ -107,7 +110,7 @@ static int parse_parameters(WallFollower* wf, const char* text) {
     } else if (strcmp(key, "speed") == 0) {
       wf->cruise = v;
     } else {
-      fprintf(stderr, "wall_follower: unknown parameter \"%s\" (known: distance, speed)\n", key);
+      snprintf(error, size, "unknown parameter \"%s\" (known: distance, speed)", key);
       return 0;
     }
   }
@@ -179,23 +182,27 @@ uint32_t sr3_controller_api_version(void) {
   return SR3_CONTROLLER_API_VERSION;
 }
 
-void* sr3_controller_create(const SR3_RobotInfo* robot) {
+void* sr3_controller_create_v2(const SR3_RobotInfo* robot, char* error, uint32_t size) {
   WallFollower* wf;
   int has_side = 0;
-  if (robot == NULL || robot->api_version != SR3_CONTROLLER_API_VERSION)
+  if (robot == NULL || robot->api_version != SR3_CONTROLLER_API_VERSION) {
+    snprintf(error, size, "host speaks another controller ABI version");
     return NULL;
+  }
   if (robot->kinematics != SR3_DIFFERENTIAL && robot->kinematics != SR3_ACKERMANN) {
-    fprintf(stderr, "wall_follower: unknown kinematics %d\n", (int)robot->kinematics);
+    snprintf(error, size, "unknown kinematics %d", (int)robot->kinematics);
     return NULL;
   }
   if (!(robot->max_speed > 0) || !(robot->max_turn > 0) ||
       (robot->kinematics == SR3_ACKERMANN && !(robot->wheelbase > 0))) {
-    fprintf(stderr, "wall_follower: the robot needs positive max_speed, max_turn and wheelbase\n");
+    snprintf(error, size, "the robot needs positive max_speed, max_turn and wheelbase");
     return NULL;
   }
   wf = calloc(1, sizeof *wf);
-  if (wf == NULL)
+  if (wf == NULL) {
+    snprintf(error, size, "out of memory");
     return NULL;
+  }
   wf->kinematics = robot->kinematics;
   wf->wheelbase = robot->wheelbase;
   wf->max_turn = robot->max_turn;
@@ -204,15 +211,20 @@ void* sr3_controller_create(const SR3_RobotInfo* robot) {
   wf->distance = 0.10;
   wf->cruise = 0.1;
   /* The sensor table is only valid during this call, so it is copied. */
-  if (!parse_parameters(wf, robot->parameters) || robot->sensor_count < 0 ||
-      (robot->sensor_count > 0 && robot->sensors == NULL) || !build_rays(wf, robot)) {
+  if (!parse_parameters(wf, robot->parameters, error, size)) {
+    destroy(wf);
+    return NULL;
+  }
+  if (robot->sensor_count < 0 || (robot->sensor_count > 0 && robot->sensors == NULL) ||
+      !build_rays(wf, robot)) {
+    snprintf(error, size, "the robot's sensor table is invalid");
     destroy(wf);
     return NULL;
   }
   for (int32_t i = 0; i < wf->ray_count; ++i)
     has_side |= on_right_side(&wf->rays[i]);
   if (!has_side) {
-    fprintf(stderr, "wall_follower: the robot has no range sensor looking right\n");
+    snprintf(error, size, "the robot has no range sensor looking right");
     destroy(wf);
     return NULL;
   }

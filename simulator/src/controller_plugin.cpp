@@ -76,18 +76,20 @@ std::unique_ptr<ControllerPlugin> ControllerPlugin::load(const std::filesystem::
   if (version == nullptr)
     refuse(library, "missing entry point sr3_controller_api_version; not a SimRob3D controller");
   const uint32_t theirs = as_function<VersionFn>(version)();
-  if (theirs != SR3_CONTROLLER_API_VERSION) {
+  if (theirs < SR3_CONTROLLER_API_MIN_VERSION || theirs > SR3_CONTROLLER_API_VERSION) {
     refuse(library, "controller ABI version " + std::to_string(theirs) + ", but this host needs " +
+                        std::to_string(SR3_CONTROLLER_API_MIN_VERSION) + " to " +
                         std::to_string(SR3_CONTROLLER_API_VERSION) + "; rebuild it against " +
                         "this controller_api.h");
   }
 
-  void* create = lookup(handle.get(), "sr3_controller_create");
+  const char* create_name = theirs >= 2 ? "sr3_controller_create_v2" : "sr3_controller_create";
+  void* create = lookup(handle.get(), create_name);
   void* step = lookup(handle.get(), "sr3_controller_step");
   void* destroy = lookup(handle.get(), "sr3_controller_destroy");
   std::vector<std::string> missing;
   if (create == nullptr)
-    missing.push_back("sr3_controller_create");
+    missing.push_back(create_name);
   if (step == nullptr)
     missing.push_back("sr3_controller_step");
   if (destroy == nullptr)
@@ -100,14 +102,23 @@ std::unique_ptr<ControllerPlugin> ControllerPlugin::load(const std::filesystem::
            (missing.size() == 1 ? "missing entry point " : "missing entry points ") + names);
   }
 
-  return std::unique_ptr<ControllerPlugin>(
-      new ControllerPlugin(library, handle.release(), as_function<CreateFn>(create),
-                           as_function<StepFn>(step), as_function<DestroyFn>(destroy)));
+  const bool v2 = theirs >= 2;
+  return std::unique_ptr<ControllerPlugin>(new ControllerPlugin(
+      library, handle.release(), theirs, v2 ? nullptr : as_function<CreateFn>(create),
+      v2 ? as_function<CreateV2Fn>(create) : nullptr, as_function<StepFn>(step),
+      as_function<DestroyFn>(destroy)));
 }
 
-ControllerPlugin::ControllerPlugin(std::filesystem::path path, void* library, CreateFn create,
-                                   StepFn step, DestroyFn destroy)
-    : path_(std::move(path)), library_(library), create_(create), step_(step), destroy_(destroy) {}
+ControllerPlugin::ControllerPlugin(std::filesystem::path path, void* library, uint32_t version,
+                                   CreateFn create, CreateV2Fn create_v2, StepFn step,
+                                   DestroyFn destroy)
+    : path_(std::move(path)),
+      library_(library),
+      version_(version),
+      create_(create),
+      create_v2_(create_v2),
+      step_(step),
+      destroy_(destroy) {}
 
 ControllerPlugin::~ControllerPlugin() {
   release();
@@ -116,7 +127,9 @@ ControllerPlugin::~ControllerPlugin() {
 ControllerPlugin::ControllerPlugin(ControllerPlugin&& other) noexcept
     : path_(std::move(other.path_)),
       library_(std::exchange(other.library_, nullptr)),
+      version_(other.version_),
       create_(std::exchange(other.create_, nullptr)),
+      create_v2_(std::exchange(other.create_v2_, nullptr)),
       step_(std::exchange(other.step_, nullptr)),
       destroy_(std::exchange(other.destroy_, nullptr)),
       instance_(std::exchange(other.instance_, nullptr)) {}
@@ -126,7 +139,9 @@ ControllerPlugin& ControllerPlugin::operator=(ControllerPlugin&& other) noexcept
     release();
     path_ = std::move(other.path_);
     library_ = std::exchange(other.library_, nullptr);
+    version_ = other.version_;
     create_ = std::exchange(other.create_, nullptr);
+    create_v2_ = std::exchange(other.create_v2_, nullptr);
     step_ = std::exchange(other.step_, nullptr);
     destroy_ = std::exchange(other.destroy_, nullptr);
     instance_ = std::exchange(other.instance_, nullptr);
@@ -152,6 +167,21 @@ void ControllerPlugin::start(const SR3_RobotInfo& robot) {
   info.api_version = SR3_CONTROLLER_API_VERSION;
   if (info.parameters == nullptr)
     info.parameters = "";
+  if (info.config == nullptr)
+    info.config = "";
+  if (create_v2_ != nullptr) {
+    char reason[512] = {0};
+    instance_ = create_v2_(&info, reason, sizeof reason);
+    reason[sizeof reason - 1] = '\0';
+    if (instance_ == nullptr) {
+      std::string text = reason;
+      if (const auto eol = text.find_first_of("\r\n"); eol != std::string::npos)
+        text.resize(eol);
+      refuse(path_, "controller refused to start: " +
+                        (text.empty() ? std::string("it gave no reason") : text));
+    }
+    return;
+  }
   instance_ = create_(&info);
   if (instance_ == nullptr) {
     refuse(path_,

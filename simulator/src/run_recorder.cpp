@@ -160,7 +160,7 @@ void RunRecorder::record(const CycleRecord& c, const std::string& observer_cells
 void RunRecorder::write(const fs::path& run_dir, const Scenario& sc, std::uint64_t seed,
                         const std::string& controller, const std::map<std::string, double>& m,
                         double wall_s, const hycar::maps::Environment& env, const World& world,
-                        const std::function<void(std::ostream&)>& write_config) const {
+                        const std::string& config) const {
   nlohmann::json j;
   j["scenario"] = sc.file;
   j["seed"] = seed;
@@ -178,7 +178,7 @@ void RunRecorder::write(const fs::path& run_dir, const Scenario& sc, std::uint64
 
   hycar::ensure_writable_directory(run_dir);
   hycar::write_all_or_nothing(run_dir, [&](const fs::path& dir) {
-    hycar::write_atomically(dir / "config.ini", write_config);
+    hycar::write_atomically(dir / "config.ini", [&](std::ostream& o) { o << config; });
     hycar::write_atomically(dir / "seed", [&](std::ostream& o) { o << seed << "\n"; });
     hycar::write_atomically(dir / "cycles.csv", [&](std::ostream& o) { o << csv_; });
     hycar::write_atomically(dir / "trajectory_true.tum", [&](std::ostream& o) { o << tum_true_; });

@@ -44,7 +44,7 @@ class RunRecorder {
   void write(const std::filesystem::path& run_dir, const Scenario& scenario, std::uint64_t seed,
              const std::string& controller, const std::map<std::string, double>& metrics,
              double wall_s, const hycar::maps::Environment& env, const World& world,
-             const std::function<void(std::ostream&)>& write_config) const;
+             const std::string& config) const;
 
  private:
   const std::vector<RangeSensorSpec>& sensors_;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <sstream>
 
 #include "hycar/core/progress.h"
 #include "hycar/maps/environment.h"
@@ -78,9 +79,10 @@ std::unique_ptr<Controller> make_controller(const Scenario& sc, const World& wor
   throw std::logic_error("simulation: unhandled controller type");
 }
 
-// What the controller is told of the robot; `infos` must outlive the call to start().
+// What the controller is told of the robot; `infos` and `config` must outlive the call to
+// start().
 SR3_RobotInfo robot_info(const Scenario& sc, const std::vector<SR3_SensorInfo>& infos,
-                         std::uint64_t seed) {
+                         const std::string& config, std::uint64_t seed) {
   SR3_RobotInfo robot{};
   robot.api_version = SR3_CONTROLLER_API_VERSION;
   robot.kinematics =
@@ -95,6 +97,7 @@ SR3_RobotInfo robot_info(const Scenario& sc, const std::vector<SR3_SensorInfo>& 
   robot.sensor_count = static_cast<int32_t>(infos.size());
   robot.sensors = infos.data();
   robot.parameters = sc.controller.parameters.c_str();
+  robot.config = config.c_str();
   return robot;
 }
 
@@ -114,8 +117,13 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
   std::vector<SR3_SensorInfo> infos;
   for (const auto& s : sensors)
     infos.push_back(s.info());
+  // The run's effective configuration, for config.ini and for a controller that reads it.
+  const std::function<void(std::ostream&)> write =
+      write_config ? write_config : [&sc](std::ostream& o) { sc.write(o); };
+  std::ostringstream config;
+  write(config);
   const std::unique_ptr<Controller> controller = make_controller(sc, world);
-  controller->start(robot_info(sc, infos, seed));
+  controller->start(robot_info(sc, infos, config.str(), seed));
 
   std::mt19937_64 actuators(module_seed(seed, kActuators));
   std::mt19937_64 encoders(module_seed(seed, kEncoders));
@@ -182,9 +190,7 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
   m["driver_uses_ground_truth"] = sc.controller.type == ControllerType::Trajectory ? 1.0 : 0.0;
   for (const CycleObserver* o : observers)
     o->add_metrics(m);
-  recorder.write(
-      run_dir, sc, seed, controller->name(), m, wall_s, env, world,
-      write_config ? write_config : [&sc](std::ostream& o) { sc.write(o); });
+  recorder.write(run_dir, sc, seed, controller->name(), m, wall_s, env, world, config.str());
   return m;
 }
 

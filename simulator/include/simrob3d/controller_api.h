@@ -1,4 +1,4 @@
-/* SimRob3D controller ABI, version 1: the only contract between the simulator (or a real robot)
+/* SimRob3D controller ABI, version 2: the only contract between the simulator (or a real robot)
  * and a controller (paper §3, Get_Sensors / Send_Command).
  *
  * A controller is a shared library exporting the four functions below with C linkage. Each
@@ -17,7 +17,11 @@
 extern "C" {
 #endif
 
-#define SR3_CONTROLLER_API_VERSION 1u
+#define SR3_CONTROLLER_API_VERSION 2u
+/* The oldest version a host still loads. Version 2 added SR3_RobotInfo.config at the end of the
+ * struct (a version 1 controller never reads it) and sr3_controller_create_v2, through which a
+ * controller says why it refuses to start. */
+#define SR3_CONTROLLER_API_MIN_VERSION 1u
 
 typedef enum SR3_SensorKind { SR3_SONAR = 1, SR3_INFRARED = 2, SR3_LASER = 3 } SR3_SensorKind;
 
@@ -45,6 +49,9 @@ typedef struct SR3_RobotInfo {
   int32_t sensor_count;
   const SR3_SensorInfo* sensors;
   const char* parameters; /* the scenario's [controller] parameters line, "" if none */
+  /* Version 2: the run's whole effective configuration, as INI text ("" if the host has none),
+   * for a controller that reads its own sections from it. */
+  const char* config;
 } SR3_RobotInfo;
 
 typedef struct SR3_Reading {
@@ -71,9 +78,14 @@ typedef struct SR3_Command {
 } SR3_Command;
 
 /* Exported by every controller. Return 0 on success; any other value stops the run with an
- * error that names the controller. */
+ * error that names the controller.
+ *
+ * Creation: a version 1 controller exports sr3_controller_create. A version 2 controller exports
+ * sr3_controller_create_v2 instead: when it refuses to start (returns NULL) it writes why, one
+ * line, NUL-terminated, into `error` (at most error_size bytes), and the host reports that. */
 uint32_t sr3_controller_api_version(void);
 void* sr3_controller_create(const SR3_RobotInfo* robot);
+void* sr3_controller_create_v2(const SR3_RobotInfo* robot, char* error, uint32_t error_size);
 int sr3_controller_step(void* controller, const SR3_SensorFrame* frame, SR3_Command* command);
 void sr3_controller_destroy(void* controller);
 

@@ -15,8 +15,8 @@ namespace simrob3d {
 class ControllerPlugin final : public Controller {
  public:
   // Loads `library` and resolves its entry points. Throws hycar::InputError naming the file when
-  // it is missing, is not a loadable shared library, lacks an entry point, or speaks another ABI
-  // version.
+  // it is missing, is not a loadable shared library, lacks an entry point, or speaks an ABI
+  // version outside SR3_CONTROLLER_API_MIN_VERSION..SR3_CONTROLLER_API_VERSION.
   static std::unique_ptr<ControllerPlugin> load(const std::filesystem::path& library);
 
   ~ControllerPlugin() override;
@@ -27,29 +27,34 @@ class ControllerPlugin final : public Controller {
 
   // Creates the controller instance; a second call replaces it with a fresh one. Throws
   // hycar::InputError naming the library when the controller refuses to start (most often
-  // because of its parameters).
+  // because of its parameters), with the controller's own reason when it gives one (version 2).
   void start(const SR3_RobotInfo& robot) override;
   // Throws ControllerError when the controller returns non-zero or a non-finite command, and
   // std::logic_error when called before start().
   SR3_Command step(const SR3_SensorFrame& frame) override;
   std::string name() const override { return path_.string(); }
 
+  // The ABI version the library speaks.
+  uint32_t api_version() const { return version_; }
   // As given to load().
   const std::filesystem::path& path() const { return path_; }
 
  private:
   using VersionFn = uint32_t (*)();
   using CreateFn = void* (*)(const SR3_RobotInfo*);
+  using CreateV2Fn = void* (*)(const SR3_RobotInfo*, char*, uint32_t);
   using StepFn = int (*)(void*, const SR3_SensorFrame*, SR3_Command*);
   using DestroyFn = void (*)(void*);
 
-  ControllerPlugin(std::filesystem::path path, void* library, CreateFn create, StepFn step,
-                   DestroyFn destroy);
+  ControllerPlugin(std::filesystem::path path, void* library, uint32_t version, CreateFn create,
+                   CreateV2Fn create_v2, StepFn step, DestroyFn destroy);
   void release() noexcept;
 
   std::filesystem::path path_;
-  void* library_ = nullptr;  // dlopen handle
-  CreateFn create_ = nullptr;
+  void* library_ = nullptr;         // dlopen handle
+  uint32_t version_ = 0;            // the ABI version the library speaks
+  CreateFn create_ = nullptr;       // version 1
+  CreateV2Fn create_v2_ = nullptr;  // version 2
   StepFn step_ = nullptr;
   DestroyFn destroy_ = nullptr;
   void* instance_ = nullptr;  // what create returned

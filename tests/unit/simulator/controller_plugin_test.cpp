@@ -232,6 +232,9 @@ TEST_CASE("A controller that refuses its parameters is refused with the library 
   } catch (const hycar::InputError& e) {
     CHECK_THAT(e.what(), Catch::Contains(plugin("wall_follower").string()));
     CHECK_THAT(e.what(), Catch::Contains("refused to start"));
+    // Version 2: the controller's own reason, on the same line.
+    CHECK_THAT(e.what(), Catch::Contains("distance must be a positive number, got \"abc\""));
+    CHECK(std::string(e.what()).find('\n') == std::string::npos);
   }
 }
 
@@ -296,7 +299,7 @@ TEST_CASE("A controller built for another ABI version is refused", "[simulator][
   const std::string message = refusal(library);
   CHECK_THAT(message, Catch::Contains(library.string()));
   CHECK_THAT(message, Catch::Contains("999"));
-  CHECK_THAT(message, Catch::Contains("needs 1"));
+  CHECK_THAT(message, Catch::Contains("needs 1 to 2"));
 }
 
 TEST_CASE("A controller without a step function is refused", "[simulator][plugin]") {
@@ -304,4 +307,34 @@ TEST_CASE("A controller without a step function is refused", "[simulator][plugin
   const std::string message = refusal(library);
   CHECK_THAT(message, Catch::Contains(library.string()));
   CHECK_THAT(message, Catch::Contains("missing entry point sr3_controller_step"));
+}
+
+TEST_CASE("A controller built for ABI version 1 still loads and runs", "[simulator][plugin]") {
+  PaperRobot robot;
+  auto controller = ControllerPlugin::load(plugin("test_v1_stop"));
+  CHECK(controller->api_version() == 1);
+  controller->start(robot.describe());
+  SR3_SensorFrame frame{};
+  const SR3_Command command = controller->step(frame);
+  CHECK(command.speed == 0.0);
+  CHECK(command.turn == 0.0);
+}
+
+TEST_CASE("A version 2 controller receives the configuration and says why it refuses",
+          "[simulator][plugin]") {
+  PaperRobot robot;
+  SR3_RobotInfo info = robot.describe();
+  info.config = "[run]\ncycles = 5\n";
+  auto controller = ControllerPlugin::load(plugin("test_v2_config"));
+  CHECK(controller->api_version() == SR3_CONTROLLER_API_VERSION);
+  try {
+    controller->start(info);
+    FAIL("the refusal was not reported");
+  } catch (const hycar::InputError& e) {
+    CHECK_THAT(e.what(), Catch::Contains(plugin("test_v2_config").string()) &&
+                             Catch::Contains("configuration starts with \"[run]\""));
+  }
+  // No configuration at all reads as empty.
+  info.config = nullptr;
+  CHECK_THROWS_WITH(controller->start(info), Catch::Contains("configuration starts with \"\""));
 }

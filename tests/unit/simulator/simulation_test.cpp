@@ -224,3 +224,12 @@ TEST_CASE("each sensor can have its own pose on the robot", "[simulator][scenari
   CHECK_THAT(error_of(scenario_file(dir, kLoop + "[sonar]\nposes = 0.04 0.02\n", "bad.ini")),
              Contains("[sonar] poses") && Contains("x y theta_deg"));
 }
+
+TEST_CASE("a plug-in controller is handed the run's effective configuration", "[simulator][run]") {
+  hycar::test::TempDir dir;
+  // The test controller refuses, quoting the first line of what it was given.
+  CHECK_THAT(
+      error_of(scenario_file(dir, "[controller]\ntype = plugin\nlibrary = " +
+                                      std::string(HYCAR_PLUGIN_DIR) + "/libtest_v2_config.so\n")),
+      Contains("configuration starts with \"[dxf]\""));
+}
