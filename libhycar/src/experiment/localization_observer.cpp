@@ -5,6 +5,7 @@
 
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/input_error.h"
+#include "hycar/experiment/abi_frame.h"
 #include "hycar/experiment/experiment_scenario.h"
 #include "simrob3d/tum_line.h"
 
@@ -54,14 +55,12 @@ std::string LocalizationObserver::csv_header() const {
 }
 
 void LocalizationObserver::observe(const CycleRecord& c, std::string& cells) {
-  const SR3_SensorFrame& frame = *c.frame;
+  const SensorFrame frame = frame_from_abi(*c.frame);
   std::vector<hycar::localizer::RangeReading> readings;
-  readings.reserve(static_cast<std::size_t>(frame.reading_count));
-  for (int i = 0; i < frame.reading_count; ++i) {
-    const SR3_Reading& r = frame.readings[i];
-    readings.push_back({mount_of_.at({r.sensor_id, r.beam}), r.range});
-  }
-  const auto& est = localizer_->update({frame.odom_dx, frame.odom_dy, frame.odom_dtheta}, readings);
+  readings.reserve(frame.readings.size());
+  for (const RangeReading& r : frame.readings)
+    readings.push_back({mount_of_.at({r.sensor, r.beam}), r.range});
+  const auto& est = localizer_->update(frame.odometry, readings);
   score_->add(c.cycle, est, c.truth);
   estimates_.push_back(est.estimate.pose);
   const auto& e = est.estimate;

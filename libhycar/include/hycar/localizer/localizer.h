@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "hycar/core/sensor_frame.h"
 #include "hycar/localizer/localizer_options.h"
 #include "hycar/localizer/observation_model.h"
 #include "hycar/localizer/pose_estimate.h"
@@ -21,9 +22,7 @@ class GridMap;
 namespace hycar::localizer {
 
 // Encoder odometry since the previous update, in the previous robot frame.
-struct Odometry {
-  double dx = 0, dy = 0, dtheta = 0;
-};
+using Odometry = hycar::Odometry;
 
 // A reading the distance filter left out, for the functional layer's map updater: where it hit
 // under the current estimate.
