@@ -49,7 +49,8 @@ TEST_CASE(
 TEST_CASE("layering: HyCAR's modules do not include the simulator", "[layering]") {
   const std::regex simulator(R"(#\s*include\s*["<]simrob3d/)");
   std::vector<std::string> found;
-  for (const char* module : {"core", "config", "maps", "localizer", "deliberative", "blackboard"}) {
+  for (const char* module :
+       {"core", "config", "maps", "localizer", "deliberative", "blackboard", "vital"}) {
     for (const char* part : {"include/hycar", "src"}) {
       const fs::path dir = kSource / "libhycar" / part / module;
       if (!fs::exists(dir))

@@ -1,0 +1,45 @@
+#pragma once
+
+#include <mrpt/math/TPoint2D.h>
+#include <mrpt/math/TPose2D.h>
+
+#include <optional>
+
+#include "hycar/core/command.h"
+#include "hycar/core/robot_model.h"
+#include "hycar/core/sensor_frame.h"
+
+namespace hycar::vital {
+
+enum class BehaviourKind { Stop, Wander, AvoidObstacles, MoveToTarget, GoBack };
+
+// What one elementary behaviour would do this cycle (paper §2.1.3). A behaviour that is not
+// engaged has nothing to say (stop, with nothing in the way); `veto` marks a safety behaviour
+// whose command overrides any fusion.
+struct Proposal {
+  bool engaged = false;
+  bool veto = false;
+  Command command;
+  double weight = 1;
+};
+
+// What a behaviour may use besides the sensor frame: the robot, the command sent last cycle,
+// and from the blackboard the localizer's estimate and the functional layer's current target.
+struct VitalContext {
+  const RobotModel& robot;
+  Command last_command;
+  std::optional<mrpt::math::TPose2D> pose;
+  std::optional<mrpt::math::TPoint2D> target;
+};
+
+// One elementary behaviour of the vital layer: a sensory-motor reaction, from the frame to a
+// proposed command. Behaviours keep what they need between cycles, so one instance serves one
+// robot.
+class Behaviour {
+ public:
+  virtual ~Behaviour() = default;
+  virtual BehaviourKind kind() const = 0;
+  virtual Proposal propose(const SensorFrame& frame, const VitalContext& context) = 0;
+};
+
+}  // namespace hycar::vital

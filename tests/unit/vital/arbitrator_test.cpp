@@ -1,0 +1,58 @@
+#include <catch2/catch.hpp>
+
+#include <vector>
+
+#include "hycar/vital/arbitrator.h"
+
+using hycar::vital::Arbitrator;
+using hycar::vital::FusionRule;
+using hycar::vital::Proposal;
+
+namespace {
+
+Proposal engaged(double speed, double turn, double weight = 1, bool veto = false) {
+  Proposal p;
+  p.engaged = true;
+  p.veto = veto;
+  p.command = {speed, turn};
+  p.weight = weight;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("arbitrator, priority: the first engaged behaviour acts alone", "[vital]") {
+  const auto a = Arbitrator::create(FusionRule::Priority);
+  CHECK(a->rule() == FusionRule::Priority);
+  const auto c = a->arbitrate({Proposal{}, engaged(0.1, 0.2), engaged(0.05, -0.3)});
+  CHECK(c.speed == 0.1);
+  CHECK(c.turn == 0.2);
+}
+
+TEST_CASE("arbitrator, weighted sum: engaged commands averaged by weight", "[vital]") {
+  const auto a = Arbitrator::create(FusionRule::WeightedSum);
+  const auto c = a->arbitrate({engaged(0.1, 0.4, 3), Proposal{}, engaged(0.2, -0.4, 1)});
+  CHECK(c.speed == Approx(0.125));
+  CHECK(c.turn == Approx(0.2));
+  // A zero weight takes no part.
+  const auto d = a->arbitrate({engaged(0.1, 0.4, 1), engaged(9, 9, 0)});
+  CHECK(d.speed == Approx(0.1));
+}
+
+TEST_CASE("arbitrator: a veto wins under either rule, wherever it stands", "[vital]") {
+  for (const FusionRule rule : {FusionRule::Priority, FusionRule::WeightedSum}) {
+    const auto a = Arbitrator::create(rule);
+    const auto c = a->arbitrate({engaged(0.1, 0.2), engaged(0.0, 0.0, 1, true)});
+    CHECK(c.speed == 0.0);
+    CHECK(c.turn == 0.0);
+  }
+}
+
+TEST_CASE("arbitrator: with nothing engaged the robot stands still", "[vital]") {
+  for (const FusionRule rule : {FusionRule::Priority, FusionRule::WeightedSum}) {
+    const auto c = Arbitrator::create(rule)->arbitrate({Proposal{}, Proposal{}});
+    CHECK(c.speed == 0.0);
+    CHECK(c.turn == 0.0);
+    CHECK(Arbitrator::create(rule)->arbitrate({}).speed == 0.0);
+  }
+}

@@ -1,0 +1,91 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "hycar/vital/stop_behaviour.h"
+
+using namespace hycar;
+using vital::StopBehaviour;
+using vital::VitalContext;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// The paper's robot: 8 x 6 cm, 16 sonars of 30 degrees on a 3 cm ring, reading 1 cm to 1 m.
+RobotModel paper_robot() {
+  RobotModel robot;
+  robot.length = 0.08;
+  robot.width = 0.06;
+  robot.wheelbase = 0.06;
+  robot.max_speed = 0.2;
+  robot.max_turn = 0.6;
+  for (int i = 0; i < 16; ++i) {
+    const double a = 2 * kPi * i / 16;
+    robot.mounts.push_back(
+        {i, 0, 0.03 * std::cos(a), 0.03 * std::sin(a), a, 30 * kPi / 180, 0.01, 1.0});
+  }
+  return robot;
+}
+
+// Every sonar reads what a straight wall `distance` ahead of the robot's centre (or behind,
+// for a negative distance) gives along its axis; sonars that point away read max range.
+SensorFrame wall_at(const RobotModel& robot, double distance) {
+  SensorFrame frame;
+  for (const auto& m : robot.mounts) {
+    const double c = std::cos(m.theta);
+    double range = m.max_range;
+    if (c * distance > 1e-9) {
+      const double r = (distance - m.x) / c;
+      if (r > 0 && r < m.max_range)
+        range = r;
+    }
+    frame.readings.push_back({m.sensor, m.beam, range});
+  }
+  return frame;
+}
+
+}  // namespace
+
+TEST_CASE("stop: the robot halts before a wall ahead, and only then", "[vital]") {
+  const RobotModel robot = paper_robot();
+  StopBehaviour stop({.safety_distance = 0.03});
+  const VitalContext forward{robot, {0.1, 0}, {}, {}};
+  // The front edge is 4 cm from the centre: a wall at 6 cm leaves 2 cm, inside the margin.
+  const auto close = stop.propose(wall_at(robot, 0.06), forward);
+  CHECK(close.engaged);
+  CHECK(close.veto);
+  CHECK(close.command.speed == 0.0);
+  CHECK_FALSE(stop.propose(wall_at(robot, 0.20), forward).engaged);
+  // 6 cm left: clear, even counting the edges of the side sonars' cones, which put the echo
+  // of a slanted reading up to about 7 mm nearer than its axis does.
+  CHECK_FALSE(stop.propose(wall_at(robot, 0.10), forward).engaged);
+  CHECK(stop.propose(wall_at(robot, 0.065), forward).engaged);  // 2.5 cm left
+}
+
+TEST_CASE("stop: what is behind counts only when reversing", "[vital]") {
+  const RobotModel robot = paper_robot();
+  StopBehaviour stop({.safety_distance = 0.03});
+  const SensorFrame behind = wall_at(robot, -0.06);
+  CHECK_FALSE(stop.propose(behind, {robot, {0.1, 0}, {}, {}}).engaged);
+  CHECK(stop.propose(behind, {robot, {-0.05, 0}, {}, {}}).engaged);
+}
+
+TEST_CASE("stop: a bump halts the robot whatever the sensors read", "[vital]") {
+  const RobotModel robot = paper_robot();
+  StopBehaviour stop({});
+  SensorFrame frame = wall_at(robot, 0.5);
+  CHECK_FALSE(stop.propose(frame, {robot, {0.1, 0}, {}, {}}).engaged);
+  frame.bumped = true;
+  CHECK(stop.propose(frame, {robot, {0.1, 0}, {}, {}}).engaged);
+}
+
+TEST_CASE("stop: readings of unknown sensors and max-range readings are ignored", "[vital]") {
+  const RobotModel robot = paper_robot();
+  StopBehaviour stop({});
+  SensorFrame frame;
+  frame.readings = {{99, 0, 0.01}, {0, 0, 1.0}, {0, 3, 0.01}};
+  CHECK_FALSE(stop.propose(frame, {robot, {0.1, 0}, {}, {}}).engaged);
+}
