@@ -1,0 +1,99 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "hycar/vital/move_to_target_behaviour.h"
+
+using namespace hycar;
+using mrpt::math::TPoint2D;
+using mrpt::math::TPose2D;
+using vital::MoveToTargetBehaviour;
+using vital::VitalContext;
+
+namespace {
+
+RobotModel robot_with(Drive drive) {
+  RobotModel r;
+  r.drive = drive;
+  r.length = 0.08;
+  r.width = 0.06;
+  r.wheelbase = 0.06;
+  r.max_speed = 0.2;
+  r.max_turn = drive == Drive::Ackermann ? 0.6 : 2.0;
+  r.cycle_time = 0.1;
+  return r;
+}
+
+// The robot's motion under a command for dt, noise-free: a bicycle (Ackermann, turn = steering
+// angle) or a unicycle (differential, turn = rate).
+TPose2D drive(const RobotModel& r, const TPose2D& p, const Command& c, double dt) {
+  const double rate =
+      r.drive == Drive::Ackermann ? c.speed * std::tan(c.turn) / r.wheelbase : c.turn;
+  const double phi = p.phi + rate * dt / 2;
+  return {p.x + c.speed * dt * std::cos(phi), p.y + c.speed * dt * std::sin(phi),
+          std::remainder(p.phi + rate * dt, 2 * std::numbers::pi)};
+}
+
+}  // namespace
+
+TEST_CASE("move to target: nothing to do without an estimate or a target, or once there",
+          "[vital]") {
+  const RobotModel robot = robot_with(Drive::Ackermann);
+  MoveToTargetBehaviour move({});
+  CHECK_FALSE(move.propose({}, {robot, {}, std::nullopt, TPoint2D{1, 0}}).engaged);
+  CHECK_FALSE(move.propose({}, {robot, {}, TPose2D{0, 0, 0}, std::nullopt}).engaged);
+  CHECK_FALSE(move.propose({}, {robot, {}, TPose2D{0, 0, 0}, TPoint2D{0.01, 0}}).engaged);
+}
+
+TEST_CASE("move to target: straight ahead goes straight; to the left turns left", "[vital]") {
+  for (const Drive d : {Drive::Ackermann, Drive::Differential}) {
+    const RobotModel robot = robot_with(d);
+    MoveToTargetBehaviour move({});
+    const auto ahead = move.propose({}, {robot, {}, TPose2D{0, 0, 0}, TPoint2D{1, 0}});
+    REQUIRE(ahead.engaged);
+    CHECK(ahead.command.turn == Approx(0).margin(1e-12));
+    CHECK(ahead.command.speed == Approx(0.1));
+    const auto left = move.propose({}, {robot, {}, TPose2D{0, 0, 0}, TPoint2D{0.5, 0.5}});
+    CHECK(left.command.turn > 0);
+    const auto right = move.propose({}, {robot, {}, TPose2D{0, 0, 0}, TPoint2D{0.5, -0.5}});
+    CHECK(right.command.turn < 0);
+    CHECK(std::abs(left.command.turn) <= robot.max_turn);
+  }
+}
+
+TEST_CASE("move to target: a target behind turns a differential robot on the spot", "[vital]") {
+  const RobotModel robot = robot_with(Drive::Differential);
+  MoveToTargetBehaviour move({});
+  const auto p = move.propose({}, {robot, {}, TPose2D{0, 0, 0}, TPoint2D{-1, 0.1}});
+  CHECK(p.command.speed == 0.0);
+  CHECK(p.command.turn == Approx(robot.max_turn));
+  const RobotModel car = robot_with(Drive::Ackermann);
+  const auto q = move.propose({}, {car, {}, TPose2D{0, 0, 0}, TPoint2D{-1, -0.1}});
+  CHECK(q.command.turn == Approx(-car.max_turn));
+  CHECK(q.command.speed > 0);
+}
+
+TEST_CASE("move to target: both drives reach targets all around, slowing at the end", "[vital]") {
+  for (const Drive d : {Drive::Ackermann, Drive::Differential}) {
+    const RobotModel robot = robot_with(d);
+    MoveToTargetBehaviour move({});
+    for (const TPoint2D target : {TPoint2D{1.0, 0.0}, TPoint2D{0.6, 0.8}, TPoint2D{-0.5, 0.7},
+                                  TPoint2D{-0.8, -0.6}, TPoint2D{0.2, -1.0}}) {
+      TPose2D pose{0, 0, 0};
+      Command last{};
+      int cycles = 0;
+      for (; cycles < 600; ++cycles) {
+        const auto p = move.propose({}, {robot, last, pose, target});
+        if (!p.engaged)
+          break;
+        last = p.command;
+        pose = drive(robot, pose, p.command, robot.cycle_time);
+      }
+      INFO("drive " << static_cast<int>(d) << ", target " << target.x << ", " << target.y);
+      CHECK(cycles < 600);
+      CHECK(std::hypot(pose.x - target.x, pose.y - target.y) <= 0.021);
+      CHECK(last.speed < 0.1);  // it slowed down on the way in
+    }
+  }
+}
