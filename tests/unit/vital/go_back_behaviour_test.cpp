@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "hycar/vital/go_back_behaviour.h"
+#include "support/ring_robot.h"
 
 using namespace hycar;
 using vital::GoBackBehaviour;
@@ -12,21 +13,6 @@ using vital::VitalContext;
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-RobotModel ring_robot() {
-  RobotModel robot;
-  robot.length = 0.08;
-  robot.width = 0.06;
-  robot.wheelbase = 0.06;
-  robot.max_speed = 0.2;
-  robot.max_turn = 0.6;
-  for (int i = 0; i < 16; ++i) {
-    const double a = 2 * kPi * i / 16;
-    robot.mounts.push_back(
-        {i, 0, 0.03 * std::cos(a), 0.03 * std::sin(a), a, 30 * kPi / 180, 0.01, 1.0});
-  }
-  return robot;
-}
 
 SensorFrame moving(double step, double range = 1.0) {
   SensorFrame f;
@@ -39,14 +25,14 @@ SensorFrame moving(double step, double range = 1.0) {
 }  // namespace
 
 TEST_CASE("go back: progress keeps it quiet", "[vital]") {
-  const RobotModel robot = ring_robot();
+  const RobotModel robot = hycar::test::ring_robot();
   GoBackBehaviour back({});
   for (int c = 0; c < 50; ++c)
     CHECK_FALSE(back.propose(moving(0.01), {robot, {0.1, 0}, {}, {}}).engaged);
 }
 
 TEST_CASE("go back: a stall under a forward command backs the robot up, then lets go", "[vital]") {
-  const RobotModel robot = ring_robot();
+  const RobotModel robot = hycar::test::ring_robot();
   GoBackBehaviour back({.stall_cycles = 10, .back_cycles = 5});
   int first = -1;
   for (int c = 0; c < 10; ++c) {
@@ -68,14 +54,14 @@ TEST_CASE("go back: a stall under a forward command backs the robot up, then let
 }
 
 TEST_CASE("go back: standing still on purpose is no stall", "[vital]") {
-  const RobotModel robot = ring_robot();
+  const RobotModel robot = hycar::test::ring_robot();
   GoBackBehaviour back({});
   for (int c = 0; c < 50; ++c)
     CHECK_FALSE(back.propose(moving(0.0), {robot, {0.0, 0}, {}, {}}).engaged);
 }
 
 TEST_CASE("go back: boxed in ahead and on both sides, it reverses at once", "[vital]") {
-  const RobotModel robot = ring_robot();
+  const RobotModel robot = hycar::test::ring_robot();
   GoBackBehaviour back({});
   // 2 cm past the footprint everywhere: ahead, left and right.
   SensorFrame frame = moving(0.01, 0.035);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "hycar/vital/stop_behaviour.h"
+#include "support/ring_robot.h"
 
 using namespace hycar;
 using vital::StopBehaviour;
@@ -13,22 +14,6 @@ using vital::VitalContext;
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-// The paper's robot: 8 x 6 cm, 16 sonars of 30 degrees on a 3 cm ring, reading 1 cm to 1 m.
-RobotModel paper_robot() {
-  RobotModel robot;
-  robot.length = 0.08;
-  robot.width = 0.06;
-  robot.wheelbase = 0.06;
-  robot.max_speed = 0.2;
-  robot.max_turn = 0.6;
-  for (int i = 0; i < 16; ++i) {
-    const double a = 2 * kPi * i / 16;
-    robot.mounts.push_back(
-        {i, 0, 0.03 * std::cos(a), 0.03 * std::sin(a), a, 30 * kPi / 180, 0.01, 1.0});
-  }
-  return robot;
-}
 
 // Every sonar reads what a straight wall `distance` ahead of the robot's centre (or behind,
 // for a negative distance) gives along its axis; sonars that point away read max range.
@@ -50,7 +35,7 @@ SensorFrame wall_at(const RobotModel& robot, double distance) {
 }  // namespace
 
 TEST_CASE("stop: the robot halts before a wall ahead, and only then", "[vital]") {
-  const RobotModel robot = paper_robot();
+  const RobotModel robot = hycar::test::ring_robot();
   StopBehaviour stop({.safety_distance = 0.03});
   const VitalContext forward{robot, {0.1, 0}, {}, {}};
   // The front edge is 4 cm from the centre: a wall at 6 cm leaves 2 cm, inside the margin.
@@ -66,7 +51,7 @@ TEST_CASE("stop: the robot halts before a wall ahead, and only then", "[vital]")
 }
 
 TEST_CASE("stop: what is behind counts only when reversing", "[vital]") {
-  const RobotModel robot = paper_robot();
+  const RobotModel robot = hycar::test::ring_robot();
   StopBehaviour stop({.safety_distance = 0.03});
   const SensorFrame behind = wall_at(robot, -0.06);
   CHECK_FALSE(stop.propose(behind, {robot, {0.1, 0}, {}, {}}).engaged);
@@ -74,7 +59,7 @@ TEST_CASE("stop: what is behind counts only when reversing", "[vital]") {
 }
 
 TEST_CASE("stop: a bump halts the robot whatever the sensors read", "[vital]") {
-  const RobotModel robot = paper_robot();
+  const RobotModel robot = hycar::test::ring_robot();
   StopBehaviour stop({});
   SensorFrame frame = wall_at(robot, 0.5);
   CHECK_FALSE(stop.propose(frame, {robot, {0.1, 0}, {}, {}}).engaged);
@@ -83,7 +68,7 @@ TEST_CASE("stop: a bump halts the robot whatever the sensors read", "[vital]") {
 }
 
 TEST_CASE("stop: readings of unknown sensors and max-range readings are ignored", "[vital]") {
-  const RobotModel robot = paper_robot();
+  const RobotModel robot = hycar::test::ring_robot();
   StopBehaviour stop({});
   SensorFrame frame;
   frame.readings = {{99, 0, 0.01}, {0, 0, 1.0}, {0, 3, 0.01}};
