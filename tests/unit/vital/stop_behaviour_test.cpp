@@ -1,7 +1,6 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <numbers>
 #include <vector>
 
 #include "hycar/vital/stop_behaviour.h"
@@ -12,8 +11,6 @@ using vital::StopBehaviour;
 using vital::VitalContext;
 
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 // Every sonar reads what a straight wall `distance` ahead of the robot's centre (or behind,
 // for a negative distance) gives along its axis; sonars that point away read max range.
