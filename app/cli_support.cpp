@@ -58,8 +58,8 @@ CLI::Validator positive_length(bool zero_allowed) {
 
 }  // namespace
 
-void add_map_options(CLI::App& app, MapOptions& options) {
-  app.add_option("--config", options.config, "INI file with [dxf], [grid], [topology] sections");
+void add_map_options(CLI::App& app, MapOptions& options, const std::string& config_help) {
+  app.add_option("--config", options.config, config_help);
   app.add_option("--resolution", options.resolution, "grid cell size in m (overrides [grid])")
       ->check(positive_length(false));
   app.add_option("--robot-radius", options.robot_radius,

@@ -17,13 +17,16 @@ namespace hycar::cli {
 // input or usage (one line on stderr), 1 internal failure.
 int run(int argc, char** argv, CLI::App& app, const std::function<int()>& body);
 
-// The options every map tool shares: --config, --resolution, --robot-radius.
+// The options every map tool shares: --config, --resolution, --robot-radius. `config_help` says
+// which sections the command reads from the config file.
 struct MapOptions {
   std::string config;
   std::optional<double> resolution;
   std::optional<double> robot_radius;
 };
-void add_map_options(CLI::App& app, MapOptions& options);
+void add_map_options(
+    CLI::App& app, MapOptions& options,
+    const std::string& config_help = "INI file with [dxf], [grid], [topology] sections");
 
 // Every section the hycar programs understand, for validating whole files.
 config::SchemaRegistry all_sections();

@@ -38,7 +38,8 @@ CLI::App* add_plan_command(CLI::App& app, PlanArgs& args) {
                   "X0,Y0,X1,Y1: a box the map does not show, put into the obstacle overlay "
                   "(repeatable)");
   cmd->add_option("-o,--out", args.out, "output directory (default results/plan/<map>)");
-  add_map_options(*cmd, args.map_options);
+  add_map_options(*cmd, args.map_options,
+                  "INI file with [dxf], [grid], [topology], [planner] and [robot] sections");
   return cmd;
 }
 
