@@ -1,6 +1,6 @@
 # One library, one folder per module; sources are picked up per module so adding a file to a
 # module needs no edit here.
-set(HYCAR_MODULES core config maps localizer deliberative vital)
+set(HYCAR_MODULES core config maps localizer deliberative vital functional)
 
 set(HYCAR_SOURCES)
 foreach(module IN LISTS HYCAR_MODULES)
