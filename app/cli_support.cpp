@@ -71,7 +71,6 @@ config::SchemaRegistry all_sections() {
   config::SchemaRegistry registry;
   experiment::ExperimentScenario::register_sections(registry);
   registry.add(localizer::RawlogOptions::schema());
-  registry.add(deliberative::PlannerOptions::schema());
   registry.add(experiment::PlanningOptions::schema());
   return registry;
 }

@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "cli_support.h"
+#include "hycar/functional/sequencer.h"
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/progress.h"
 #include "hycar/experiment/batch.h"
@@ -125,6 +126,9 @@ int main(int argc, char** argv) {
   bool reference = false;
   std::string config_file;
   config_cmd->add_flag("--reference", reference, "every section and key, as Markdown");
+  bool sequencer_dot = false;
+  config_cmd->add_flag("--sequencer-dot", sequencer_dot,
+                       "the functional layer's sequencer automaton, as Graphviz dot");
   config_cmd->add_option("--config", config_file,
                          "INI file to check and print with defaults filled in");
 
@@ -145,6 +149,10 @@ int main(int argc, char** argv) {
     if (*config_cmd) {
       if (reference) {
         cli::all_sections().write_reference(std::cout);
+        return 0;
+      }
+      if (sequencer_dot) {
+        functional::Sequencer::write_dot(std::cout);
         return 0;
       }
       cli::MapOptions mo;

@@ -103,10 +103,28 @@ std::unique_ptr<ControllerPlugin> ControllerPlugin::load(const std::filesystem::
   }
 
   const bool v2 = theirs >= 2;
-  return std::unique_ptr<ControllerPlugin>(new ControllerPlugin(
-      library, handle.release(), theirs, v2 ? nullptr : as_function<CreateFn>(create),
+  void* const loaded = handle.release();  // the plug-in owns it from here
+  std::unique_ptr<ControllerPlugin> plugin(new ControllerPlugin(
+      library, loaded, theirs, v2 ? nullptr : as_function<CreateFn>(create),
       v2 ? as_function<CreateV2Fn>(create) : nullptr, as_function<StepFn>(step),
       as_function<DestroyFn>(destroy)));
+  if (theirs >= 3) {
+    const auto optional = [&](const char* name) {
+      void* fn = lookup(loaded, name);
+      return fn == nullptr ? nullptr : as_function<ReportFn>(fn);
+    };
+    plugin->header_ = optional("sr3_controller_telemetry_header");
+    plugin->telemetry_ = optional("sr3_controller_telemetry");
+    plugin->trace_ = optional("sr3_controller_trace");
+  }
+  return plugin;
+}
+
+std::string ControllerPlugin::report(ReportFn fn) const {
+  if (fn == nullptr || instance_ == nullptr)
+    return {};
+  const char* text = fn(instance_);
+  return text == nullptr ? std::string() : std::string(text);
 }
 
 ControllerPlugin::ControllerPlugin(std::filesystem::path path, void* library, uint32_t version,
@@ -132,7 +150,10 @@ ControllerPlugin::ControllerPlugin(ControllerPlugin&& other) noexcept
       create_v2_(std::exchange(other.create_v2_, nullptr)),
       step_(std::exchange(other.step_, nullptr)),
       destroy_(std::exchange(other.destroy_, nullptr)),
-      instance_(std::exchange(other.instance_, nullptr)) {}
+      instance_(std::exchange(other.instance_, nullptr)),
+      header_(other.header_),
+      telemetry_(other.telemetry_),
+      trace_(other.trace_) {}
 
 ControllerPlugin& ControllerPlugin::operator=(ControllerPlugin&& other) noexcept {
   if (this != &other) {
@@ -145,6 +166,9 @@ ControllerPlugin& ControllerPlugin::operator=(ControllerPlugin&& other) noexcept
     step_ = std::exchange(other.step_, nullptr);
     destroy_ = std::exchange(other.destroy_, nullptr);
     instance_ = std::exchange(other.instance_, nullptr);
+    header_ = other.header_;
+    telemetry_ = other.telemetry_;
+    trace_ = other.trace_;
   }
   return *this;
 }
@@ -169,6 +193,8 @@ void ControllerPlugin::start(const SR3_RobotInfo& robot) {
     info.parameters = "";
   if (info.config == nullptr)
     info.config = "";
+  if (info.config_file == nullptr)
+    info.config_file = "";
   if (create_v2_ != nullptr) {
     char reason[512] = {0};
     instance_ = create_v2_(&info, reason, sizeof reason);

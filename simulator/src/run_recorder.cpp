@@ -99,7 +99,7 @@ void draw_figure(const fs::path& path, const hycar::maps::Environment& env, cons
 
 RunRecorder::RunRecorder(const std::vector<RangeSensorSpec>& sensors,
                          const std::vector<CycleObserver*>& observers, const World& world,
-                         std::size_t obstacles)
+                         std::size_t obstacles, const std::string& telemetry_header)
     : sensors_(sensors),
       observers_(observers),
       truth_{world.robot_pose()},
@@ -108,6 +108,9 @@ RunRecorder::RunRecorder(const std::vector<RangeSensorSpec>& sensors,
   csv_ =
       "cycle,time,true_x,true_y,true_theta,odom_dx,odom_dy,odom_dtheta,cmd_speed,cmd_turn,"
       "collisions";
+  telemetry_ = !telemetry_header.empty();
+  if (telemetry_)
+    csv_ += "," + telemetry_header;
   for (const CycleObserver* o : observers_)
     csv_ += o->csv_header();
   for (const auto& s : sensors_) {
@@ -125,7 +128,7 @@ RunRecorder::RunRecorder(const std::vector<RangeSensorSpec>& sensors,
 
 void RunRecorder::record(const CycleRecord& c, const std::string& observer_cells,
                          const std::vector<SR3_Reading>& readings, const Motion& odom,
-                         const World& world) {
+                         const World& world, const std::string& trace) {
   const SR3_SensorFrame& frame = *c.frame;
   const TPose2D now = world.robot_pose();
   distance_ += std::hypot(now.x - c.truth.x, now.y - c.truth.y);
@@ -138,7 +141,12 @@ void RunRecorder::record(const CycleRecord& c, const std::string& observer_cells
                 frame.time, c.truth.x, c.truth.y, c.truth.phi, frame.odom_dx, frame.odom_dy,
                 frame.odom_dtheta, c.command.speed, c.command.turn, world.collisions().size());
   csv_ += buf;
+  if (telemetry_) {
+    csv_ += ',';
+    csv_ += c.telemetry;
+  }
   csv_ += observer_cells;
+  trace_ += trace;
   // One column per beam of every sensor; empty where the sensor did not read this cycle.
   std::size_t next = 0;
   for (const auto& s : sensors_) {
@@ -183,6 +191,8 @@ void RunRecorder::write(const fs::path& run_dir, const Scenario& sc, std::uint64
     hycar::write_atomically(dir / "cycles.csv", [&](std::ostream& o) { o << csv_; });
     hycar::write_atomically(dir / "trajectory_true.tum", [&](std::ostream& o) { o << tum_true_; });
     hycar::write_atomically(dir / "trajectory_odom.tum", [&](std::ostream& o) { o << tum_odom_; });
+    if (telemetry_)
+      hycar::write_atomically(dir / "controller_trace.txt", [&](std::ostream& o) { o << trace_; });
     for (const CycleObserver* o : observers_)
       o->write_files(dir);
     hycar::write_atomically(dir / "timing.json", [&](std::ostream& o) { o << timing.str(); });

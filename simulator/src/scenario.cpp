@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "hycar/core/data_path.h"
 #include "hycar/core/input_error.h"
 #include "hycar/core/version.h"
 
@@ -199,8 +200,9 @@ const SectionSchema<ControllerOptions>& ControllerOptions::schema() {
         "",
         {},
         "trajectory: the built-in driver (plays the operator, steers by ground truth); plugin: "
-        "a shared library behind controller_api.h",
-        {"trajectory", "plugin"}},
+        "a shared library behind controller_api.h; hycar: the HyCAR controller built into the "
+        "hycar program (the same code as libhycar_controller.so)",
+        {"trajectory", "plugin", "hycar"}},
        {"library", &ControllerOptions::library, "", {}, "plugin: path of the shared library"},
        {"parameters",
         &ControllerOptions::parameters,
@@ -473,16 +475,7 @@ std::vector<RangeSensorSpec> Scenario::sensors() const {
 }
 
 std::filesystem::path Scenario::resolve(const std::string& path) const {
-  const std::filesystem::path p(path);
-  if (p.is_absolute())
-    return p;
-  std::error_code ec;
-  const auto beside = std::filesystem::path(file).parent_path() / p;
-  if (std::filesystem::exists(beside, ec))
-    return beside;
-  if (std::filesystem::exists(p, ec))
-    return p;
-  return std::filesystem::path(hycar::kDataDir) / p;
+  return hycar::resolve_data_path(std::filesystem::path(file).parent_path(), path);
 }
 
 }  // namespace simrob3d

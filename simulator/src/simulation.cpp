@@ -6,6 +6,7 @@
 #include <random>
 #include <sstream>
 
+#include "hycar/core/input_error.h"
 #include "hycar/core/progress.h"
 #include "hycar/maps/environment.h"
 #include "run_recorder.h"
@@ -18,14 +19,6 @@
 namespace simrob3d {
 namespace fs = std::filesystem;
 using mrpt::math::TPose2D;
-
-std::uint64_t module_seed(std::uint64_t run_seed, std::uint64_t module) {
-  // splitmix64 of the pair: well-spread, cheap, and stable across platforms.
-  std::uint64_t z = run_seed * 0x9E3779B97F4A7C15ull + module + 0x632BE59BD9B4E019ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
 
 namespace {
 
@@ -69,12 +62,19 @@ void build_world(World& world, const Scenario& sc, const hycar::maps::Environmen
                     {sc.robot.start_x, sc.robot.start_y, sc.robot.start_theta_deg * M_PI / 180});
 }
 
-std::unique_ptr<Controller> make_controller(const Scenario& sc, const World& world) {
+std::unique_ptr<Controller> make_controller(const Scenario& sc, const World& world,
+                                            const RunHooks& hooks) {
   switch (sc.controller.type) {
     case ControllerType::Trajectory:
       return std::make_unique<TrajectoryDriver>(world, sc.trajectory, sc.controller.speed);
     case ControllerType::Plugin:
       return ControllerPlugin::load(sc.resolve(sc.controller.library));
+    case ControllerType::Hycar:
+      if (!hooks.builtin_controller)
+        throw hycar::InputError({.file = sc.file, .section = "controller", .key = "type"},
+                                "this program has no built-in HyCAR controller; use type = "
+                                "plugin with library = libhycar_controller.so");
+      return hooks.builtin_controller();
   }
   throw std::logic_error("simulation: unhandled controller type");
 }
@@ -98,15 +98,14 @@ SR3_RobotInfo robot_info(const Scenario& sc, const std::vector<SR3_SensorInfo>& 
   robot.sensors = infos.data();
   robot.parameters = sc.controller.parameters.c_str();
   robot.config = config.c_str();
+  robot.config_file = sc.file.c_str();
   return robot;
 }
 
 }  // namespace
 
 Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, const fs::path& run_dir,
-                                    hycar::Progress* progress,
-                                    const ObserverFactory& make_observers,
-                                    const std::function<void(std::ostream&)>& write_config) {
+                                    hycar::Progress* progress, const RunHooks& hooks) {
   const auto wall_start = std::chrono::steady_clock::now();
   const auto env = hycar::maps::Environment::build(sc.resolve(sc.world.map), sc.maps, false);
   World world;
@@ -119,24 +118,25 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
     infos.push_back(s.info());
   // The run's effective configuration, for config.ini and for a controller that reads it.
   const std::function<void(std::ostream&)> write =
-      write_config ? write_config : [&sc](std::ostream& o) { sc.write(o); };
+      hooks.write_config ? hooks.write_config : [&sc](std::ostream& o) { sc.write(o); };
   std::ostringstream config;
   write(config);
-  const std::unique_ptr<Controller> controller = make_controller(sc, world);
+  const std::unique_ptr<Controller> controller = make_controller(sc, world, hooks);
   controller->start(robot_info(sc, infos, config.str(), seed));
+  const std::string telemetry_header = controller->telemetry_header();
 
   std::mt19937_64 actuators(module_seed(seed, kActuators));
   std::mt19937_64 encoders(module_seed(seed, kEncoders));
   std::mt19937_64 sensing(module_seed(seed, kSensors));
 
   std::vector<std::unique_ptr<CycleObserver>> owned;
-  if (make_observers)
-    owned = make_observers({env, sensors, seed, progress});
+  if (hooks.observers)
+    owned = hooks.observers({env, sensors, seed, progress, telemetry_header});
   std::vector<CycleObserver*> observers;
   for (const auto& o : owned)
     observers.push_back(o.get());
 
-  RunRecorder recorder(sensors, observers, world, sc.obstacles.size());
+  RunRecorder recorder(sensors, observers, world, sc.obstacles.size(), telemetry_header);
   std::vector<SR3_Reading> readings;
   Motion odom{};
   std::size_t bumps_seen = 0;
@@ -160,7 +160,8 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
     frame.bumped = world.collisions().size() > bumps_seen ? 1 : 0;
     bumps_seen = world.collisions().size();
     const SR3_Command command = controller->step(frame);
-    const CycleRecord record{cycle, pose, &frame, command};
+    const std::string telemetry = controller->telemetry();
+    const CycleRecord record{cycle, pose, &frame, command, telemetry};
     cells.clear();
     for (CycleObserver* o : observers)
       o->observe(record, cells);
@@ -170,7 +171,7 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
     const Motion motion = kinematics->advance(command, dt, actuators);
     world.step(motion, dt);
     odom = kinematics->odometry(motion, encoders);
-    recorder.record(record, cells, readings, odom, world);
+    recorder.record(record, cells, readings, odom, world, controller->trace());
     if (progress)
       progress->advance();
   }

@@ -1,5 +1,8 @@
 #include "hycar/experiment/experiment_scenario.h"
 
+#include <algorithm>
+#include <cstdio>
+
 #include "hycar/config/config_file.h"
 #include "hycar/core/input_error.h"
 
@@ -8,7 +11,32 @@ namespace hycar::experiment {
 void ExperimentScenario::register_sections(config::SchemaRegistry& registry) {
   simrob3d::Scenario::register_sections(registry);
   registry.add(localizer::LocalizerOptions::schema()).add(localizer::SonarModelOptions::schema());
+  controller::HycarConfig::register_own_sections(registry);
 }
+
+namespace {
+
+bool has_section(const config::ConfigFile& file, const std::string& name) {
+  const auto sections = file.sections();
+  return std::find(sections.begin(), sections.end(), name) != sections.end();
+}
+
+// The HyCAR controller drives when built in, or as a plug-in that is given a mission. Its
+// sections in a scenario it does not drive would be ignored, so they are refused.
+bool drives_hycar(const config::ConfigFile& file, const simrob3d::Scenario& sim) {
+  if (sim.controller.type == simrob3d::ControllerType::Hycar)
+    return true;
+  if (sim.controller.type == simrob3d::ControllerType::Plugin && has_section(file, "mission"))
+    return true;
+  for (const char* own : {"mission", "vital", "functional", "hycar", "planner"}) {
+    if (has_section(file, own))
+      file.fail(own, "",
+                "only the HyCAR controller reads this section: set [controller] type = hycar");
+  }
+  return false;
+}
+
+}  // namespace
 
 ExperimentScenario ExperimentScenario::load(const std::filesystem::path& path) {
   const auto file = config::ConfigFile::load(path);
@@ -19,6 +47,13 @@ ExperimentScenario ExperimentScenario::load(const std::filesystem::path& path) {
   sc.sim = simrob3d::Scenario::from_file(file, path);
   sc.localizer = localizer::LocalizerOptions::schema().load(file);
   sc.sonar_model = localizer::SonarModelOptions::schema().load(file);
+  if (drives_hycar(file, sc.sim)) {
+    const auto& r = sc.sim.robot;
+    char start[96];
+    std::snprintf(start, sizeof start, "%.6g %.6g %.6g", r.start_x, r.start_y, r.start_theta_deg);
+    sc.hycar = controller::HycarConfig::load(file, path.parent_path(), start);
+    sc.localizer = sc.hycar->localizer;
+  }
   // The cross-key checks, reported at the offending line of this file.
   try {
     sc.sonar_model.validate();
@@ -36,6 +71,10 @@ void ExperimentScenario::write(std::ostream& out) const {
   localizer::LocalizerOptions::schema().write(out, localizer);
   out << "\n";
   localizer::SonarModelOptions::schema().write(out, sonar_model);
+  if (hycar) {
+    out << "\n";
+    hycar->write_own_sections(out);
+  }
 }
 
 }  // namespace hycar::experiment

@@ -5,7 +5,7 @@
 
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/input_error.h"
-#include "hycar/experiment/abi_frame.h"
+#include "hycar/abi/abi_frame.h"
 #include "hycar/experiment/experiment_scenario.h"
 #include "simrob3d/tum_line.h"
 
@@ -55,7 +55,7 @@ std::string LocalizationObserver::csv_header() const {
 }
 
 void LocalizationObserver::observe(const CycleRecord& c, std::string& cells) {
-  const SensorFrame frame = frame_from_abi(*c.frame);
+  const SensorFrame frame = abi::frame_from_abi(*c.frame);
   std::vector<hycar::localizer::RangeReading> readings;
   readings.reserve(frame.readings.size());
   for (const RangeReading& r : frame.readings)

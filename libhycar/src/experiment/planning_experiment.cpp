@@ -9,6 +9,7 @@
 #include "hycar/config/config_file.h"
 #include "hycar/config/schema_registry.h"
 #include "hycar/core/atomic_file.h"
+#include "hycar/core/data_path.h"
 #include "hycar/core/input_error.h"
 #include "hycar/core/progress.h"
 #include "hycar/core/staged_outputs.h"
@@ -63,14 +64,7 @@ PlanningScenario PlanningScenario::load(const fs::path& path) {
     if (p.find("->") == std::string::npos)
       file.fail("planning", "pairs", "'" + p + "' is not FROM -> TO");
   }
-  const fs::path m(sc.planning.map);
-  std::error_code ec;
-  if (m.is_absolute() || fs::exists(path.parent_path() / m, ec))
-    sc.map_path = m.is_absolute() ? m : path.parent_path() / m;
-  else if (fs::exists(m, ec))
-    sc.map_path = m;
-  else
-    sc.map_path = fs::path(kDataDir) / m;
+  sc.map_path = resolve_data_path(path.parent_path(), sc.planning.map);
   return sc;
 }
 

@@ -1,16 +1,30 @@
 #include "hycar/experiment/scenario_run.h"
 
 #include "hycar/core/progress.h"
+#include "hycar/experiment/builtin_hycar.h"
 #include "hycar/experiment/localization_observer.h"
+#include "hycar/experiment/navigation_observer.h"
 #include "hycar/maps/environment.h"
 
 namespace hycar::experiment {
 
-simrob3d::Simulation::Metrics run_scenario(const ExperimentScenario& sc, std::uint64_t seed,
-                                           const std::filesystem::path& run_dir,
-                                           hycar::Progress* progress) {
-  const auto observers = [&sc](const simrob3d::RunContext& run) {
+namespace {
+
+ScoringOptions scoring(const localizer::LocalizerOptions& o) {
+  return {o.correct_xy, o.correct_heading_deg * M_PI / 180, o.found_cycles};
+}
+
+// What rides along a run: the HyCAR controller carries its own localizer, scored from its
+// telemetry; under any other controller the localizer rides beside it, fed the same frames.
+simrob3d::ObserverFactory observers_for(const ExperimentScenario& sc) {
+  return [&sc](const simrob3d::RunContext& run) {
     std::vector<std::unique_ptr<simrob3d::CycleObserver>> observers;
+    if (sc.hycar) {
+      observers.push_back(std::make_unique<NavigationObserver>(
+          run.telemetry_header, static_cast<int>(sc.hycar->mission.goals.size()),
+          scoring(sc.localizer)));
+      return observers;
+    }
     if (!sc.localizer.enabled)
       return observers;
     // Its tables can take tens of seconds on a large map, before the first cycle.
@@ -23,8 +37,18 @@ simrob3d::Simulation::Metrics run_scenario(const ExperimentScenario& sc, std::ui
       run.progress->advance(0, "simulating");
     return observers;
   };
-  return simrob3d::Simulation::run(sc.sim, seed, run_dir, progress, observers,
-                                   [&sc](std::ostream& out) { sc.write(out); });
+}
+
+}  // namespace
+
+simrob3d::Simulation::Metrics run_scenario(const ExperimentScenario& sc, std::uint64_t seed,
+                                           const std::filesystem::path& run_dir,
+                                           hycar::Progress* progress) {
+  simrob3d::RunHooks hooks;
+  hooks.observers = observers_for(sc);
+  hooks.write_config = [&sc](std::ostream& out) { sc.write(out); };
+  hooks.builtin_controller = [] { return std::make_unique<BuiltinHycarController>(); };
+  return simrob3d::Simulation::run(sc.sim, seed, run_dir, progress, hooks);
 }
 
 }  // namespace hycar::experiment

@@ -5,26 +5,45 @@
 namespace hycar::vital {
 namespace {
 
-const Proposal* first_veto(const std::vector<Proposal>& proposals) {
-  for (const auto& p : proposals) {
-    if (p.engaged && p.veto)
-      return &p;
+bool forbids(const Proposal& veto, const Command& c) {
+  switch (veto.vetoes) {
+    case Motion::Any:
+      return true;
+    case Motion::Forward:
+      return c.speed > 0;
+    case Motion::Reverse:
+      return c.speed < 0;
   }
-  return nullptr;
+  return true;
+}
+
+// The behaviours' choice, then the first engaged veto that forbids it.
+Arbitration guarded(const std::vector<Proposal>& proposals, Arbitration choice) {
+  choice.wanted = choice.command;
+  for (std::size_t i = 0; i < proposals.size(); ++i) {
+    const Proposal& p = proposals[i];
+    if (p.engaged && p.veto && forbids(p, choice.command)) {
+      choice.command = p.command;
+      choice.winner = static_cast<int>(i);
+      return choice;
+    }
+  }
+  return choice;
 }
 
 // The first engaged behaviour in priority order acts alone.
 class PriorityArbitrator final : public Arbitrator {
  public:
   FusionRule rule() const override { return FusionRule::Priority; }
-  Command arbitrate(const std::vector<Proposal>& proposals) const override {
-    if (const Proposal* v = first_veto(proposals))
-      return v->command;
-    for (const auto& p : proposals) {
-      if (p.engaged)
-        return p.command;
+  Arbitration decide(const std::vector<Proposal>& proposals) const override {
+    Arbitration choice;
+    for (std::size_t i = 0; i < proposals.size(); ++i) {
+      if (proposals[i].engaged && !proposals[i].veto) {
+        choice = {proposals[i].command, static_cast<int>(i), {}};
+        break;
+      }
     }
-    return {};
+    return guarded(proposals, choice);
   }
 };
 
@@ -33,21 +52,25 @@ class PriorityArbitrator final : public Arbitrator {
 class WeightedSumArbitrator final : public Arbitrator {
  public:
   FusionRule rule() const override { return FusionRule::WeightedSum; }
-  Command arbitrate(const std::vector<Proposal>& proposals) const override {
-    if (const Proposal* v = first_veto(proposals))
-      return v->command;
+  Arbitration decide(const std::vector<Proposal>& proposals) const override {
     Command sum;
     double weights = 0;
-    for (const auto& p : proposals) {
-      if (!p.engaged || !(p.weight > 0))
+    int count = 0, last = Arbitration::kNone;
+    for (std::size_t i = 0; i < proposals.size(); ++i) {
+      const Proposal& p = proposals[i];
+      if (!p.engaged || p.veto || !(p.weight > 0))
         continue;
       sum.speed += p.weight * p.command.speed;
       sum.turn += p.weight * p.command.turn;
       weights += p.weight;
+      ++count;
+      last = static_cast<int>(i);
     }
-    if (weights <= 0)
-      return {};
-    return {sum.speed / weights, sum.turn / weights};
+    Arbitration choice;
+    if (weights > 0)
+      choice = {{sum.speed / weights, sum.turn / weights},
+                count == 1 ? last : Arbitration::kBlend, {}};
+    return guarded(proposals, choice);
   }
 };
 

@@ -1,5 +1,6 @@
 #include "hycar/vital/go_back_behaviour.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -32,7 +33,8 @@ bool GoBackBehaviour::boxed_in(const SensorFrame& frame, const RobotModel& robot
 Proposal GoBackBehaviour::propose(const SensorFrame& frame, const VitalContext& context) {
   const RobotModel& robot = context.robot;
   if (backing_ == 0) {
-    if (context.last_command.speed > 0) {
+    // Told to drive forward, or wanting to while the stop behaviour holds the robot at a wall.
+    if (std::max(context.last_command.speed, context.last_wanted.speed) > 0) {
       progress_.push_back(std::hypot(frame.odometry.dx, frame.odometry.dy));
       if (progress_.size() > static_cast<std::size_t>(options_.stall_cycles))
         progress_.pop_front();

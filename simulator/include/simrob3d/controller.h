@@ -21,6 +21,13 @@ class Controller {
   virtual SR3_Command step(const SR3_SensorFrame& frame) = 0;
   // For messages and run records.
   virtual std::string name() const = 0;
+
+  // What the controller reports of itself (ABI version 3), for the run's records: its columns,
+  // comma-separated, fixed once started; the last step's cells; the last step's trace lines.
+  // Empty for a controller that reports nothing.
+  virtual std::string telemetry_header() const { return {}; }
+  virtual std::string telemetry() const { return {}; }
+  virtual std::string trace() const { return {}; }
 };
 
 // A controller that fails while the run goes on. This is not bad user input: the scenario was

@@ -1,4 +1,4 @@
-/* SimRob3D controller ABI, version 2: the only contract between the simulator (or a real robot)
+/* SimRob3D controller ABI, version 3: the only contract between the simulator (or a real robot)
  * and a controller (paper §3, Get_Sensors / Send_Command).
  *
  * A controller is a shared library exporting the four functions below with C linkage. Each
@@ -17,10 +17,11 @@
 extern "C" {
 #endif
 
-#define SR3_CONTROLLER_API_VERSION 2u
+#define SR3_CONTROLLER_API_VERSION 3u
 /* The oldest version a host still loads. Version 2 added SR3_RobotInfo.config at the end of the
  * struct (a version 1 controller never reads it) and sr3_controller_create_v2, through which a
- * controller says why it refuses to start. */
+ * controller says why it refuses to start. Version 3 added SR3_RobotInfo.config_file and the
+ * optional telemetry entry points, through which a controller reports what it believes. */
 #define SR3_CONTROLLER_API_MIN_VERSION 1u
 
 typedef enum SR3_SensorKind { SR3_SONAR = 1, SR3_INFRARED = 2, SR3_LASER = 3 } SR3_SensorKind;
@@ -52,6 +53,9 @@ typedef struct SR3_RobotInfo {
   /* Version 2: the run's whole effective configuration, as INI text ("" if the host has none),
    * for a controller that reads its own sections from it. */
   const char* config;
+  /* Version 3: the file `config` was read from ("" if none); relative paths in `config` are
+   * resolved beside it. */
+  const char* config_file;
 } SR3_RobotInfo;
 
 typedef struct SR3_Reading {
@@ -88,6 +92,15 @@ void* sr3_controller_create(const SR3_RobotInfo* robot);
 void* sr3_controller_create_v2(const SR3_RobotInfo* robot, char* error, uint32_t error_size);
 int sr3_controller_step(void* controller, const SR3_SensorFrame* frame, SR3_Command* command);
 void sr3_controller_destroy(void* controller);
+
+/* Optional, version 3: what the controller reports of itself, for the host's run records (its
+ * estimate, its state). Each returns a NUL-terminated string the controller owns, valid until its
+ * next call. The header names comma-separated columns and does not change after creation; the
+ * telemetry gives the last step's cells in that order; the trace gives zero or more lines, each
+ * ending in a newline, of what happened inside the controller during the last step. */
+const char* sr3_controller_telemetry_header(void* controller);
+const char* sr3_controller_telemetry(void* controller);
+const char* sr3_controller_trace(void* controller);
 
 #ifdef __cplusplus
 }

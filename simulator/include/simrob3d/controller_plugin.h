@@ -33,6 +33,9 @@ class ControllerPlugin final : public Controller {
   // std::logic_error when called before start().
   SR3_Command step(const SR3_SensorFrame& frame) override;
   std::string name() const override { return path_.string(); }
+  std::string telemetry_header() const override { return report(header_); }
+  std::string telemetry() const override { return report(telemetry_); }
+  std::string trace() const override { return report(trace_); }
 
   // The ABI version the library speaks.
   uint32_t api_version() const { return version_; }
@@ -45,10 +48,12 @@ class ControllerPlugin final : public Controller {
   using CreateV2Fn = void* (*)(const SR3_RobotInfo*, char*, uint32_t);
   using StepFn = int (*)(void*, const SR3_SensorFrame*, SR3_Command*);
   using DestroyFn = void (*)(void*);
+  using ReportFn = const char* (*)(void*);
 
   ControllerPlugin(std::filesystem::path path, void* library, uint32_t version, CreateFn create,
                    CreateV2Fn create_v2, StepFn step, DestroyFn destroy);
   void release() noexcept;
+  std::string report(ReportFn fn) const;
 
   std::filesystem::path path_;
   void* library_ = nullptr;         // dlopen handle
@@ -58,6 +63,10 @@ class ControllerPlugin final : public Controller {
   StepFn step_ = nullptr;
   DestroyFn destroy_ = nullptr;
   void* instance_ = nullptr;  // what create returned
+  // Version 3, each optional.
+  ReportFn header_ = nullptr;
+  ReportFn telemetry_ = nullptr;
+  ReportFn trace_ = nullptr;
 };
 
 }  // namespace simrob3d

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "simrob3d/controller_api.h"
@@ -17,6 +18,9 @@ struct CycleRecord {
   mrpt::math::TPose2D truth;               // where the robot was when its sensors read
   const SR3_SensorFrame* frame = nullptr;  // what the controller got; valid during the call
   SR3_Command command{};                   // what it answered
+  // What the controller reported of itself this cycle (ABI version 3), comma-separated in the
+  // order of its telemetry header; empty when it reports nothing. Valid during the call.
+  std::string_view telemetry;
 };
 
 // Something that watches a run without steering it, such as a localizer scored against ground

@@ -92,8 +92,9 @@ struct LaserOptions {
   static const hycar::config::SectionSchema<LaserOptions>& schema();
 };
 
-// [controller]: the built-in trajectory driver (plays the operator) or a plug-in.
-enum class ControllerType { Trajectory, Plugin };
+// [controller]: the built-in trajectory driver (plays the operator), a plug-in, or the HyCAR
+// controller that the hycar program builds in (the simulator only hands it the robot).
+enum class ControllerType { Trajectory, Plugin, Hycar };
 struct ControllerOptions {
   ControllerType type = ControllerType::Trajectory;
   std::string library = "";

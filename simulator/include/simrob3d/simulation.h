@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "hycar/core/module_seed.h"
+#include "simrob3d/controller.h"
 #include "simrob3d/cycle_observer.h"
 #include "simrob3d/range_sensor.h"
 #include "simrob3d/scenario.h"
@@ -29,9 +31,19 @@ struct RunContext {
   const std::vector<RangeSensorSpec>& sensors;
   std::uint64_t seed;
   hycar::Progress* progress;
+  const std::string& telemetry_header;  // the controller's own columns, once it has started
 };
 using ObserverFactory =
     std::function<std::vector<std::unique_ptr<CycleObserver>>(const RunContext& context)>;
+
+// What a front end adds to a run without the simulator knowing what it is.
+struct RunHooks {
+  ObserverFactory observers;
+  // Writes the run's config.ini; by default the scenario's own dump.
+  std::function<void(std::ostream&)> write_config;
+  // Makes the controller of [controller] type = hycar, which the host program builds in.
+  std::function<std::unique_ptr<Controller>()> builtin_controller;
+};
 
 // Observers draw their generators from module_seed(seed, kFirstObserverModule + k): the ids
 // below it belong to the simulator's own modules.
@@ -45,15 +57,11 @@ class Simulation {
  public:
   using Metrics = std::map<std::string, double>;
 
-  // `write_config` writes the run's config.ini; by default the scenario's own dump.
   static Metrics run(const Scenario& scenario, std::uint64_t seed,
                      const std::filesystem::path& run_dir, hycar::Progress* progress = nullptr,
-                     const ObserverFactory& observers = {},
-                     const std::function<void(std::ostream&)>& write_config = {});
+                     const RunHooks& hooks = {});
 };
 
-// Per-module generators drawn from one run seed, so that adding a draw in one module does not
-// shift every other module's numbers.
-std::uint64_t module_seed(std::uint64_t run_seed, std::uint64_t module);
+using hycar::module_seed;
 
 }  // namespace simrob3d

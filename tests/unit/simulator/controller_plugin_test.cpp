@@ -299,7 +299,8 @@ TEST_CASE("A controller built for another ABI version is refused", "[simulator][
   const std::string message = refusal(library);
   CHECK_THAT(message, Catch::Contains(library.string()));
   CHECK_THAT(message, Catch::Contains("999"));
-  CHECK_THAT(message, Catch::Contains("needs 1 to 2"));
+  CHECK_THAT(message, Catch::Contains("needs " + std::to_string(SR3_CONTROLLER_API_MIN_VERSION) +
+                                      " to " + std::to_string(SR3_CONTROLLER_API_VERSION)));
 }
 
 TEST_CASE("A controller without a step function is refused", "[simulator][plugin]") {

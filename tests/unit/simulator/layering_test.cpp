@@ -39,7 +39,7 @@ TEST_CASE(
     "layers",
     "[layering]") {
   const std::regex brain(
-      R"(#\s*include\s*["<]hycar/(localizer|experiment|deliberative|blackboard|vital|functional|controller)/)");
+      R"(#\s*include\s*["<]hycar/(localizer|experiment|deliberative|blackboard|vital|functional|controller|abi)/)");
   const auto found = includes_matching(kSource / "simulator", brain);
   for (const auto& f : found)
     UNSCOPED_INFO(f);
@@ -50,7 +50,8 @@ TEST_CASE("layering: HyCAR's modules do not include the simulator", "[layering]"
   const std::regex simulator(R"(#\s*include\s*["<]simrob3d/)");
   std::vector<std::string> found;
   for (const char* module :
-       {"core", "config", "maps", "localizer", "deliberative", "blackboard", "vital"}) {
+       {"core", "config", "maps", "localizer", "deliberative", "blackboard", "vital", "functional",
+        "controller"}) {
     for (const char* part : {"include/hycar", "src"}) {
       const fs::path dir = kSource / "libhycar" / part / module;
       if (!fs::exists(dir))
@@ -58,6 +59,20 @@ TEST_CASE("layering: HyCAR's modules do not include the simulator", "[layering]"
       const auto more = includes_matching(dir, simulator);
       found.insert(found.end(), more.begin(), more.end());
     }
+  }
+  for (const auto& f : found)
+    UNSCOPED_INFO(f);
+  CHECK(found.empty());
+}
+
+TEST_CASE("layering: the ABI adapter and the plug-in read only the controller ABI of SimRob3D",
+          "[layering]") {
+  const std::regex other(R"(#\s*include\s*["<]simrob3d/(?!controller_api\.h))");
+  std::vector<std::string> found;
+  for (const fs::path& dir : {kSource / "libhycar" / "include" / "hycar" / "abi",
+                             kSource / "libhycar" / "src" / "abi", kSource / "libhycar" / "plugin"}) {
+    const auto more = includes_matching(dir, other);
+    found.insert(found.end(), more.begin(), more.end());
   }
   for (const auto& f : found)
     UNSCOPED_INFO(f);

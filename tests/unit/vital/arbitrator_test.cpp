@@ -4,6 +4,7 @@
 
 #include "hycar/vital/arbitrator.h"
 
+using hycar::vital::Arbitration;
 using hycar::vital::Arbitrator;
 using hycar::vital::FusionRule;
 using hycar::vital::Proposal;
@@ -54,5 +55,30 @@ TEST_CASE("arbitrator: with nothing engaged the robot stands still", "[vital]") 
     CHECK(c.speed == 0.0);
     CHECK(c.turn == 0.0);
     CHECK(Arbitrator::create(rule)->arbitrate({}).speed == 0.0);
+  }
+}
+
+TEST_CASE("arbitrator: the decision names whose command it is", "[vital]") {
+  const auto priority = Arbitrator::create(FusionRule::Priority);
+  CHECK(priority->decide({Proposal{}, engaged(0.1, 0.2), engaged(0.05, -0.3)}).winner == 1);
+  CHECK(priority->decide({engaged(0.1, 0.2), engaged(0.0, 0.0, 1, true)}).winner == 1);
+  CHECK(priority->decide({Proposal{}}).winner == Arbitration::kNone);
+  const auto blend = Arbitrator::create(FusionRule::WeightedSum);
+  CHECK(blend->decide({engaged(0.1, 0.4), engaged(0.2, -0.4)}).winner == Arbitration::kBlend);
+  CHECK(blend->decide({Proposal{}, engaged(0.2, -0.4)}).winner == 1);
+}
+
+TEST_CASE("arbitrator: a veto of forward motion lets the robot back away", "[vital]") {
+  Proposal wall_ahead = engaged(0, 0, 1, true);
+  wall_ahead.vetoes = hycar::vital::Motion::Forward;
+  for (const FusionRule rule : {FusionRule::Priority, FusionRule::WeightedSum}) {
+    const auto a = Arbitrator::create(rule);
+    const auto back = a->decide({wall_ahead, engaged(-0.05, 0.3)});
+    CHECK(back.command.speed == -0.05);
+    CHECK(back.winner == 1);
+    const auto ahead = a->decide({wall_ahead, engaged(0.1, 0.3)});
+    CHECK(ahead.command.speed == 0.0);
+    CHECK(ahead.winner == 0);
+    CHECK(ahead.wanted.speed == 0.1);  // what was asked, for the go-back behaviour's stall check
   }
 }

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -39,6 +40,7 @@ TEST_CASE("stop: the robot halts before a wall ahead, and only then", "[vital]")
   const auto close = stop.propose(wall_at(robot, 0.06), forward);
   CHECK(close.engaged);
   CHECK(close.veto);
+  CHECK(close.vetoes == vital::Motion::Forward);
   CHECK(close.command.speed == 0.0);
   CHECK_FALSE(stop.propose(wall_at(robot, 0.20), forward).engaged);
   // 6 cm left: clear, even counting the edges of the side sonars' cones, which put the echo
@@ -47,12 +49,18 @@ TEST_CASE("stop: the robot halts before a wall ahead, and only then", "[vital]")
   CHECK(stop.propose(wall_at(robot, 0.065), forward).engaged);  // 2.5 cm left
 }
 
-TEST_CASE("stop: what is behind counts only when reversing", "[vital]") {
+TEST_CASE("stop: what is behind forbids reversing only; walls both ways forbid any motion",
+          "[vital]") {
   const RobotModel robot = hycar::test::ring_robot();
   StopBehaviour stop({.safety_distance = 0.03});
-  const SensorFrame behind = wall_at(robot, -0.06);
-  CHECK_FALSE(stop.propose(behind, {robot, {0.1, 0}, {}, {}}).engaged);
-  CHECK(stop.propose(behind, {robot, {-0.05, 0}, {}, {}}).engaged);
+  const auto behind = stop.propose(wall_at(robot, -0.06), {robot, {0.1, 0}, {}, {}});
+  CHECK(behind.engaged);
+  CHECK(behind.vetoes == vital::Motion::Reverse);
+  SensorFrame both = wall_at(robot, 0.06);
+  const SensorFrame back = wall_at(robot, -0.06);
+  for (std::size_t i = 0; i < both.readings.size(); ++i)
+    both.readings[i].range = std::min(both.readings[i].range, back.readings[i].range);
+  CHECK(stop.propose(both, {robot, {0.1, 0}, {}, {}}).vetoes == vital::Motion::Any);
 }
 
 TEST_CASE("stop: a bump halts the robot whatever the sensors read", "[vital]") {
@@ -62,6 +70,7 @@ TEST_CASE("stop: a bump halts the robot whatever the sensors read", "[vital]") {
   CHECK_FALSE(stop.propose(frame, {robot, {0.1, 0}, {}, {}}).engaged);
   frame.bumped = true;
   CHECK(stop.propose(frame, {robot, {0.1, 0}, {}, {}}).engaged);
+  CHECK(stop.propose(frame, {robot, {0.1, 0}, {}, {}}).vetoes == vital::Motion::Any);
 }
 
 TEST_CASE("stop: readings of unknown sensors and max-range readings are ignored", "[vital]") {

@@ -1,9 +1,11 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <ostream>
 
 #include "hycar/config/schema_registry.h"
+#include "hycar/controller/controller_config.h"
 #include "hycar/localizer/localizer_options.h"
 #include "hycar/localizer/sonar_model_options.h"
 #include "simrob3d/scenario.h"
@@ -17,6 +19,9 @@ struct ExperimentScenario {
   simrob3d::Scenario sim;
   localizer::LocalizerOptions localizer;
   localizer::SonarModelOptions sonar_model;
+  // When the HyCAR controller drives ([controller] type = hycar, or a plug-in given a
+  // [mission]): everything it reads. Its localizer options are then `localizer` too.
+  std::optional<controller::HycarConfig> hycar;
 
   // Throws InputError naming the file, section and key for anything wrong.
   static ExperimentScenario load(const std::filesystem::path& path);

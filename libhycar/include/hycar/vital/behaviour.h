@@ -13,23 +13,30 @@ namespace hycar::vital {
 
 enum class BehaviourKind { Stop, Wander, AvoidObstacles, MoveToTarget, GoBack };
 
+// Which motions a safety veto forbids.
+enum class Motion { Any, Forward, Reverse };
+
 // What one elementary behaviour would do this cycle (paper §2.1.3). A behaviour that is not
 // engaged has nothing to say (stop, with nothing in the way); `veto` marks a safety behaviour
-// whose command overrides any fusion.
+// whose command overrides any command that would make a motion it forbids (`vetoes`): with a
+// wall ahead the robot may still back away from it.
 struct Proposal {
   bool engaged = false;
   bool veto = false;
+  Motion vetoes = Motion::Any;
   Command command;
   double weight = 1;
 };
 
 // What a behaviour may use besides the sensor frame: the robot, the command sent last cycle,
-// and from the blackboard the localizer's estimate and the functional layer's current target.
+// from the blackboard the localizer's estimate and the functional layer's current target, and
+// what the behaviours wanted last cycle before a veto overrode it.
 struct VitalContext {
   const RobotModel& robot;
   Command last_command;
   std::optional<mrpt::math::TPose2D> pose;
   std::optional<mrpt::math::TPoint2D> target;
+  Command last_wanted = {};
 };
 
 // One elementary behaviour of the vital layer: a sensory-motor reaction, from the frame to a

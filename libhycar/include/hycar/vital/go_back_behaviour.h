@@ -7,7 +7,8 @@
 namespace hycar::vital {
 
 // Go back (paper §2.1.3, behaviour v): reverses out when the robot makes no progress although
-// it is told to drive forward (wheels against an obstacle the sensors missed), or when it is
+// it is told, or wants, to drive forward (wheels against an obstacle the sensors missed, or held
+// by the stop behaviour at an obstacle in the way), or when it is
 // boxed in: something close ahead and on both sides. It then backs up for `back_cycles` cycles,
 // an Ackermann robot with the steering turned against the way it was turning so that the nose
 // swings clear. The stop behaviour still guards what is behind.

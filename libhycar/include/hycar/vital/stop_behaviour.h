@@ -4,9 +4,9 @@
 
 namespace hycar::vital {
 
-// Stop (paper §2.1.3, behaviour i): halts the robot when a reading in its direction of travel is
-// closer than `safety_distance` to the robot's outline, or when it has bumped into something. It
-// vetoes every other behaviour while engaged.
+// Stop (paper §2.1.3, behaviour i): halts the robot before it drives into a reading closer than
+// `safety_distance` to its outline, ahead or behind, and whatever it does when it has bumped into
+// something. Its veto forbids the blocked direction only, so a robot at a wall can still reverse.
 class StopBehaviour final : public Behaviour {
  public:
   struct Options {
@@ -20,6 +20,9 @@ class StopBehaviour final : public Behaviour {
   Proposal propose(const SensorFrame& frame, const VitalContext& context) override;
 
  private:
+  // Distance from the footprint's front (or back) edge to the nearest echo in the sector there.
+  double nearest_gap(const SensorFrame& frame, const RobotModel& robot, bool ahead) const;
+
   Options options_;
 };
 

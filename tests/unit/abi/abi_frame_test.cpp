@@ -2,9 +2,9 @@
 
 #include <vector>
 
-#include "hycar/experiment/abi_frame.h"
+#include "hycar/abi/abi_frame.h"
 
-TEST_CASE("ABI frames: every field and reading reaches HyCAR's frame, copied", "[experiment]") {
+TEST_CASE("ABI frames: every field and reading reaches HyCAR's frame, copied", "[abi]") {
   std::vector<SR3_Reading> readings = {{3, 0, 0.42}, {7, 2, 1.5}};
   SR3_SensorFrame abi{};
   abi.cycle = 12;
@@ -15,7 +15,7 @@ TEST_CASE("ABI frames: every field and reading reaches HyCAR's frame, copied", "
   abi.reading_count = 2;
   abi.readings = readings.data();
   abi.bumped = 1;
-  const hycar::SensorFrame frame = hycar::experiment::frame_from_abi(abi);
+  const hycar::SensorFrame frame = hycar::abi::frame_from_abi(abi);
   readings[0].range = -1;  // the host's buffer changes after the call
   CHECK(frame.cycle == 12);
   CHECK(frame.time == 1.2);
@@ -33,7 +33,7 @@ TEST_CASE("ABI frames: every field and reading reaches HyCAR's frame, copied", "
   abi.reading_count = 0;
   abi.readings = nullptr;
   abi.bumped = 0;
-  const hycar::SensorFrame empty = hycar::experiment::frame_from_abi(abi);
+  const hycar::SensorFrame empty = hycar::abi::frame_from_abi(abi);
   CHECK(empty.readings.empty());
   CHECK_FALSE(empty.bumped);
 }

@@ -1,0 +1,23 @@
+#pragma once
+
+#include "hycar/core/command.h"
+#include "hycar/core/robot_model.h"
+#include "hycar/core/sensor_frame.h"
+#include "simrob3d/controller_api.h"
+
+// The one place where the controller ABI's SR3_* structs meet HyCAR's own types. Both the
+// built-in HyCAR controller and libhycar_controller.so convert through these functions, so the
+// two see the same robot and frames bit for bit.
+namespace hycar::abi {
+
+// The controller ABI's sensor frame in HyCAR's own terms; the readings are copied, so the result
+// outlives the host's call.
+SensorFrame frame_from_abi(const SR3_SensorFrame& frame);
+
+// The robot as the host describes it. A laser becomes one mount per beam, spread evenly over its
+// aperture (first beam at -aperture/2), as the ABI defines it; sonars keep their cone.
+RobotModel robot_from_abi(const SR3_RobotInfo& robot);
+
+inline SR3_Command command_to_abi(const Command& c) { return {c.speed, c.turn}; }
+
+}  // namespace hycar::abi

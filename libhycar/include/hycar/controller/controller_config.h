@@ -1,0 +1,45 @@
+#pragma once
+
+#include <filesystem>
+#include <ostream>
+#include <string>
+
+#include "hycar/config/config_file.h"
+#include "hycar/config/schema_registry.h"
+#include "hycar/controller/hycar_options.h"
+#include "hycar/deliberative/planner_options.h"
+#include "hycar/functional/functional_options.h"
+#include "hycar/localizer/localizer_options.h"
+#include "hycar/localizer/sonar_model_options.h"
+#include "hycar/maps/maps_config.h"
+#include "hycar/vital/vital_options.h"
+
+namespace hycar::controller {
+
+// Everything the HyCAR controller reads of a configuration: the map it is given and how to
+// build its views, the localizer, the three layers, the mission and the controller's clock.
+struct HycarConfig {
+  std::string name;  // the file (or text) it came from, for messages
+  std::filesystem::path map;  // the blueprint, resolved
+  maps::MapsConfig maps;
+  localizer::LocalizerOptions localizer;
+  localizer::SonarModelOptions sonar_model;
+  deliberative::PlannerOptions planner;
+  vital::VitalOptions vital;
+  functional::FunctionalOptions functional;
+  functional::MissionOptions mission;
+  HycarOptions hycar;
+
+  // Reads the sections the controller uses and ignores the rest (the host has checked the whole
+  // file). `base_dir` resolves a relative map path. [mission] init sets the localizer's start;
+  // a known start without [localizer] init_pose takes `start_pose` ("x y theta_deg", the
+  // robot's start as the host knows it), if given. Throws InputError naming file, section, key.
+  static HycarConfig load(const config::ConfigFile& file, const std::filesystem::path& base_dir,
+                          const std::string& start_pose = "");
+  // The sections only the controller reads: [planner], [vital], [functional], [mission], [hycar].
+  static void register_own_sections(config::SchemaRegistry& registry);
+  // Those sections' effective values.
+  void write_own_sections(std::ostream& out) const;
+};
+
+}  // namespace hycar::controller

@@ -1,0 +1,68 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hycar/controller/board.h"
+#include "hycar/controller/controller_config.h"
+#include "hycar/core/command.h"
+#include "hycar/core/robot_model.h"
+#include "hycar/core/sensor_frame.h"
+
+namespace hycar::maps {
+struct Environment;
+}
+namespace hycar::deliberative {
+class PlanningMap;
+}
+
+namespace hycar::controller {
+
+class LocalizerModule;
+class VitalModule;
+class FunctionalModule;
+class DeliberativeModule;
+class LockstepScheduler;
+
+// The HyCAR controller (paper §2, Fig. 1): the localizer and the vital, functional and
+// deliberative layers, each a module in its own thread, talking only through the blackboard.
+// It sees what a robot's controller sees (the robot's description, its configuration, one sensor
+// frame per cycle) and answers with one command: never ground truth, never the simulator.
+class HycarController {
+ public:
+  // Builds the map's views, the localizer's tables, the planner and the layers, and resolves the
+  // mission's goals. Throws InputError for what the map refutes (a goal in a wall, an unknown
+  // room), naming [mission] goals.
+  HycarController(const RobotModel& robot, HycarConfig config, std::uint64_t seed);
+  ~HycarController();
+  HycarController(const HycarController&) = delete;
+  HycarController& operator=(const HycarController&) = delete;
+
+  Command step(const SensorFrame& frame);
+
+  // What the controller reports of itself each cycle, for the host's records: column names, and
+  // the last step's cells, both comma-separated.
+  static std::string telemetry_header();
+  std::string telemetry() const;
+  // The last step's blackboard publications, one line each: cycle,slot,version,content.
+  const std::string& trace() const { return trace_; }
+
+ private:
+  void record_trace(std::uint64_t cycle);
+
+  HycarConfig config_;
+  std::shared_ptr<const maps::Environment> env_;
+  std::shared_ptr<const deliberative::PlanningMap> map_;
+  Board board_;
+  std::unique_ptr<LocalizerModule> localizer_;
+  std::unique_ptr<VitalModule> vital_;
+  std::unique_ptr<FunctionalModule> functional_;
+  std::unique_ptr<DeliberativeModule> deliberative_;
+  std::unique_ptr<LockstepScheduler> scheduler_;
+  std::uint64_t seen_[7] = {};  // each slot's version already traced
+  std::string trace_;
+};
+
+}  // namespace hycar::controller

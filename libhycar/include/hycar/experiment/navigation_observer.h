@@ -1,0 +1,53 @@
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "hycar/experiment/localization_score.h"
+#include "simrob3d/cycle_observer.h"
+
+namespace hycar::experiment {
+
+// Scores a navigation run from outside the controller: the controller's telemetry (its estimate,
+// its sequencer's goal count) against ground truth. It gives metrics.json the nav_* figures
+// (goals reached, time and distance per goal, re-plans) and the localizer's loc_* figures over
+// the navigation, as in the paper's §4.
+class NavigationObserver final : public simrob3d::CycleObserver {
+ public:
+  // `telemetry_header` is the controller's columns. A controller that lacks one this reads is
+  // not the HyCAR controller: std::logic_error naming the column.
+  NavigationObserver(const std::string& telemetry_header, int goals,
+                     const ScoringOptions& scoring);
+
+  std::string csv_header() const override;
+  void observe(const simrob3d::CycleRecord& cycle, std::string& cells) override;
+  void add_metrics(std::map<std::string, double>& metrics) const override;
+  void write_files(const std::filesystem::path& dir) const override;
+  std::vector<mrpt::math::TPose2D> figure_dots() const override { return estimates_; }
+  std::string figure_label() const override { return "estimate (magenta)"; }
+
+ private:
+  double number(std::size_t column) const;
+
+  std::map<std::string, std::size_t> columns_;
+  std::vector<std::string_view> fields_;  // this cycle's telemetry, split
+  int goals_ = 0;
+  LocalizationScore score_;
+  std::vector<mrpt::math::TPose2D> estimates_;
+  std::string tum_;
+  // Per goal: when it ended (s, -1 while not reached), and the true distance driven for it.
+  std::vector<double> goal_time_;
+  std::vector<double> goal_distance_;
+  std::vector<bool> goal_reached_;
+  int current_goal_ = 0;
+  int reached_ = 0;
+  double goal_started_ = 0;
+  double replans_ = 0;
+  bool have_last_ = false;
+  mrpt::math::TPose2D last_truth_;
+};
+
+}  // namespace hycar::experiment

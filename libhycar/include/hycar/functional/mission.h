@@ -1,0 +1,23 @@
+#pragma once
+
+#include <mrpt/math/TPoint2D.h>
+
+#include <string>
+#include <vector>
+
+#include "hycar/functional/functional_options.h"
+
+namespace hycar::deliberative {
+class PlanningMap;
+}
+
+namespace hycar::functional {
+
+// The mission's goals as points: each "X Y" checked against the map, each label the free point
+// of its room farthest from the walls. An InputError at [mission] goals (of `config_name`)
+// names the goal and the nearest usable point or label.
+std::vector<mrpt::math::TPoint2D> resolve_goals(const deliberative::PlanningMap& map,
+                                                const MissionOptions& mission,
+                                                const std::string& config_name);
+
+}  // namespace hycar::functional

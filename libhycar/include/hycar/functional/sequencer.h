@@ -1,0 +1,84 @@
+#pragma once
+
+#include <cstdint>
+#include <ostream>
+#include <vector>
+
+#include "hycar/vital/behaviour.h"
+
+namespace hycar::functional {
+
+// The sequencer's states (paper §2.1.4). Each sets which behaviours the arbitrator may hear.
+enum class SequencerState {
+  Localizing,   // lost: wander so that the localizer gets new readings, until it is localized
+  Planning,     // a plan to the current goal is asked for; stand still until it comes
+  Following,    // drive along the plan, avoiding what the map does not show
+  Recovering,   // no progress: wander clear for a while, then plan again
+  GoalReached,  // one cycle: count it, take the next goal
+  GoalFailed,   // one cycle: the goal is given up (no path, too many re-plans, timeout)
+  Finished,     // every goal of the mission visited: stand still
+};
+inline constexpr int kSequencerStates = 7;
+
+const char* to_string(SequencerState state);
+
+struct SequencerOptions {
+  int localized_cycles = 5;     // consecutive localized updates before the robot plans
+  int lost_cycles = 20;         // consecutive not-localized updates that send it back to wander
+  double recover_s = 3.0;       // time spent recovering before planning again
+  int max_replans = 20;         // per goal, before the goal is given up
+  double goal_timeout_s = 300;  // per goal
+};
+
+// What the sequencer looks at each cycle, all from the blackboard.
+struct SequencerInputs {
+  double time = 0;  // s
+  bool localized = false;
+  bool plan_ready = false;   // the plan asked for last has arrived
+  bool plan_found = false;   // ... and joins the robot to the goal
+  bool goal_reached = false;  // the plan monitor's verdicts on the plan being followed
+  bool path_blocked = false;
+  bool stalled = false;
+};
+
+// What it decides: the state, and whether a (new) plan must be asked for this cycle.
+struct SequencerOutputs {
+  SequencerState state = SequencerState::Localizing;
+  bool request_plan = false;
+  int goal = 0;  // index of the current goal; == goal count once finished
+  int replans = 0;  // of the whole mission
+  int reached = 0;
+};
+
+// The functional layer's sequencer: an explicit finite-state automaton over SequencerState.
+// It owns the mission's progress (which goal, how many re-plans), nothing else; the plan
+// monitor judges the plan and the localizer the pose.
+class Sequencer {
+ public:
+  Sequencer(const SequencerOptions& options, int goals, bool start_localized);
+
+  const SequencerOutputs& step(const SequencerInputs& in);
+  const SequencerOutputs& outputs() const { return out_; }
+
+  // The behaviours a state lets the arbitrator hear.
+  static std::vector<vital::BehaviourKind> active_behaviours(SequencerState state);
+  // The automaton as Graphviz dot, every transition labelled with its condition.
+  static void write_dot(std::ostream& out);
+
+ private:
+  void enter(SequencerState state, double time);
+  void next_goal(double time, bool reached);
+  void step_following(const SequencerInputs& in);
+
+  SequencerOptions options_;
+  int goals_;
+  SequencerOutputs out_;
+  double entered_at_ = 0;
+  double goal_started_at_ = 0;
+  int localized_streak_ = 0;
+  int lost_streak_ = 0;
+  int goal_replans_ = 0;
+  bool pending_request_ = false;  // the initial state asks for a plan on the first step
+};
+
+}  // namespace hycar::functional

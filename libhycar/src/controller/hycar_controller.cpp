@@ -1,0 +1,157 @@
+#include "hycar/controller/hycar_controller.h"
+
+#include <cstdio>
+
+#include "hycar/controller/deliberative_module.h"
+#include "hycar/controller/functional_module.h"
+#include "hycar/controller/localizer_module.h"
+#include "hycar/controller/lockstep_scheduler.h"
+#include "hycar/controller/vital_module.h"
+#include "hycar/core/input_error.h"
+#include "hycar/core/module_seed.h"
+#include "hycar/deliberative/planning_map.h"
+#include "hycar/functional/mission.h"
+#include "hycar/maps/environment.h"
+
+namespace hycar::controller {
+
+namespace {
+
+enum Stream : std::uint64_t { kLocalizerStream = 1, kVitalStream = 2 };
+
+std::string behaviour_list(const std::vector<vital::BehaviourKind>& kinds) {
+  std::string s;
+  for (const auto k : kinds)
+    s += (s.empty() ? "" : "+") + std::string(vital::to_string(k));
+  return s.empty() ? "none" : s;
+}
+
+std::string winner_name(const CommandSlot& c) {
+  if (c.winner)
+    return vital::to_string(*c.winner);
+  return c.blend ? "blend" : "none";
+}
+
+}  // namespace
+
+HycarController::HycarController(const RobotModel& robot, HycarConfig config, std::uint64_t seed)
+    : config_(std::move(config)), board_(blackboard::Visibility::AtCommit) {
+  env_ = std::make_shared<const maps::Environment>(
+      maps::Environment::build(config_.map, config_.maps, true));
+  map_ = std::make_shared<const deliberative::PlanningMap>(env_);
+  auto goals = functional::resolve_goals(*map_, config_.mission, config_.name);
+  // An option only the map can refute (an initial pose in a wall) still names the configuration.
+  try {
+    localizer_ = std::make_unique<LocalizerModule>(config_.localizer, config_.sonar_model,
+                                                   env_->grid, robot,
+                                                   module_seed(seed, kLocalizerStream), board_);
+  } catch (const InputError& e) {
+    if (!e.where().file.empty())
+      throw;
+    InputLocation where = e.where();
+    where.file = config_.name;
+    throw InputError(where, e.problem());
+  }
+  vital_ = std::make_unique<VitalModule>(config_.vital, robot, module_seed(seed, kVitalStream),
+                                         board_);
+  functional_ = std::make_unique<FunctionalModule>(config_.functional, config_.mission,
+                                                   std::move(goals), map_, board_);
+  deliberative_ = std::make_unique<DeliberativeModule>(config_.planner, map_, board_);
+  scheduler_ = std::make_unique<LockstepScheduler>(
+      std::vector<LockstepScheduler::Entry>{
+          {localizer_.get(), 1},
+          {vital_.get(), 1},
+          {functional_.get(), config_.hycar.functional_period},
+          {deliberative_.get(), config_.hycar.deliberative_period}},
+      [this] { board_.commit(); }, config_.hycar.threaded);
+}
+
+HycarController::~HycarController() = default;
+
+Command HycarController::step(const SensorFrame& frame) {
+  scheduler_->run_cycle(frame);
+  record_trace(frame.cycle);
+  return vital_->command();
+}
+
+std::string HycarController::telemetry_header() {
+  return "state,active,command_by,target_x,target_y,waypoint,plan_id,replans,overlay_cells,goal,"
+         "goals_reached,est_x,est_y,est_theta,certainty,dispersion_xy,dispersion_theta,grouped,"
+         "localized,relocalizing";
+}
+
+std::string HycarController::telemetry() const {
+  const auto seq = board_.sequencer.read();
+  const auto loc = board_.localizer.read();
+  const auto cmd = board_.command.read();
+  const auto overlay = board_.overlay.read();
+  std::string cells;
+  char buf[160];
+  if (seq) {
+    const auto& s = seq->sequencer;
+    const double tx = seq->target ? seq->target->x : 0, ty = seq->target ? seq->target->y : 0;
+    std::snprintf(buf, sizeof buf, "%s,%s,%s,%.4f,%.4f,%d,%llu,%d,", functional::to_string(s.state),
+                  behaviour_list(seq->active).c_str(),
+                  cmd ? winner_name(*cmd).c_str() : "none", tx, ty, seq->waypoint,
+                  static_cast<unsigned long long>(seq->plan_id), s.replans);
+    cells += buf;
+  } else {
+    cells += "starting,stop,none,0.0000,0.0000,0,0,0,";
+  }
+  const std::size_t obstacle_cells =
+      overlay && overlay->overlay ? overlay->overlay->obstacle_cell_count() : 0;
+  std::snprintf(buf, sizeof buf, "%zu,%d,%d,", obstacle_cells, seq ? seq->sequencer.goal : 0,
+                seq ? seq->sequencer.reached : 0);
+  cells += buf;
+  if (loc) {
+    const auto& e = loc->state.estimate;
+    std::snprintf(buf, sizeof buf, "%.6f,%.6f,%.6f,%.4f,%.6f,%.6f,%.4f,%d,%d", e.pose.x,
+                  e.pose.y, e.pose.phi, e.certainty, e.dispersion_xy, e.dispersion_theta,
+                  e.grouped, loc->state.localized ? 1 : 0, loc->state.relocalizing ? 1 : 0);
+    cells += buf;
+  } else {
+    cells += "0,0,0,0,0,0,0,0,0";
+  }
+  return cells;
+}
+
+void HycarController::record_trace(std::uint64_t cycle) {
+  trace_.clear();
+  char buf[200];
+  const auto line = [&](int slot, const char* name, std::uint64_t version, const std::string& what) {
+    if (version == seen_[slot])
+      return;
+    seen_[slot] = version;
+    std::snprintf(buf, sizeof buf, "%llu,%s,%llu,", static_cast<unsigned long long>(cycle), name,
+                  static_cast<unsigned long long>(version));
+    trace_ += buf;
+    trace_ += what;
+    trace_ += "\n";
+  };
+  if (const auto s = board_.sequencer.read())
+    line(1, "sequencer", s.version,
+         std::string(functional::to_string(s->sequencer.state)) + " goal " +
+             std::to_string(s->sequencer.goal) + " " + behaviour_list(s->active));
+  if (const auto r = board_.plan_request.read()) {
+    std::snprintf(buf, sizeof buf, "request %llu from %.3f %.3f to %.3f %.3f",
+                  static_cast<unsigned long long>(r->id), r->start.x, r->start.y, r->goal.x,
+                  r->goal.y);
+    line(2, "plan_request", r.version, buf);
+  }
+  if (const auto p = board_.plan.read()) {
+    std::snprintf(buf, sizeof buf, "answer %llu %s %zu waypoints %.3f m",
+                  static_cast<unsigned long long>(p->request_id), p->path.found ? "found" : "none",
+                  p->path.waypoints.size(), p->path.length_m);
+    line(3, "plan", p.version, buf);
+  }
+  if (const auto o = board_.overlay.read())
+    line(4, "overlay", o.version,
+         std::to_string(o->overlay ? o->overlay->obstacle_cell_count() : 0) + " cells");
+  if (const auto c = board_.command.read()) {
+    std::snprintf(buf, sizeof buf, "%.4f %.4f by %s", c->command.speed, c->command.turn,
+                  winner_name(*c).c_str());
+    line(6, "command", c.version, buf);
+  }
+}
+
+}  // namespace hycar::controller

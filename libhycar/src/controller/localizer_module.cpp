@@ -1,0 +1,34 @@
+#include "hycar/controller/localizer_module.h"
+
+namespace hycar::controller {
+
+LocalizerModule::LocalizerModule(const localizer::LocalizerOptions& options,
+                                 const localizer::SonarModelOptions& sonar_model,
+                                 const maps::GridMap& grid, const RobotModel& robot,
+                                 std::uint64_t seed, Board& board)
+    : out_(board.localizer.claim_writer()) {
+  std::vector<localizer::RangeSensorMount> mounts;
+  for (std::size_t i = 0; i < robot.mounts.size(); ++i) {
+    const SensorMount& m = robot.mounts[i];
+    const int id = static_cast<int>(i);
+    mounts.push_back({id, m.x, m.y, m.theta, m.aperture, m.min_range, m.max_range});
+    mount_of_[{m.sensor, m.beam}] = id;
+  }
+  localizer_ =
+      std::make_unique<localizer::Localizer>(options, sonar_model, grid, std::move(mounts), seed);
+}
+
+void LocalizerModule::step(const SensorFrame& frame) {
+  readings_.clear();
+  for (const RangeReading& r : frame.readings) {
+    const auto it = mount_of_.find({r.sensor, r.beam});
+    if (it != mount_of_.end())
+      readings_.push_back({it->second, r.range});
+  }
+  LocalizerSlot slot;
+  slot.state = localizer_->update(frame.odometry, readings_);
+  slot.readings = frame.readings;
+  out_.publish(std::move(slot), frame.cycle);
+}
+
+}  // namespace hycar::controller

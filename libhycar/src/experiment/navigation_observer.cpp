@@ -1,0 +1,119 @@
+#include "hycar/experiment/navigation_observer.h"
+
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+
+#include "hycar/core/atomic_file.h"
+#include "simrob3d/tum_line.h"
+
+namespace hycar::experiment {
+
+namespace {
+
+constexpr const char* kNeeded[] = {"est_x",     "est_y",         "est_theta",        "certainty",
+                                   "dispersion_xy", "dispersion_theta", "grouped", "localized",
+                                   "relocalizing",  "goal",          "goals_reached",    "replans"};
+
+std::vector<std::string_view> split(std::string_view text) {
+  std::vector<std::string_view> out;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    out.push_back(text.substr(start, comma == std::string_view::npos ? comma : comma - start));
+    if (comma == std::string_view::npos)
+      return out;
+    start = comma + 1;
+  }
+}
+
+}  // namespace
+
+NavigationObserver::NavigationObserver(const std::string& telemetry_header, int goals,
+                                       const ScoringOptions& scoring)
+    : goals_(goals),
+      score_(scoring),
+      goal_time_(static_cast<std::size_t>(goals), -1.0),
+      goal_distance_(static_cast<std::size_t>(goals), 0.0),
+      goal_reached_(static_cast<std::size_t>(goals), false) {
+  const auto names = split(telemetry_header);
+  for (std::size_t i = 0; i < names.size(); ++i)
+    columns_[std::string(names[i])] = i;
+  for (const char* c : kNeeded) {
+    if (!columns_.count(c))
+      throw std::logic_error(std::string("navigation scoring: the controller reports no '") + c +
+                             "' column");
+  }
+}
+
+double NavigationObserver::number(std::size_t column) const {
+  double v = 0;
+  const std::string_view f = column < fields_.size() ? fields_[column] : std::string_view();
+  std::from_chars(f.data(), f.data() + f.size(), v);
+  return v;
+}
+
+std::string NavigationObserver::csv_header() const { return ",err_xy,err_theta"; }
+
+void NavigationObserver::observe(const simrob3d::CycleRecord& c, std::string& cells) {
+  fields_ = split(c.telemetry);
+  const auto col = [&](const char* name) { return number(columns_.at(name)); };
+  localizer::LocalizerState state;
+  state.estimate.pose = {col("est_x"), col("est_y"), col("est_theta")};
+  state.estimate.certainty = col("certainty");
+  state.estimate.dispersion_xy = col("dispersion_xy");
+  state.estimate.dispersion_theta = col("dispersion_theta");
+  state.estimate.grouped = col("grouped");
+  state.localized = col("localized") != 0;
+  state.relocalizing = col("relocalizing") != 0;
+  score_.add(c.cycle, state, c.truth);
+  estimates_.push_back(state.estimate.pose);
+  const double time = c.frame->time;
+  tum_ += simrob3d::tum_line(time, state.estimate.pose);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, ",%.6f,%.6f", score_.last_error_xy(), score_.last_error_theta());
+  cells += buf;
+
+  // The goals: time and true distance from the moment a goal is taken to the moment it is reached.
+  if (have_last_ && current_goal_ < goals_)
+    goal_distance_[static_cast<std::size_t>(current_goal_)] +=
+        std::hypot(c.truth.x - last_truth_.x, c.truth.y - last_truth_.y);
+  const int reached = static_cast<int>(col("goals_reached"));
+  if (reached > reached_ && current_goal_ < goals_) {
+    goal_time_[static_cast<std::size_t>(current_goal_)] = time - goal_started_;
+    goal_reached_[static_cast<std::size_t>(current_goal_)] = true;
+  }
+  reached_ = reached;
+  const int goal = static_cast<int>(col("goal"));
+  if (goal != current_goal_) {
+    current_goal_ = goal;
+    goal_started_ = time;
+  }
+  replans_ = col("replans");
+  last_truth_ = c.truth;
+  have_last_ = true;
+}
+
+void NavigationObserver::add_metrics(std::map<std::string, double>& metrics) const {
+  for (const auto& [key, value] : score_.metrics())
+    metrics[key] = value;
+  metrics["nav_goals"] = goals_;
+  metrics["nav_reached"] = reached_;
+  metrics["nav_replans"] = replans_;
+  metrics["nav_finished"] = current_goal_ >= goals_ ? 1.0 : 0.0;
+  for (int g = 0; g < goals_; ++g) {
+    const std::string k = "nav_goal" + std::to_string(g + 1);
+    const auto i = static_cast<std::size_t>(g);
+    metrics[k + "_reached"] = goal_reached_[i] ? 1.0 : 0.0;
+    if (goal_reached_[i]) {
+      metrics[k + "_time_s"] = goal_time_[i];
+      metrics[k + "_path_m"] = goal_distance_[i];
+    }
+  }
+}
+
+void NavigationObserver::write_files(const std::filesystem::path& dir) const {
+  write_atomically(dir / "trajectory_est.tum", [&](std::ostream& o) { o << tum_; });
+}
+
+}  // namespace hycar::experiment

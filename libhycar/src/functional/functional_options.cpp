@@ -1,0 +1,63 @@
+#include "hycar/functional/functional_options.h"
+
+namespace hycar::functional {
+
+using config::Range;
+
+const config::SectionSchema<MissionOptions>& MissionOptions::schema() {
+  using O = MissionOptions;
+  static const config::SectionSchema<O> s{
+      "mission",
+      "The HyCAR controller's mission: goals visited in order",
+      {
+          {"goals", &O::goals, "", {}, "goals in order: X Y in m, or a room label, each"},
+          {"goal_tolerance", &O::goal_tolerance, "m", Range::above(0),
+           "a goal is reached when the estimate is this close to it"},
+          {"goal_timeout_s", &O::goal_timeout_s, "s", Range::above(0),
+           "a goal not reached within this time is given up"},
+          {"init",
+           config::enum_member<&O::init>(),
+           "",
+           {},
+           "known: the localizer starts at [localizer] init_pose (the robot's start pose when "
+           "that is empty) with its spread; global: it starts lost and the robot wanders until "
+           "it is localized",
+           {"known", "global"}},
+      }};
+  return s;
+}
+
+SequencerOptions FunctionalOptions::sequencer(const MissionOptions& mission) const {
+  return {localized_cycles, lost_cycles, recover_s, max_replans, mission.goal_timeout_s};
+}
+
+PlanMonitorOptions FunctionalOptions::monitor(const MissionOptions& mission) const {
+  return {lookahead, mission.goal_tolerance, blocked_ahead, stall_s, progress_m};
+}
+
+const config::SectionSchema<FunctionalOptions>& FunctionalOptions::schema() {
+  using O = FunctionalOptions;
+  static const config::SectionSchema<O> s{
+      "functional",
+      "Functional layer (paper §2.1.4): the sequencer and the plan monitor",
+      {
+          {"localized_cycles", &O::localized_cycles, "", Range::at_least(1),
+           "consecutive localized updates before the robot plans"},
+          {"lost_cycles", &O::lost_cycles, "", Range::at_least(1),
+           "consecutive not-localized updates that send the robot back to wandering"},
+          {"recover_s", &O::recover_s, "s", Range::at_least(0),
+           "time spent wandering clear after a stall, before planning again"},
+          {"max_replans", &O::max_replans, "", Range::at_least(0),
+           "re-plans per goal before it is given up"},
+          {"lookahead", &O::lookahead, "m", Range::above(0),
+           "the near target handed to the vital layer lies this far ahead along the plan"},
+          {"blocked_ahead", &O::blocked_ahead, "m", Range::above(0),
+           "length of plan ahead checked against the obstacle overlay"},
+          {"stall_s", &O::stall_s, "s", Range::above(0),
+           "no progress along the plan for this long is a stall"},
+          {"progress_m", &O::progress_m, "m", Range::above(0), "what counts as progress"},
+      }};
+  return s;
+}
+
+}  // namespace hycar::functional

@@ -1,0 +1,100 @@
+// The HyCAR controller driving SimRob3D: a short mission in the Trinity arena, run built in and
+// as libhycar_controller.so, threaded and not, through the experiments library as `hycar run`
+// does. The runs must reach their goal without touching anything, and all four must write the
+// same cycles.csv byte for byte.
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "hycar/core/input_error.h"
+#include "hycar/experiment/experiment_scenario.h"
+#include "hycar/experiment/scenario_run.h"
+#include "support/temp_dir.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kSource = HYCAR_SOURCE_DIR;
+const fs::path kPlugins = HYCAR_PLUGIN_DIR;
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The paper's robot from its start pose to Room 3 and back out to the middle hallway.
+std::string mission(const std::string& controller, bool threaded) {
+  return "@include " + (kSource / "config/defaults/paper-robot.ini").string() +
+         "\n[world]\nmap = " + (kSource / "maps/trinity.dxf").string() +
+         "\n[run]\ncycles = 900\n[controller]\n" + controller +
+         "\n[mission]\ngoals = Room 3, 1.80 1.13\n[hycar]\nthreaded = " +
+         (threaded ? "true" : "false") + "\n";
+}
+
+nlohmann::json run(const hycar::test::TempDir& dir, const std::string& name,
+                   const std::string& text, std::uint64_t seed = 4) {
+  const fs::path ini = dir.file(name + ".ini");
+  std::ofstream(ini) << text;
+  const auto sc = hycar::experiment::ExperimentScenario::load(ini);
+  hycar::experiment::run_scenario(sc, seed, dir.file(name));
+  return nlohmann::json::parse(read_all(dir.file(name) / "metrics.json"));
+}
+
+}  // namespace
+
+TEST_CASE("HyCAR controller: reaches its goals, the same run built in or as a plug-in, threaded or not",
+          "[controller]") {
+  hycar::test::TempDir dir;
+  const std::string plugin =
+      "type = plugin\nlibrary = " + (kPlugins / "libhycar_controller.so").string();
+  const auto built_in = run(dir, "builtin", mission("type = hycar", true));
+  const auto& m = built_in["metrics"];
+  CHECK(m["nav_goals"] == 2);
+  CHECK(m["nav_reached"] == 2);
+  CHECK(m["collisions"] == 0);
+  CHECK(m["loc_error_xy_cm"].get<double>() < 5);
+  run(dir, "sequential", mission("type = hycar", false));
+  run(dir, "plugin", mission(plugin, true));
+  const std::string cycles = read_all(dir.file("builtin") / "cycles.csv");
+  CHECK(cycles.find(",state,active,command_by,") != std::string::npos);
+  CHECK(cycles.find(",following,") != std::string::npos);
+  CHECK(read_all(dir.file("sequential") / "cycles.csv") == cycles);
+  CHECK(read_all(dir.file("plugin") / "cycles.csv") == cycles);
+  CHECK(read_all(dir.file("plugin") / "controller_trace.txt") ==
+        read_all(dir.file("builtin") / "controller_trace.txt"));
+}
+
+TEST_CASE("HyCAR controller: a goal in a wall or an unknown room is refused, naming it",
+          "[controller]") {
+  hycar::test::TempDir dir;
+  std::string text = mission("type = hycar", true);
+  text.replace(text.find("Room 3, 1.80 1.13"), 17, "Room 3, Room 9");
+  try {
+    run(dir, "unknown", text);
+    FAIL("an unknown room was accepted");
+  } catch (const hycar::InputError& e) {
+    CHECK(std::string(e.what()).find("goal 2") != std::string::npos);
+    CHECK(std::string(e.what()).find("Room 9") != std::string::npos);
+  }
+  CHECK_FALSE(fs::exists(dir.file("unknown")));
+  text = mission("type = hycar", true);
+  text.replace(text.find("Room 3, 1.80 1.13"), 17, "1.24 0.20");
+  CHECK_THROWS_AS(run(dir, "wall", text), hycar::InputError);
+  CHECK_FALSE(fs::exists(dir.file("wall") / "metrics.json"));
+}
+
+TEST_CASE("HyCAR controller: its sections without it, or an unknown behaviour, are input errors",
+          "[controller]") {
+  hycar::test::TempDir dir;
+  const std::string trajectory =
+      "type = trajectory\nwaypoints = 2.23 1.60, 2.23 2.23";
+  CHECK_THROWS_WITH(run(dir, "orphan", mission(trajectory, true)),
+                    Catch::Contains("[controller] type = hycar"));
+  std::string text = mission("type = hycar", true) + "[vital]\npriority = stop, wandr\n";
+  CHECK_THROWS_WITH(run(dir, "typo", text), Catch::Contains("did you mean 'wander'"));
+}

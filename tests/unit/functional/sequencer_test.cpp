@@ -1,0 +1,181 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <sstream>
+
+#include "hycar/functional/sequencer.h"
+
+using hycar::functional::Sequencer;
+using hycar::functional::SequencerInputs;
+using hycar::functional::SequencerOptions;
+using hycar::functional::SequencerState;
+using hycar::vital::BehaviourKind;
+
+namespace {
+
+SequencerOptions options() {
+  SequencerOptions o;
+  o.localized_cycles = 3;
+  o.lost_cycles = 4;
+  o.recover_s = 1.0;
+  o.max_replans = 2;
+  o.goal_timeout_s = 100;
+  return o;
+}
+
+SequencerInputs at(double time, bool localized = true) {
+  SequencerInputs in;
+  in.time = time;
+  in.localized = localized;
+  return in;
+}
+
+// Steps a sequencer that starts localized through its first plan into Following.
+void into_following(Sequencer& s, double time = 0) {
+  REQUIRE(s.step(at(time)).request_plan);
+  auto in = at(time + 0.1);
+  in.plan_ready = in.plan_found = true;
+  REQUIRE(s.step(in).state == SequencerState::Following);
+}
+
+bool has(const std::vector<BehaviourKind>& v, BehaviourKind k) {
+  return std::find(v.begin(), v.end(), k) != v.end();
+}
+
+}  // namespace
+
+TEST_CASE("sequencer: lost at the start, it wanders until localized, then plans", "[functional]") {
+  Sequencer s(options(), 2, false);
+  CHECK(s.outputs().state == SequencerState::Localizing);
+  CHECK(has(Sequencer::active_behaviours(SequencerState::Localizing), BehaviourKind::Wander));
+  CHECK_FALSE(
+      has(Sequencer::active_behaviours(SequencerState::Localizing), BehaviourKind::MoveToTarget));
+  CHECK(s.step(at(0.1, true)).state == SequencerState::Localizing);
+  CHECK(s.step(at(0.2, false)).state == SequencerState::Localizing);  // the streak restarts
+  s.step(at(0.3));
+  s.step(at(0.4));
+  const auto& out = s.step(at(0.5));
+  CHECK(out.state == SequencerState::Planning);
+  CHECK(out.request_plan);
+}
+
+TEST_CASE("sequencer: told its pose, it asks for a plan on its first step", "[functional]") {
+  Sequencer s(options(), 1, true);
+  CHECK(s.outputs().state == SequencerState::Planning);
+  CHECK(s.step(at(0)).request_plan);
+  CHECK_FALSE(s.step(at(0.1)).request_plan);  // once
+  CHECK(Sequencer::active_behaviours(SequencerState::Planning) ==
+        std::vector<BehaviourKind>{BehaviourKind::Stop});
+}
+
+TEST_CASE("sequencer: a plan found starts following, none gives the goal up", "[functional]") {
+  Sequencer s(options(), 2, true);
+  into_following(s);
+  CHECK(has(Sequencer::active_behaviours(SequencerState::Following), BehaviourKind::MoveToTarget));
+
+  Sequencer t(options(), 2, true);
+  t.step(at(0));
+  auto none = at(0.1);
+  none.plan_ready = true;
+  CHECK(t.step(none).state == SequencerState::GoalFailed);
+  const auto& next = t.step(at(0.2));
+  CHECK(next.state == SequencerState::Planning);
+  CHECK(next.goal == 1);
+  CHECK(next.request_plan);
+  CHECK(next.reached == 0);
+}
+
+TEST_CASE("sequencer: goals reached in turn, then finished", "[functional]") {
+  Sequencer s(options(), 2, true);
+  into_following(s);
+  auto reached = at(1);
+  reached.goal_reached = true;
+  CHECK(s.step(reached).state == SequencerState::GoalReached);
+  CHECK(s.outputs().reached == 1);
+  const auto& second = s.step(at(1.1));
+  CHECK(second.state == SequencerState::Planning);
+  CHECK(second.goal == 1);
+  auto found = at(1.2);
+  found.plan_ready = found.plan_found = true;
+  s.step(found);
+  reached.time = 2;
+  s.step(reached);
+  CHECK(s.step(at(2.1)).state == SequencerState::Finished);
+  CHECK(s.outputs().goal == 2);
+  CHECK(s.outputs().reached == 2);
+  CHECK(s.step(at(3)).state == SequencerState::Finished);
+}
+
+TEST_CASE("sequencer: a blocked path re-plans, a stall recovers first", "[functional]") {
+  Sequencer s(options(), 1, true);
+  into_following(s);
+  auto blocked = at(1);
+  blocked.path_blocked = true;
+  const auto& replan = s.step(blocked);
+  CHECK(replan.state == SequencerState::Planning);
+  CHECK(replan.request_plan);
+  CHECK(replan.replans == 1);
+
+  auto found = at(1.1);
+  found.plan_ready = found.plan_found = true;
+  s.step(found);
+  auto stalled = at(2);
+  stalled.stalled = true;
+  CHECK(s.step(stalled).state == SequencerState::Recovering);
+  CHECK(s.outputs().replans == 2);
+  CHECK(has(Sequencer::active_behaviours(SequencerState::Recovering), BehaviourKind::Wander));
+  CHECK(s.step(at(2.5)).state == SequencerState::Recovering);
+  const auto& after = s.step(at(3.0));
+  CHECK(after.state == SequencerState::Planning);
+  CHECK(after.request_plan);
+}
+
+TEST_CASE("sequencer: more re-plans than allowed give the goal up", "[functional]") {
+  Sequencer s(options(), 1, true);
+  into_following(s);
+  for (int i = 0; i < 2; ++i) {
+    auto blocked = at(1 + i);
+    blocked.path_blocked = true;
+    REQUIRE(s.step(blocked).state == SequencerState::Planning);
+    auto found = at(1.5 + i);
+    found.plan_ready = found.plan_found = true;
+    REQUIRE(s.step(found).state == SequencerState::Following);
+  }
+  auto blocked = at(5);
+  blocked.path_blocked = true;
+  CHECK(s.step(blocked).state == SequencerState::GoalFailed);
+  CHECK(s.step(at(5.1)).state == SequencerState::Finished);
+  CHECK(s.outputs().reached == 0);
+}
+
+TEST_CASE("sequencer: lost while following, it localizes again and re-plans", "[functional]") {
+  Sequencer s(options(), 1, true);
+  into_following(s);
+  for (int i = 0; i < 3; ++i)
+    REQUIRE(s.step(at(1 + 0.1 * i, false)).state == SequencerState::Following);
+  CHECK(s.step(at(1.3, false)).state == SequencerState::Localizing);
+  for (int i = 0; i < 2; ++i)
+    s.step(at(2 + 0.1 * i));
+  CHECK(s.step(at(2.2)).state == SequencerState::Planning);
+}
+
+TEST_CASE("sequencer: a goal past its timeout is given up", "[functional]") {
+  auto o = options();
+  o.goal_timeout_s = 10;
+  Sequencer s(o, 2, true);
+  into_following(s);
+  CHECK(s.step(at(9)).state == SequencerState::Following);
+  CHECK(s.step(at(10.5)).state == SequencerState::GoalFailed);
+  CHECK(s.step(at(10.6)).goal == 1);
+}
+
+TEST_CASE("sequencer: the dot drawing has every state and names behaviours", "[functional]") {
+  std::ostringstream dot;
+  Sequencer::write_dot(dot);
+  const std::string text = dot.str();
+  for (const char* state : {"localizing", "planning", "following", "recovering", "goal_reached",
+                            "goal_failed", "finished"})
+    CHECK(text.find(std::string(state) + " [label") != std::string::npos);
+  CHECK(text.find("move_to_target") != std::string::npos);
+  CHECK(text.find("following -> recovering") != std::string::npos);
+}
