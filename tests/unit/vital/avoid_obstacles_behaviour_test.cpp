@@ -149,7 +149,7 @@ TEST_CASE("avoid obstacles: nothing near, nothing to say; a wall close by engage
   for (int c = 0; c < 20; ++c)
     CHECK_FALSE(far_avoid.propose(frame, context).engaged);
   ToyWorld near;
-  near.add_wall({0.15, -1}, {0.15, 1});
+  near.add_wall({0.12, -1}, {0.12, 1});  // 8 cm from the front: inside slow_gap
   AvoidObstaclesBehaviour near_avoid({});
   frame.readings = hycar::test::sonar_readings(near, robot, {0, 0, 0});
   const auto p = near_avoid.propose(frame, context);
