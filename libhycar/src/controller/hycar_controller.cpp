@@ -55,7 +55,7 @@ HycarController::HycarController(const RobotModel& robot, HycarConfig config, st
   vital_ = std::make_unique<VitalModule>(config_.vital, robot, module_seed(seed, kVitalStream),
                                          board_);
   functional_ = std::make_unique<FunctionalModule>(config_.functional, config_.mission,
-                                                   std::move(goals), map_, board_);
+                                                   std::move(goals), robot, map_, board_);
   deliberative_ = std::make_unique<DeliberativeModule>(config_.planner, map_, board_);
   scheduler_ = std::make_unique<LockstepScheduler>(
       std::vector<LockstepScheduler::Entry>{

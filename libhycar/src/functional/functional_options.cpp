@@ -31,6 +31,13 @@ SequencerOptions FunctionalOptions::sequencer(const MissionOptions& mission) con
   return {localized_cycles, lost_cycles, recover_s, max_replans, mission.goal_timeout_s};
 }
 
+MapUpdater::Options FunctionalOptions::map_updater() const {
+  MapUpdater::Options o;
+  o.decay_per_second = overlay_decay_per_second;
+  o.max_range_used = overlay_max_range;
+  return o;
+}
+
 PlanMonitorOptions FunctionalOptions::monitor(const MissionOptions& mission) const {
   return {lookahead, mission.goal_tolerance, blocked_ahead, stall_s, progress_m};
 }
@@ -56,6 +63,11 @@ const config::SectionSchema<FunctionalOptions>& FunctionalOptions::schema() {
           {"stall_s", &O::stall_s, "s", Range::above(0),
            "no progress along the plan for this long is a stall"},
           {"progress_m", &O::progress_m, "m", Range::above(0), "what counts as progress"},
+          {"overlay_decay_per_second", &O::overlay_decay_per_second, "log-odds/s",
+           Range::at_least(0),
+           "map updater: how fast evidence fades, so that a moving obstacle leaves no ghost"},
+          {"overlay_max_range", &O::overlay_max_range, "m", Range::above(0),
+           "map updater: readings count up to this range"},
       }};
   return s;
 }

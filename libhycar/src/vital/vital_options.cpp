@@ -67,6 +67,10 @@ const char* to_string(BehaviourKind kind) {
 VitalOptions VitalOptions::load(const config::ConfigFile& file) {
   VitalOptions o = schema().load(file);
   o.priority = kinds_from(file, o.priority_names);
+  if (o.avoid_release_distance < o.avoid_engage_distance)
+    file.fail("vital", "avoid_release_distance",
+              "must not be smaller than avoid_engage_distance, or the behaviour would let go "
+              "before it took over");
   return o;
 }
 
@@ -102,6 +106,19 @@ const config::SectionSchema<VitalOptions>& VitalOptions::schema() {
           {"go_back_cycles", &O::go_back_cycles, "", Range::at_least(1),
            "go back: cycles spent reversing"},
           {"go_back_speed", &O::go_back_speed, "m/s", Range::above(0), "go back: reversing speed"},
+          {"avoid_speed", &O::avoid_speed, "m/s", Range::above(0),
+           "avoid obstacles (VFF): cruise speed while avoiding"},
+          {"avoid_engage_distance", &O::avoid_engage_distance, "m", Range::above(0),
+           "avoid obstacles: takes over when a certain cell is this close to the footprint"},
+          {"avoid_release_distance", &O::avoid_release_distance, "m", Range::above(0),
+           "avoid obstacles: hands back once the nearest cell is farther than this"},
+          {"avoid_repulsion_scale", &O::avoid_repulsion_scale, "", Range::above(0),
+           "avoid obstacles: force of a fully certain cell at 1 m, relative to the target's pull"},
+          {"avoid_time_constant", &O::avoid_time_constant, "s", Range::at_least(0),
+           "avoid obstacles: low-pass time constant of the resultant's direction (damps the "
+           "corridor oscillation VFF is known for; 0: no filter)"},
+          {"avoid_dead_band", &O::avoid_dead_band, "rad", Range::at_least(0),
+           "avoid obstacles: heading errors smaller than this steer straight"},
       }};
   return s;
 }
@@ -118,8 +135,16 @@ std::unique_ptr<Behaviour> make_behaviour(BehaviourKind kind, const VitalOptions
       w.change_cycles = o.wander_change_cycles;
       return std::make_unique<WanderBehaviour>(w, seed);
     }
-    case BehaviourKind::AvoidObstacles:
-      throw std::logic_error("vital: the avoid-obstacles behaviour is not built yet");
+    case BehaviourKind::AvoidObstacles: {
+      AvoidObstaclesBehaviour::Options a;
+      a.cruise_speed = o.avoid_speed;
+      a.engage_distance = o.avoid_engage_distance;
+      a.release_distance = o.avoid_release_distance;
+      a.repulsion_scale = o.avoid_repulsion_scale;
+      a.direction_time_constant = o.avoid_time_constant;
+      a.dead_band = o.avoid_dead_band;
+      return std::make_unique<AvoidObstaclesBehaviour>(a);
+    }
     case BehaviourKind::MoveToTarget: {
       MoveToTargetBehaviour::Options m;
       m.cruise_speed = o.target_speed;

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "hycar/config/section_schema.h"
+#include "hycar/functional/map_updater.h"
 #include "hycar/functional/plan_monitor.h"
 #include "hycar/functional/sequencer.h"
 
@@ -32,8 +33,11 @@ struct FunctionalOptions {
   double blocked_ahead = PlanMonitorOptions{}.blocked_ahead;
   double stall_s = PlanMonitorOptions{}.stall_s;
   double progress_m = PlanMonitorOptions{}.progress_m;
+  double overlay_decay_per_second = MapUpdater::Options{}.decay_per_second;
+  double overlay_max_range = MapUpdater::Options{}.max_range_used;
 
   SequencerOptions sequencer(const MissionOptions& mission) const;
+  MapUpdater::Options map_updater() const;
   PlanMonitorOptions monitor(const MissionOptions& mission) const;
 
   static const config::SectionSchema<FunctionalOptions>& schema();

@@ -6,6 +6,7 @@
 #include "hycar/config/config_file.h"
 #include "hycar/config/section_schema.h"
 #include "hycar/vital/arbitrator.h"
+#include "hycar/vital/avoid_obstacles_behaviour.h"
 #include "hycar/vital/behaviour.h"
 #include "hycar/vital/go_back_behaviour.h"
 #include "hycar/vital/move_to_target_behaviour.h"
@@ -17,7 +18,8 @@ namespace hycar::vital {
 // [vital]: the elementary behaviours' knobs, their priority and the arbitrator's fusion rule.
 struct VitalOptions {
   // As the file spells it; `priority` below is what the layer uses.
-  std::vector<std::string> priority_names = {"stop", "go_back", "move_to_target", "wander"};
+  std::vector<std::string> priority_names = {"stop", "go_back", "avoid_obstacles",
+                                             "move_to_target", "wander"};
   FusionRule fusion = FusionRule::Priority;
   double stop_safety_distance = StopBehaviour::Options{}.safety_distance;
   double stop_sector_deg = 34.4;
@@ -28,6 +30,12 @@ struct VitalOptions {
   int go_back_stall_cycles = GoBackBehaviour::Options{}.stall_cycles;
   int go_back_cycles = GoBackBehaviour::Options{}.back_cycles;
   double go_back_speed = GoBackBehaviour::Options{}.back_speed;
+  double avoid_speed = AvoidObstaclesBehaviour::Options{}.cruise_speed;
+  double avoid_engage_distance = AvoidObstaclesBehaviour::Options{}.engage_distance;
+  double avoid_release_distance = AvoidObstaclesBehaviour::Options{}.release_distance;
+  double avoid_repulsion_scale = AvoidObstaclesBehaviour::Options{}.repulsion_scale;
+  double avoid_time_constant = AvoidObstaclesBehaviour::Options{}.direction_time_constant;
+  double avoid_dead_band = AvoidObstaclesBehaviour::Options{}.dead_band;
 
   // The behaviours the layer runs, highest priority first; one the list leaves out never acts.
   std::vector<BehaviourKind> priority;
