@@ -39,7 +39,8 @@ MapUpdater::Options FunctionalOptions::map_updater() const {
 }
 
 PlanMonitorOptions FunctionalOptions::monitor(const MissionOptions& mission) const {
-  return {lookahead, mission.goal_tolerance, blocked_ahead, stall_s, progress_m};
+  return {lookahead, mission.goal_tolerance, blocked_ahead, blocked_persist_s, stall_s,
+          progress_m};
 }
 
 const config::SectionSchema<FunctionalOptions>& FunctionalOptions::schema() {
@@ -60,6 +61,8 @@ const config::SectionSchema<FunctionalOptions>& FunctionalOptions::schema() {
            "the near target handed to the vital layer lies this far ahead along the plan"},
           {"blocked_ahead", &O::blocked_ahead, "m", Range::above(0),
            "length of plan ahead checked against the obstacle overlay"},
+          {"blocked_persist_s", &O::blocked_persist_s, "s", Range::at_least(0),
+           "the overlay must block the plan ahead this long before a re-plan is asked for"},
           {"stall_s", &O::stall_s, "s", Range::above(0),
            "no progress along the plan for this long is a stall"},
           {"progress_m", &O::progress_m, "m", Range::above(0), "what counts as progress"},

@@ -37,6 +37,7 @@ void PlanMonitor::follow(std::vector<TPoint2D> waypoints, double time) {
   along_ = 0;
   best_remaining_ = remaining();
   progress_at_ = time;
+  blocked_since_ = -1;
 }
 
 void PlanMonitor::project(const TPoint2D& p) {
@@ -105,7 +106,13 @@ PlanReport PlanMonitor::update(const mrpt::math::TPose2D& pose,
   r.waypoint = static_cast<int>(segment_ + 1);
   r.goal_reached = distance(p, waypoints_.back()) <= options_.goal_tolerance;
   r.target = point_ahead(options_.lookahead);
-  r.blocked = overlay != nullptr && blocked_ahead(*overlay);
+  if (overlay != nullptr && blocked_ahead(*overlay)) {
+    if (blocked_since_ < 0)
+      blocked_since_ = time;
+    r.blocked = time - blocked_since_ >= options_.blocked_persist_s;
+  } else {
+    blocked_since_ = -1;
+  }
   if (r.remaining_m < best_remaining_ - options_.progress_m) {
     best_remaining_ = r.remaining_m;
     progress_at_ = time;

@@ -78,12 +78,14 @@ TEST_CASE("plan monitor: an overlay obstacle on the plan ahead blocks it, one be
           "[functional]") {
   PlanMonitorOptions o;
   o.blocked_ahead = 0.5;
+  o.blocked_persist_s = 0.5;
   PlanMonitor m(o, trinity());
   m.follow(kPath, 0);
   auto overlay = std::make_shared<ObstacleOverlay>(trinity()->grid());
   CHECK_FALSE(m.update({2.23, 1.30, 1.57}, overlay.get(), 1).blocked);
   overlay->add_box({2.20, 1.60}, {2.26, 1.66});
-  CHECK(m.update({2.23, 1.30, 1.57}, overlay.get(), 2).blocked);
+  CHECK_FALSE(m.update({2.23, 1.30, 1.57}, overlay.get(), 2).blocked);  // not for long enough
+  CHECK(m.update({2.23, 1.30, 1.57}, overlay.get(), 2.5).blocked);
   // Farther ahead than blocked_ahead (and its inflation): not yet.
   ObstacleOverlay far(trinity()->grid());
   far.add_box({2.20, 1.95}, {2.26, 2.01});

@@ -31,6 +31,7 @@ struct FunctionalOptions {
   int max_replans = SequencerOptions{}.max_replans;
   double lookahead = PlanMonitorOptions{}.lookahead;
   double blocked_ahead = PlanMonitorOptions{}.blocked_ahead;
+  double blocked_persist_s = PlanMonitorOptions{}.blocked_persist_s;
   double stall_s = PlanMonitorOptions{}.stall_s;
   double progress_m = PlanMonitorOptions{}.progress_m;
   double overlay_decay_per_second = MapUpdater::Options{}.decay_per_second;

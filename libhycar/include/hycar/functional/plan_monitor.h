@@ -20,6 +20,11 @@ struct PlanMonitorOptions {
   double lookahead = 0.10;      // m
   double goal_tolerance = 0.05;  // m
   double blocked_ahead = 0.60;   // m of the plan ahead checked against the overlay
+  // A blockage must last this long to count: the overlay grows cell by cell as an obstacle comes
+  // into view (and its sonar arcs leave passing ghosts), and re-planning at each new cell would
+  // churn plans faster than the robot can follow any. The cost: half a second more driving
+  // towards a real blockage.
+  double blocked_persist_s = 0.5;
   double stall_s = 10;           // no progress along the plan for this long is a stall
   double progress_m = 0.03;      // what counts as progress
 };
@@ -62,7 +67,8 @@ class PlanMonitor {
   std::size_t segment_ = 0;  // the robot projects onto waypoints_[segment_ .. segment_ + 1]
   double along_ = 0;         // m from waypoints_[segment_]
   double best_remaining_ = 0;
-  double progress_at_ = 0;  // when best_remaining_ last improved
+  double progress_at_ = 0;     // when best_remaining_ last improved
+  double blocked_since_ = -1;  // when the overlay began to block the plan ahead; -1: it does not
 };
 
 }  // namespace hycar::functional
