@@ -74,7 +74,7 @@ const SequencerOutputs& Sequencer::step(const SequencerInputs& in) {
       else if (in.plan_ready && in.plan_found)
         enter(SequencerState::Following, in.time);
       else if (in.plan_ready)
-        next_goal(in.time, false);
+        retry(in.time, false);  // no path from here: perhaps from a little way off
       break;
     case SequencerState::Following:
       step_following(in);
@@ -112,18 +112,21 @@ void Sequencer::step_following(const SequencerInputs& in) {
     next_goal(in.time, true);
     return;
   }
-  if (!in.path_blocked && !in.stalled)
-    return;
+  if (in.path_blocked || in.stalled)
+    retry(in.time, in.path_blocked && !in.stalled);
+}
+
+void Sequencer::retry(double time, bool plan_at_once) {
   if (++goal_replans_ > options_.max_replans) {
-    next_goal(in.time, false);
+    next_goal(time, false);
     return;
   }
   ++out_.replans;
-  if (in.stalled) {
-    enter(SequencerState::Recovering, in.time);
-  } else {
-    enter(SequencerState::Planning, in.time);
+  if (plan_at_once) {
+    enter(SequencerState::Planning, time);
     out_.request_plan = true;
+  } else {
+    enter(SequencerState::Recovering, time);
   }
 }
 
@@ -154,7 +157,8 @@ void Sequencer::write_dot(std::ostream& out) {
   static const Edge edges[] = {
       {S::Localizing, S::Planning, "localized for localized_cycles"},
       {S::Planning, S::Following, "plan found"},
-      {S::Planning, S::GoalFailed, "no path"},
+      {S::Planning, S::Recovering, "no path (re-plan after recover_s)"},
+      {S::Planning, S::GoalFailed, "no path, more than max_replans"},
       {S::Planning, S::Localizing, "lost for lost_cycles"},
       {S::Following, S::GoalReached, "within goal_tolerance"},
       {S::Following, S::Planning, "path blocked by the overlay (re-plan)"},

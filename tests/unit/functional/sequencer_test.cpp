@@ -68,17 +68,25 @@ TEST_CASE("sequencer: told its pose, it asks for a plan on its first step", "[fu
         std::vector<BehaviourKind>{BehaviourKind::Stop});
 }
 
-TEST_CASE("sequencer: a plan found starts following, none gives the goal up", "[functional]") {
+TEST_CASE("sequencer: a plan found starts following; none, tried again, gives the goal up", "[functional]") {
   Sequencer s(options(), 2, true);
   into_following(s);
   CHECK(has(Sequencer::active_behaviours(SequencerState::Following), BehaviourKind::MoveToTarget));
 
+  // No path from here: recover (wander off) and try again, up to max_replans (2) times.
   Sequencer t(options(), 2, true);
   t.step(at(0));
   auto none = at(0.1);
   none.plan_ready = true;
+  for (int attempt = 1; attempt <= 2; ++attempt) {
+    CHECK(t.step(none).state == SequencerState::Recovering);
+    CHECK(t.outputs().replans == attempt);
+    none.time += 1.0;
+    REQUIRE(t.step(at(none.time)).request_plan);
+    none.time += 0.1;
+  }
   CHECK(t.step(none).state == SequencerState::GoalFailed);
-  const auto& next = t.step(at(0.2));
+  const auto& next = t.step(at(none.time + 0.1));
   CHECK(next.state == SequencerState::Planning);
   CHECK(next.goal == 1);
   CHECK(next.request_plan);

@@ -15,7 +15,7 @@ enum class SequencerState {
   Following,    // drive along the plan, avoiding what the map does not show
   Recovering,   // no progress: wander clear for a while, then plan again
   GoalReached,  // one cycle: count it, take the next goal
-  GoalFailed,   // one cycle: the goal is given up (no path, too many re-plans, timeout)
+  GoalFailed,   // one cycle: the goal is given up (too many re-plans, or its timeout)
   Finished,     // every goal of the mission visited: stand still
 };
 inline constexpr int kSequencerStates = 7;
@@ -23,7 +23,9 @@ inline constexpr int kSequencerStates = 7;
 const char* to_string(SequencerState state);
 
 struct SequencerOptions {
-  int localized_cycles = 5;     // consecutive localized updates before the robot plans
+  // Consecutive localized updates before the robot plans: 3 s, long enough for the localizer to
+  // leave a symmetric twin of the true pose that it first settled on.
+  int localized_cycles = 30;
   int lost_cycles = 20;         // consecutive not-localized updates that send it back to wander
   double recover_s = 3.0;       // time spent recovering before planning again
   int max_replans = 20;         // per goal, before the goal is given up
@@ -69,6 +71,9 @@ class Sequencer {
   void enter(SequencerState state, double time);
   void next_goal(double time, bool reached);
   void step_following(const SequencerInputs& in);
+  // Another try at the goal: re-plan at once (the way is blocked) or after recovering (no
+  // progress, or no path from here); past max_replans the goal is given up.
+  void retry(double time, bool plan_at_once);
 
   SequencerOptions options_;
   int goals_;
