@@ -71,8 +71,23 @@ void draw_figure(const fs::path& path, const hycar::maps::Environment& env, cons
   };
   path_of(odom, cv::Scalar(0, 180, 240));
   path_of(truth, cv::Scalar(200, 80, 0));
-  // Dots rather than a line: during global localization the estimate jumps between hypotheses.
   std::string dots;
+  for (const CycleObserver* o : observers) {
+    for (const FigureLayer& layer : o->figure_layers()) {
+      const cv::Scalar colour(layer.bgr[0], layer.bgr[1], layer.bgr[2]);
+      for (const auto& line : layer.lines) {
+        std::vector<cv::Point> pts;
+        for (const auto& p : line)
+          pts.push_back(px(p));
+        cv::polylines(img, pts, false, colour, 1, cv::LINE_AA);
+      }
+      for (const auto& p : layer.markers)
+        cv::drawMarker(img, px(p), colour, cv::MARKER_CROSS, 14, 2);
+      if (!layer.label.empty())
+        dots += layer.label + ", ";
+    }
+  }
+  // Dots rather than a line: during global localization the estimate jumps between hypotheses.
   for (const CycleObserver* o : observers) {
     const auto poses = o->figure_dots();
     for (const auto& p : poses)

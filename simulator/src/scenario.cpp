@@ -222,7 +222,12 @@ const SectionSchema<ObstacleOptions>& ObstacleOptions::schema() {
   static const SectionSchema<ObstacleOptions> s{
       "obstacle",
       "One obstacle in the world (not in the robot's map): [obstacle.NAME]",
-      {{"shape", &ObstacleOptions::shape, "", {}, "outline", {"box", "circle"}},
+      {{"shape",
+        hycar::config::enum_member<&ObstacleOptions::shape>(),
+        "",
+        {},
+        "outline",
+        {"box", "circle"}},
        {"x", &ObstacleOptions::x, "m", {}, "start position x"},
        {"y", &ObstacleOptions::y, "m", {}, "start position y"},
        {"theta_deg", &ObstacleOptions::theta_deg, "deg", {}, "box orientation"},

@@ -1,5 +1,6 @@
 #include "simrob3d/simulation.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -10,6 +11,7 @@
 #include "hycar/core/progress.h"
 #include "hycar/maps/environment.h"
 #include "run_recorder.h"
+#include "simrob3d/clearance.h"
 #include "simrob3d/controller_plugin.h"
 #include "simrob3d/model_import.h"
 #include "simrob3d/range_sensor.h"
@@ -142,6 +144,8 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
   std::size_t bumps_seen = 0;
   const double dt = sc.run.cycle_time;
   std::string cells;
+  double min_clearance = footprint_clearance(world, world.robot_pose(), sc.robot.length,
+                                             sc.robot.width);
   for (int cycle = 0; cycle < sc.run.cycles; ++cycle) {
     const TPose2D pose = world.robot_pose();
     readings.clear();
@@ -161,7 +165,8 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
     bumps_seen = world.collisions().size();
     const SR3_Command command = controller->step(frame);
     const std::string telemetry = controller->telemetry();
-    const CycleRecord record{cycle, pose, &frame, command, telemetry};
+    const std::string trace = controller->trace();
+    const CycleRecord record{cycle, pose, &frame, command, telemetry, trace};
     cells.clear();
     for (CycleObserver* o : observers)
       o->observe(record, cells);
@@ -171,7 +176,10 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
     const Motion motion = kinematics->advance(command, dt, actuators);
     world.step(motion, dt);
     odom = kinematics->odometry(motion, encoders);
-    recorder.record(record, cells, readings, odom, world, controller->trace());
+    recorder.record(record, cells, readings, odom, world, trace);
+    min_clearance = std::min(
+        min_clearance, footprint_clearance(world, world.robot_pose(), sc.robot.length,
+                                           sc.robot.width));
     if (progress)
       progress->advance();
   }
@@ -184,6 +192,8 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
   m["sim_time_s"] = world.time();
   m["distance_m"] = recorder.distance();
   m["collisions"] = static_cast<double>(world.collisions().size());
+  // Ground truth: how near the robot's footprint came to a wall or an obstacle.
+  m["min_clearance_m"] = min_clearance;
   m["first_collision_s"] = world.collisions().empty() ? -1.0 : world.collisions().front().time;
   m["mean_speed_mps"] = world.time() > 0 ? recorder.distance() / world.time() : 0.0;
   m["odometry_final_error_m"] = std::hypot(end.x - odom_end.x, end.y - odom_end.y);

@@ -195,7 +195,7 @@ void World::add_obstacle(const ObstacleSpec& spec) {
   b2PolygonShape box;
   b2CircleShape circle;
   b2FixtureDef fd;
-  if (spec.shape == "circle") {
+  if (spec.shape == ObstacleShape::Circle) {
     circle.m_radius = static_cast<float>(spec.radius * kUnitsPerMetre);
     fd.shape = &circle;
   } else {

@@ -74,10 +74,20 @@ Command HycarController::step(const SensorFrame& frame) {
   return vital_->command();
 }
 
+std::vector<std::pair<std::string, double>> HycarController::module_seconds() const {
+  const std::vector<double> busy = scheduler_->busy_seconds();
+  const Module* modules[] = {localizer_.get(), vital_.get(), functional_.get(),
+                             deliberative_.get()};
+  std::vector<std::pair<std::string, double>> out;
+  for (std::size_t i = 0; i < busy.size(); ++i)
+    out.emplace_back(modules[i]->name(), busy[i]);
+  return out;
+}
+
 std::string HycarController::telemetry_header() {
   return "state,active,command_by,target_x,target_y,waypoint,plan_id,replans,overlay_cells,goal,"
          "goals_reached,est_x,est_y,est_theta,certainty,dispersion_xy,dispersion_theta,grouped,"
-         "localized,relocalizing";
+         "localized,relocalizing,particles";
 }
 
 std::string HycarController::telemetry() const {
@@ -105,12 +115,13 @@ std::string HycarController::telemetry() const {
   cells += buf;
   if (loc) {
     const auto& e = loc->state.estimate;
-    std::snprintf(buf, sizeof buf, "%.6f,%.6f,%.6f,%.4f,%.6f,%.6f,%.4f,%d,%d", e.pose.x,
+    std::snprintf(buf, sizeof buf, "%.6f,%.6f,%.6f,%.4f,%.6f,%.6f,%.4f,%d,%d,%d", e.pose.x,
                   e.pose.y, e.pose.phi, e.certainty, e.dispersion_xy, e.dispersion_theta,
-                  e.grouped, loc->state.localized ? 1 : 0, loc->state.relocalizing ? 1 : 0);
+                  e.grouped, loc->state.localized ? 1 : 0, loc->state.relocalizing ? 1 : 0,
+                  loc->state.particles);
     cells += buf;
   } else {
-    cells += "0,0,0,0,0,0,0,0,0";
+    cells += "0,0,0,0,0,0,0,0,0,0";
   }
   return cells;
 }
@@ -139,10 +150,15 @@ void HycarController::record_trace(std::uint64_t cycle) {
     line(2, "plan_request", r.version, buf);
   }
   if (const auto p = board_.plan.read()) {
-    std::snprintf(buf, sizeof buf, "answer %llu %s %zu waypoints %.3f m",
+    std::snprintf(buf, sizeof buf, "answer %llu %s %zu waypoints %.3f m via",
                   static_cast<unsigned long long>(p->request_id), p->path.found ? "found" : "none",
                   p->path.waypoints.size(), p->path.length_m);
-    line(3, "plan", p.version, buf);
+    std::string what = buf;
+    for (const auto& w : p->path.waypoints) {
+      std::snprintf(buf, sizeof buf, " %.3f %.3f;", w.x, w.y);
+      what += buf;
+    }
+    line(3, "plan", p.version, what);
   }
   if (const auto o = board_.overlay.read())
     line(4, "overlay", o.version,

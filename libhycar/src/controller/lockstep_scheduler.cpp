@@ -4,7 +4,10 @@ namespace hycar::controller {
 
 LockstepScheduler::LockstepScheduler(std::vector<Entry> modules, std::function<void()> commit,
                                      bool threaded)
-    : modules_(std::move(modules)), commit_(std::move(commit)), failures_(modules_.size()) {
+    : modules_(std::move(modules)),
+      commit_(std::move(commit)),
+      failures_(modules_.size()),
+      busy_(modules_.size(), 0.0) {
   if (!threaded)
     return;
   for (std::size_t i = 0; i < modules_.size(); ++i)
@@ -35,7 +38,7 @@ void LockstepScheduler::worker(std::size_t i) {
     }
     try {
       if (due(i, frame->cycle))
-        modules_[i].module->step(*frame);
+        step_timed(i, *frame);
     } catch (...) {
       failures_[i] = std::current_exception();
     }
@@ -47,11 +50,22 @@ void LockstepScheduler::worker(std::size_t i) {
   }
 }
 
+void LockstepScheduler::step_timed(std::size_t i, const SensorFrame& frame) {
+  const auto start = std::chrono::steady_clock::now();
+  modules_[i].module->step(frame);
+  busy_[i] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::vector<double> LockstepScheduler::busy_seconds() const {
+  std::lock_guard lock(mutex_);
+  return busy_;
+}
+
 void LockstepScheduler::run_cycle(const SensorFrame& frame) {
   if (threads_.empty()) {
     for (std::size_t i = 0; i < modules_.size(); ++i) {
       if (due(i, frame.cycle))
-        modules_[i].module->step(frame);
+        step_timed(i, frame);
     }
   } else {
     {

@@ -1,6 +1,8 @@
 #include "hycar/experiment/navigation_observer.h"
 
+#include <algorithm>
 #include <charconv>
+#include <sstream>
 #include <cmath>
 #include <stdexcept>
 
@@ -55,7 +57,62 @@ double NavigationObserver::number(std::size_t column) const {
 
 std::string NavigationObserver::csv_header() const { return ",err_xy,err_theta"; }
 
+void NavigationObserver::read_trace(std::string_view trace) {
+  std::istringstream in{std::string(trace)};
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto fields = split(line);
+    if (fields.size() < 4)
+      continue;
+    std::istringstream what{std::string(fields[3])};
+    std::string word;
+    unsigned long long id = 0;
+    if (fields[1] == "plan_request") {
+      double sx, sy, gx, gy;
+      std::string from, to;
+      if (what >> word >> id >> from >> sx >> sy >> to >> gx >> gy) {
+        request_goal_[id] = {gx, gy};
+        if (goal_points_.empty() || goal_points_.back().x != gx || goal_points_.back().y != gy)
+          goal_points_.push_back({gx, gy});
+      }
+    } else if (fields[1] == "plan" && (what >> word >> id >> word) && word == "found") {
+      const std::string content(fields[3]);
+      const std::size_t via = content.find(" via");
+      std::istringstream pts(via == std::string::npos ? std::string() : content.substr(via + 4));
+      std::vector<mrpt::math::TPoint2D> points;
+      double x, y;
+      char semicolon;
+      while (pts >> x >> y >> semicolon)
+        points.push_back({x, y});
+      const auto goal = request_goal_.find(id);
+      if (points.empty() || goal == request_goal_.end())
+        continue;
+      // The first plan to a goal, or a re-plan: some plan before it went to the same goal.
+      const bool first = std::none_of(plans_.begin(), plans_.end(), [&](const auto& p) {
+        return p.goal_x == goal->second.x && p.goal_y == goal->second.y;
+      });
+      plans_.push_back({first, goal->second.x, goal->second.y, std::move(points)});
+    }
+  }
+}
+
+std::vector<simrob3d::FigureLayer> NavigationObserver::figure_layers() const {
+  simrob3d::FigureLayer first, again, goals;
+  for (const auto& p : plans_)
+    (p.first ? first : again).lines.push_back(p.points);
+  first.bgr[1] = 150;
+  first.label = "plans (green)";
+  again.bgr[0] = 220;
+  again.bgr[1] = 200;
+  again.label = "re-plans (cyan)";
+  goals.markers = goal_points_;
+  goals.bgr[2] = 220;
+  goals.label = "goals (red crosses)";
+  return {first, again, goals};
+}
+
 void NavigationObserver::observe(const simrob3d::CycleRecord& c, std::string& cells) {
+  read_trace(c.trace);
   fields_ = split(c.telemetry);
   const auto col = [&](const char* name) { return number(columns_.at(name)); };
   localizer::LocalizerState state;
@@ -75,9 +132,14 @@ void NavigationObserver::observe(const simrob3d::CycleRecord& c, std::string& ce
   cells += buf;
 
   // The goals: time and true distance from the moment a goal is taken to the moment it is reached.
-  if (have_last_ && current_goal_ < goals_)
-    goal_distance_[static_cast<std::size_t>(current_goal_)] +=
-        std::hypot(c.truth.x - last_truth_.x, c.truth.y - last_truth_.y);
+  const double step =
+      have_last_ ? std::hypot(c.truth.x - last_truth_.x, c.truth.y - last_truth_.y) : 0.0;
+  if (current_goal_ < goals_)
+    goal_distance_[static_cast<std::size_t>(current_goal_)] += step;
+  // The steering of the previous command, over the distance it drove.
+  if (have_last_)
+    oscillation_.add(last_turn_, step);
+  last_turn_ = c.command.turn;
   const int reached = static_cast<int>(col("goals_reached"));
   if (reached > reached_ && current_goal_ < goals_) {
     goal_time_[static_cast<std::size_t>(current_goal_)] = time - goal_started_;
@@ -101,6 +163,9 @@ void NavigationObserver::add_metrics(std::map<std::string, double>& metrics) con
   metrics["nav_reached"] = reached_;
   metrics["nav_replans"] = replans_;
   metrics["nav_finished"] = current_goal_ >= goals_ ? 1.0 : 0.0;
+  metrics["nav_oscillation"] = oscillation_.per_metre();
+  if (const auto it = metrics.find("min_clearance_m"); it != metrics.end())
+    metrics["nav_min_clearance_m"] = it->second;
   for (int g = 0; g < goals_; ++g) {
     const std::string k = "nav_goal" + std::to_string(g + 1);
     const auto i = static_cast<std::size_t>(g);

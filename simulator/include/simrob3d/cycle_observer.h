@@ -1,5 +1,6 @@
 #pragma once
 
+#include <mrpt/math/TPoint2D.h>
 #include <mrpt/math/TPose2D.h>
 
 #include <filesystem>
@@ -21,6 +22,15 @@ struct CycleRecord {
   // What the controller reported of itself this cycle (ABI version 3), comma-separated in the
   // order of its telemetry header; empty when it reports nothing. Valid during the call.
   std::string_view telemetry;
+  std::string_view trace;  // the controller's trace lines of this cycle, likewise
+};
+
+// Something an observer adds to the run's figure: lines and markers in world coordinates.
+struct FigureLayer {
+  std::vector<std::vector<mrpt::math::TPoint2D>> lines;
+  std::vector<mrpt::math::TPoint2D> markers;
+  unsigned char bgr[3] = {0, 0, 0};
+  std::string label;  // for the legend
 };
 
 // Something that watches a run without steering it, such as a localizer scored against ground
@@ -39,6 +49,8 @@ class CycleObserver {
   // Poses the figure shows as dots, and the legend's name for them.
   virtual std::vector<mrpt::math::TPose2D> figure_dots() const = 0;
   virtual std::string figure_label() const = 0;
+  // Further layers drawn under the dots: plans, goals.
+  virtual std::vector<FigureLayer> figure_layers() const { return {}; }
 };
 
 }  // namespace simrob3d

@@ -106,7 +106,7 @@ struct ControllerOptions {
 
 // [obstacle.NAME] and [event.NAME] sections, read into ObstacleSpec / ObstacleEvent.
 struct ObstacleOptions {
-  std::string shape = "box";
+  ObstacleShape shape = ObstacleShape::Box;
   double x = 0, y = 0, theta_deg = 0;
   double length = 0.1, width = 0.1, radius = 0.05;
   std::vector<std::string> waypoints = {};

@@ -15,11 +15,13 @@ class b2Body;
 
 namespace simrob3d {
 
+enum class ObstacleShape { Box, Circle };
+
 // An obstacle the robot's map may not contain. It moves along `waypoints` (world frame, m) at
 // `speed` (m/s), back to the first after the last when `cyclic`, else it stops there.
 struct ObstacleSpec {
   std::string name;
-  std::string shape = "box";  // "box" or "circle"
+  ObstacleShape shape = ObstacleShape::Box;
   double x = 0, y = 0, theta = 0;
   double length = 0.1, width = 0.1;  // box
   double radius = 0.05;              // circle

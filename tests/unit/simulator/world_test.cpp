@@ -69,7 +69,7 @@ TEST_CASE("the sonar cone sees an off-axis post that a narrow beam misses",
   add_room(w);
   ObstacleSpec post;
   post.name = "post";
-  post.shape = "circle";
+  post.shape = simrob3d::ObstacleShape::Circle;
   post.radius = 0.005;
   // 0.6 m away, 10 degrees off the axis.
   post.x = 1.0 + 0.6 * std::cos(10 * kPi / 180);

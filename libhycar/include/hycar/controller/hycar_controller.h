@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hycar/controller/board.h"
@@ -48,6 +49,10 @@ class HycarController {
   std::string telemetry() const;
   // The last step's blackboard publications, one line each: cycle,slot,version,content.
   const std::string& trace() const { return trace_; }
+
+  // Wall time spent in each module's steps so far (localizer, vital, functional, deliberative),
+  // s: for profiling, never part of a run's outputs.
+  std::vector<std::pair<std::string, double>> module_seconds() const;
 
  private:
   void record_trace(std::uint64_t cycle);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
@@ -35,18 +36,24 @@ class LockstepScheduler {
   // One cycle; rethrows the first failure of a module, in module order.
   void run_cycle(const SensorFrame& frame);
 
+  // Wall time each module has spent in its steps so far, s, in module order: for profiling
+  // only, never for anything a run's outputs depend on. Two clock reads a step.
+  std::vector<double> busy_seconds() const;
+
  private:
   bool due(std::size_t i, std::uint64_t cycle) const {
     return cycle % static_cast<std::uint64_t>(modules_[i].period) == 0;
   }
   void worker(std::size_t i);
+  void step_timed(std::size_t i, const SensorFrame& frame);
 
   std::vector<Entry> modules_;
   std::function<void()> commit_;
   std::vector<std::thread> threads_;
   std::vector<std::exception_ptr> failures_;
+  std::vector<double> busy_;  // each written by its module's thread only, read between cycles
 
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::condition_variable start_;
   std::condition_variable done_;
   const SensorFrame* frame_ = nullptr;

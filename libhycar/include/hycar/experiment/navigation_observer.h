@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "hycar/experiment/localization_score.h"
+#include "hycar/vital/steering_oscillation.h"
 #include "simrob3d/cycle_observer.h"
 
 namespace hycar::experiment {
@@ -28,9 +29,12 @@ class NavigationObserver final : public simrob3d::CycleObserver {
   void write_files(const std::filesystem::path& dir) const override;
   std::vector<mrpt::math::TPose2D> figure_dots() const override { return estimates_; }
   std::string figure_label() const override { return "estimate (magenta)"; }
+  // The goals, each goal's first plan and its re-plans, from the controller's trace.
+  std::vector<simrob3d::FigureLayer> figure_layers() const override;
 
  private:
   double number(std::size_t column) const;
+  void read_trace(std::string_view trace);
 
   std::map<std::string, std::size_t> columns_;
   std::vector<std::string_view> fields_;  // this cycle's telemetry, split
@@ -48,6 +52,18 @@ class NavigationObserver final : public simrob3d::CycleObserver {
   double replans_ = 0;
   bool have_last_ = false;
   mrpt::math::TPose2D last_truth_;
+  double last_turn_ = 0;
+  // From the trace: each plan request's goal, and the plans in order with whether each is the
+  // first for its goal.
+  std::map<std::uint64_t, mrpt::math::TPoint2D> request_goal_;
+  std::vector<mrpt::math::TPoint2D> goal_points_;
+  struct Plan {
+    bool first;
+    double goal_x, goal_y;
+    std::vector<mrpt::math::TPoint2D> points;
+  };
+  std::vector<Plan> plans_;
+  vital::SteeringOscillation oscillation_{vital::SteeringOscillation::Options{}};
 };
 
 }  // namespace hycar::experiment

@@ -1,0 +1,131 @@
+// Speed of the HyCAR controller (issue 11). Target: on one core, in lock-step, the whole
+// controller (localizer and the three layers, planning included) averages at most 1 ms a cycle
+// over config/navigation/trinity-tour.ini. The mission is run once in SimRob3D; its cycles.csv
+// holds every frame the controller was given (odometry and each sonar reading), which are then
+// replayed into a fresh controller with the run's seed, so that only the controller is timed.
+// The per-module shares come from the scheduler's own clock.
+#include <catch2/catch.hpp>
+
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "hycar/abi/abi_frame.h"
+#include "hycar/config/config_file.h"
+#include "hycar/controller/hycar_controller.h"
+#include "hycar/core/module_seed.h"
+#include "hycar/experiment/experiment_scenario.h"
+#include "hycar/experiment/scenario_run.h"
+
+namespace fs = std::filesystem;
+using namespace hycar;
+
+namespace {
+
+const fs::path kScenario = fs::path(HYCAR_SOURCE_DIR) / "config/navigation/trinity-tour.ini";
+constexpr std::uint64_t kSeed = 1;
+// The simulator hands its controller module_seed(seed, 4) (simulation.cpp's kController).
+constexpr std::uint64_t kControllerStream = 4;
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream in(line);
+  std::string cell;
+  while (std::getline(in, cell, ','))
+    out.push_back(cell);
+  return out;
+}
+
+// The frames of a run, read back from its cycles.csv: odometry, then r<sensor> per sonar.
+std::vector<SensorFrame> frames_of(const fs::path& cycles) {
+  std::ifstream in(cycles);
+  std::string line;
+  std::getline(in, line);
+  const auto header = split(line);
+  std::size_t time = 0, odom = 0;
+  std::vector<std::pair<std::size_t, int>> sonars;
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    if (header[i] == "time")
+      time = i;
+    if (header[i] == "odom_dx")
+      odom = i;
+    if (header[i].size() > 1 && header[i][0] == 'r' && std::isdigit(header[i][1]))
+      sonars.emplace_back(i, std::atoi(header[i].c_str() + 1));
+  }
+  std::vector<SensorFrame> frames;
+  while (std::getline(in, line)) {
+    const auto cells = split(line);
+    SensorFrame f;
+    f.cycle = frames.size();
+    f.time = std::stod(cells[time]);
+    f.odometry = {std::stod(cells[odom]), std::stod(cells[odom + 1]), std::stod(cells[odom + 2])};
+    for (const auto& [column, sensor] : sonars) {
+      if (column < cells.size() && !cells[column].empty())
+        f.readings.push_back({sensor, 0, std::stod(cells[column])});
+    }
+    frames.push_back(std::move(f));
+  }
+  return frames;
+}
+
+RobotModel robot_of(const experiment::ExperimentScenario& sc) {
+  std::vector<SR3_SensorInfo> infos;
+  for (const auto& s : sc.sim.sensors())
+    infos.push_back(s.info());
+  SR3_RobotInfo info{};
+  info.kinematics = SR3_ACKERMANN;
+  info.length = sc.sim.robot.length;
+  info.width = sc.sim.robot.width;
+  info.wheelbase = sc.sim.robot.wheelbase;
+  info.max_speed = sc.sim.robot.max_speed;
+  info.max_turn = sc.sim.robot.max_turn_deg * M_PI / 180;
+  info.cycle_time = sc.sim.run.cycle_time;
+  info.sensor_count = static_cast<int32_t>(infos.size());
+  info.sensors = infos.data();
+  return abi::robot_from_abi(info);
+}
+
+}  // namespace
+
+TEST_CASE("HyCAR controller: time per cycle over the Trinity tour, lock-step", "[bench][controller]") {
+  const auto sc = experiment::ExperimentScenario::load(kScenario);
+  const fs::path out = fs::temp_directory_path() / "hycar-bench" / "controller-tour";
+  experiment::run_scenario(sc, kSeed, out);
+  const auto frames = frames_of(out / "cycles.csv");
+  REQUIRE(frames.size() == static_cast<std::size_t>(sc.sim.run.cycles));
+  const RobotModel robot = robot_of(sc);
+  std::ostringstream text;
+  sc.write(text);
+  const auto file = config::ConfigFile::from_text(text.str(), kScenario.string());
+
+  for (const bool threaded : {false, true}) {
+    auto config = controller::HycarConfig::load(file, kScenario.parent_path());
+    config.hycar.threaded = threaded;
+    controller::HycarController brain(robot, config, module_seed(kSeed, kControllerStream));
+    const auto start = std::chrono::steady_clock::now();
+    for (const auto& f : frames)
+      brain.step(f);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("%s: %zu cycles, %.3f ms per cycle", threaded ? "threaded" : "one thread",
+                frames.size(), 1000 * s / static_cast<double>(frames.size()));
+    for (const auto& [name, busy] : brain.module_seconds())
+      std::printf(", %s %.1f %%", name.c_str(), 100 * busy / s);
+    std::printf("\n");
+    CHECK(brain.telemetry().rfind("finished,", 0) == 0);  // the replay flew the whole mission
+
+    BENCHMARK_ADVANCED(threaded ? "whole mission, threaded" : "whole mission, one thread")(
+        Catch::Benchmark::Chronometer meter) {
+      controller::HycarController fresh(robot, config, module_seed(kSeed, kControllerStream));
+      meter.measure([&] {
+        for (const auto& f : frames)
+          fresh.step(f);
+      });
+    };
+  }
+}
