@@ -3,12 +3,12 @@
 #include <optional>
 
 #include "cli_support.h"
-#include "hycar/functional/sequencer.h"
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/progress.h"
 #include "hycar/experiment/batch.h"
 #include "hycar/experiment/experiment_scenario.h"
 #include "hycar/experiment/scenario_run.h"
+#include "hycar/functional/sequencer.h"
 #include "hycar/maps/environment.h"
 #include "hycar/maps/map_outputs.h"
 #include "localize_command.h"

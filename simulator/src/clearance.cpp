@@ -36,8 +36,8 @@ bool inside(const std::array<TPoint2D, 4>& poly, const TPoint2D& p) {
 
 // Distance between two segments that do not cross: the nearest of their end points to the other.
 double segments(const TSegment2D& a, const TSegment2D& b) {
-  return std::min({a.distance(b.point1), a.distance(b.point2), b.distance(a.point1),
-                   b.distance(a.point2)});
+  return std::min(
+      {a.distance(b.point1), a.distance(b.point2), b.distance(a.point1), b.distance(a.point2)});
 }
 
 double polygon_to_footprint(const std::vector<TPoint2D>& ring, bool closed,

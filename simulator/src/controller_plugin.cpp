@@ -104,10 +104,10 @@ std::unique_ptr<ControllerPlugin> ControllerPlugin::load(const std::filesystem::
 
   const bool v2 = theirs >= 2;
   void* const loaded = handle.release();  // the plug-in owns it from here
-  std::unique_ptr<ControllerPlugin> plugin(new ControllerPlugin(
-      library, loaded, theirs, v2 ? nullptr : as_function<CreateFn>(create),
-      v2 ? as_function<CreateV2Fn>(create) : nullptr, as_function<StepFn>(step),
-      as_function<DestroyFn>(destroy)));
+  std::unique_ptr<ControllerPlugin> plugin(
+      new ControllerPlugin(library, loaded, theirs, v2 ? nullptr : as_function<CreateFn>(create),
+                           v2 ? as_function<CreateV2Fn>(create) : nullptr,
+                           as_function<StepFn>(step), as_function<DestroyFn>(destroy)));
   if (theirs >= 3) {
     const auto optional = [&](const char* name) {
       void* fn = lookup(loaded, name);

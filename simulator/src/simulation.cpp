@@ -144,8 +144,8 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
   std::size_t bumps_seen = 0;
   const double dt = sc.run.cycle_time;
   std::string cells;
-  double min_clearance = footprint_clearance(world, world.robot_pose(), sc.robot.length,
-                                             sc.robot.width);
+  double min_clearance =
+      footprint_clearance(world, world.robot_pose(), sc.robot.length, sc.robot.width);
   for (int cycle = 0; cycle < sc.run.cycles; ++cycle) {
     const TPose2D pose = world.robot_pose();
     readings.clear();
@@ -177,9 +177,8 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
     world.step(motion, dt);
     odom = kinematics->odometry(motion, encoders);
     recorder.record(record, cells, readings, odom, world, trace);
-    min_clearance = std::min(
-        min_clearance, footprint_clearance(world, world.robot_pose(), sc.robot.length,
-                                           sc.robot.width));
+    min_clearance = std::min(min_clearance, footprint_clearance(world, world.robot_pose(),
+                                                                sc.robot.length, sc.robot.width));
     if (progress)
       progress->advance();
   }

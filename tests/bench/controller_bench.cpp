@@ -93,7 +93,8 @@ RobotModel robot_of(const experiment::ExperimentScenario& sc) {
 
 }  // namespace
 
-TEST_CASE("HyCAR controller: time per cycle over the Trinity tour, lock-step", "[bench][controller]") {
+TEST_CASE("HyCAR controller: time per cycle over the Trinity tour, lock-step",
+          "[bench][controller]") {
   const auto sc = experiment::ExperimentScenario::load(kScenario);
   const fs::path out = fs::temp_directory_path() / "hycar-bench" / "controller-tour";
   experiment::run_scenario(sc, kSeed, out);
@@ -111,7 +112,8 @@ TEST_CASE("HyCAR controller: time per cycle over the Trinity tour, lock-step", "
     const auto start = std::chrono::steady_clock::now();
     for (const auto& f : frames)
       brain.step(f);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("%s: %zu cycles, %.3f ms per cycle", threaded ? "threaded" : "one thread",
                 frames.size(), 1000 * s / static_cast<double>(frames.size()));
     for (const auto& [name, busy] : brain.module_seconds())
@@ -119,8 +121,8 @@ TEST_CASE("HyCAR controller: time per cycle over the Trinity tour, lock-step", "
     std::printf("\n");
     CHECK(brain.telemetry().rfind("finished,", 0) == 0);  // the replay flew the whole mission
 
-    BENCHMARK_ADVANCED(threaded ? "whole mission, threaded" : "whole mission, one thread")(
-        Catch::Benchmark::Chronometer meter) {
+    BENCHMARK_ADVANCED(threaded ? "whole mission, threaded" : "whole mission, one thread")
+    (Catch::Benchmark::Chronometer meter) {
       controller::HycarController fresh(robot, config, module_seed(kSeed, kControllerStream));
       meter.measure([&] {
         for (const auto& f : frames)

@@ -33,9 +33,8 @@ RobotModel robot_from_abi(const SR3_RobotInfo& robot) {
       double theta = s.theta;
       if (laser && beams > 1)
         theta = s.theta - s.aperture / 2 + s.aperture * b / (beams - 1);
-      out.mounts.push_back(
-          {s.id, b, s.x, s.y, theta, s.kind == SR3_SONAR ? s.aperture : 0.0, s.min_range,
-           s.max_range});
+      out.mounts.push_back({s.id, b, s.x, s.y, theta, s.kind == SR3_SONAR ? s.aperture : 0.0,
+                            s.min_range, s.max_range});
     }
   }
   return out;

@@ -21,13 +21,13 @@ void apply_mission_init(const config::ConfigFile& file, const std::string& start
   if (known && c.localizer.init_pose.empty())
     c.localizer.init_pose = start_pose;
   if (known && c.localizer.init_pose.empty())
-    file.fail("localizer", "init_pose", "[mission] init = known needs the start pose (x y theta_deg)");
+    file.fail("localizer", "init_pose",
+              "[mission] init = known needs the start pose (x y theta_deg)");
 }
 
 }  // namespace
 
-HycarConfig HycarConfig::load(const config::ConfigFile& file,
-                              const std::filesystem::path& base_dir,
+HycarConfig HycarConfig::load(const config::ConfigFile& file, const std::filesystem::path& base_dir,
                               const std::string& start_pose) {
   HycarConfig c;
   c.name = file.name();

@@ -8,8 +8,7 @@ using functional::SequencerState;
 
 FunctionalModule::FunctionalModule(const functional::FunctionalOptions& options,
                                    const functional::MissionOptions& mission,
-                                   std::vector<mrpt::math::TPoint2D> goals,
-                                   const RobotModel& robot,
+                                   std::vector<mrpt::math::TPoint2D> goals, const RobotModel& robot,
                                    std::shared_ptr<const deliberative::PlanningMap> map,
                                    Board& board)
     : goals_(std::move(goals)),

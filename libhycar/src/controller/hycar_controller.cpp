@@ -42,9 +42,9 @@ HycarController::HycarController(const RobotModel& robot, HycarConfig config, st
   auto goals = functional::resolve_goals(*map_, config_.mission, config_.name);
   // An option only the map can refute (an initial pose in a wall) still names the configuration.
   try {
-    localizer_ = std::make_unique<LocalizerModule>(config_.localizer, config_.sonar_model,
-                                                   env_->grid, robot,
-                                                   module_seed(seed, kLocalizerStream), board_);
+    localizer_ =
+        std::make_unique<LocalizerModule>(config_.localizer, config_.sonar_model, env_->grid, robot,
+                                          module_seed(seed, kLocalizerStream), board_);
   } catch (const InputError& e) {
     if (!e.where().file.empty())
       throw;
@@ -52,8 +52,8 @@ HycarController::HycarController(const RobotModel& robot, HycarConfig config, st
     where.file = config_.name;
     throw InputError(where, e.problem());
   }
-  vital_ = std::make_unique<VitalModule>(config_.vital, robot, module_seed(seed, kVitalStream),
-                                         board_);
+  vital_ =
+      std::make_unique<VitalModule>(config_.vital, robot, module_seed(seed, kVitalStream), board_);
   functional_ = std::make_unique<FunctionalModule>(config_.functional, config_.mission,
                                                    std::move(goals), robot, map_, board_);
   deliberative_ = std::make_unique<DeliberativeModule>(config_.planner, map_, board_);
@@ -101,9 +101,8 @@ std::string HycarController::telemetry() const {
     const auto& s = seq->sequencer;
     const double tx = seq->target ? seq->target->x : 0, ty = seq->target ? seq->target->y : 0;
     std::snprintf(buf, sizeof buf, "%s,%s,%s,%.4f,%.4f,%d,%llu,%d,", functional::to_string(s.state),
-                  behaviour_list(seq->active).c_str(),
-                  cmd ? winner_name(*cmd).c_str() : "none", tx, ty, seq->waypoint,
-                  static_cast<unsigned long long>(seq->plan_id), s.replans);
+                  behaviour_list(seq->active).c_str(), cmd ? winner_name(*cmd).c_str() : "none", tx,
+                  ty, seq->waypoint, static_cast<unsigned long long>(seq->plan_id), s.replans);
     cells += buf;
   } else {
     cells += "starting,stop,none,0.0000,0.0000,0,0,0,";
@@ -116,8 +115,8 @@ std::string HycarController::telemetry() const {
   if (loc) {
     const auto& e = loc->state.estimate;
     std::snprintf(buf, sizeof buf, "%.6f,%.6f,%.6f,%.4f,%.6f,%.6f,%.4f,%d,%d,%d", e.pose.x,
-                  e.pose.y, e.pose.phi, e.certainty, e.dispersion_xy, e.dispersion_theta,
-                  e.grouped, loc->state.localized ? 1 : 0, loc->state.relocalizing ? 1 : 0,
+                  e.pose.y, e.pose.phi, e.certainty, e.dispersion_xy, e.dispersion_theta, e.grouped,
+                  loc->state.localized ? 1 : 0, loc->state.relocalizing ? 1 : 0,
                   loc->state.particles);
     cells += buf;
   } else {
@@ -129,7 +128,8 @@ std::string HycarController::telemetry() const {
 void HycarController::record_trace(std::uint64_t cycle) {
   trace_.clear();
   char buf[200];
-  const auto line = [&](int slot, const char* name, std::uint64_t version, const std::string& what) {
+  const auto line = [&](int slot, const char* name, std::uint64_t version,
+                        const std::string& what) {
     if (version == seen_[slot])
       return;
     seen_[slot] = version;

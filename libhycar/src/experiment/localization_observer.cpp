@@ -3,9 +3,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "hycar/abi/abi_frame.h"
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/input_error.h"
-#include "hycar/abi/abi_frame.h"
 #include "hycar/experiment/experiment_scenario.h"
 #include "simrob3d/tum_line.h"
 

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <charconv>
-#include <sstream>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "hycar/core/atomic_file.h"
@@ -13,9 +13,9 @@ namespace hycar::experiment {
 
 namespace {
 
-constexpr const char* kNeeded[] = {"est_x",     "est_y",         "est_theta",        "certainty",
-                                   "dispersion_xy", "dispersion_theta", "grouped", "localized",
-                                   "relocalizing",  "goal",          "goals_reached",    "replans"};
+constexpr const char* kNeeded[] = {
+    "est_x",   "est_y",     "est_theta",    "certainty", "dispersion_xy", "dispersion_theta",
+    "grouped", "localized", "relocalizing", "goal",      "goals_reached", "replans"};
 
 std::vector<std::string_view> split(std::string_view text) {
   std::vector<std::string_view> out;
@@ -55,7 +55,9 @@ double NavigationObserver::number(std::size_t column) const {
   return v;
 }
 
-std::string NavigationObserver::csv_header() const { return ",err_xy,err_theta"; }
+std::string NavigationObserver::csv_header() const {
+  return ",err_xy,err_theta";
+}
 
 void NavigationObserver::read_trace(std::string_view trace) {
   std::istringstream in{std::string(trace)};

@@ -39,8 +39,7 @@ MapUpdater::Options FunctionalOptions::map_updater() const {
 }
 
 PlanMonitorOptions FunctionalOptions::monitor(const MissionOptions& mission) const {
-  return {lookahead, mission.goal_tolerance, blocked_ahead, blocked_persist_s, stall_s,
-          progress_m};
+  return {lookahead, mission.goal_tolerance, blocked_ahead, blocked_persist_s, stall_s, progress_m};
 }
 
 const config::SectionSchema<FunctionalOptions>& FunctionalOptions::schema() {

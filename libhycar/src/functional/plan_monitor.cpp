@@ -13,14 +13,16 @@ using mrpt::math::TPoint2D;
 
 namespace {
 
-double distance(const TPoint2D& a, const TPoint2D& b) { return std::hypot(b.x - a.x, b.y - a.y); }
+double distance(const TPoint2D& a, const TPoint2D& b) {
+  return std::hypot(b.x - a.x, b.y - a.y);
+}
 
 // Distance along segment a-b of the point of it nearest p, and that nearest distance.
 std::pair<double, double> project_on(const TPoint2D& a, const TPoint2D& b, const TPoint2D& p) {
   const double dx = b.x - a.x, dy = b.y - a.y;
   const double len2 = dx * dx + dy * dy;
-  const double t = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0)
-                            : 0.0;
+  const double t =
+      len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
   const TPoint2D q{a.x + t * dx, a.y + t * dy};
   return {t * std::sqrt(len2), distance(q, p)};
 }

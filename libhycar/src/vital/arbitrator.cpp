@@ -68,8 +68,8 @@ class WeightedSumArbitrator final : public Arbitrator {
     }
     Arbitration choice;
     if (weights > 0)
-      choice = {{sum.speed / weights, sum.turn / weights},
-                count == 1 ? last : Arbitration::kBlend, {}};
+      choice = {
+          {sum.speed / weights, sum.turn / weights}, count == 1 ? last : Arbitration::kBlend, {}};
     return guarded(proposals, choice);
   }
 };

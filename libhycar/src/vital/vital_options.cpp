@@ -42,7 +42,8 @@ std::vector<BehaviourKind> kinds_from(const config::ConfigFile& file,
     kinds.push_back(kind);
   }
   if (std::find(kinds.begin(), kinds.end(), BehaviourKind::Stop) == kinds.end())
-    file.fail("vital", "priority", "the stop behaviour cannot be left out: it keeps the robot safe");
+    file.fail("vital", "priority",
+              "the stop behaviour cannot be left out: it keeps the robot safe");
   return kinds;
 }
 
@@ -80,7 +81,10 @@ const config::SectionSchema<VitalOptions>& VitalOptions::schema() {
       "vital",
       "Vital layer (paper §2.1.3): elementary behaviours and their arbitration",
       {
-          {"priority", &O::priority_names, "", {},
+          {"priority",
+           &O::priority_names,
+           "",
+           {},
            "the behaviours run, highest priority first (stop, go_back, avoid_obstacles, "
            "move_to_target, wander); the sequencer activates a subset of them per state"},
           {"fusion",

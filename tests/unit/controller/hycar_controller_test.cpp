@@ -47,8 +47,9 @@ nlohmann::json run(const hycar::test::TempDir& dir, const std::string& name,
 
 }  // namespace
 
-TEST_CASE("HyCAR controller: reaches its goals, the same run built in or as a plug-in, threaded or not",
-          "[controller]") {
+TEST_CASE(
+    "HyCAR controller: reaches its goals, the same run built in or as a plug-in, threaded or not",
+    "[controller]") {
   hycar::test::TempDir dir;
   const std::string plugin =
       "type = plugin\nlibrary = " + (kPlugins / "libhycar_controller.so").string();
@@ -91,8 +92,7 @@ TEST_CASE("HyCAR controller: a goal in a wall or an unknown room is refused, nam
 TEST_CASE("HyCAR controller: its sections without it, or an unknown behaviour, are input errors",
           "[controller]") {
   hycar::test::TempDir dir;
-  const std::string trajectory =
-      "type = trajectory\nwaypoints = 2.23 1.60, 2.23 2.23";
+  const std::string trajectory = "type = trajectory\nwaypoints = 2.23 1.60, 2.23 2.23";
   CHECK_THROWS_WITH(run(dir, "orphan", mission(trajectory, true)),
                     Catch::Contains("[controller] type = hycar"));
   std::string text = mission("type = hycar", true) + "[vital]\npriority = stop, wandr\n";

@@ -19,10 +19,10 @@ namespace {
 
 const std::shared_ptr<const PlanningMap>& trinity() {
   static const auto map = [] {
-    const auto env = std::make_shared<const hycar::maps::Environment>(
-        hycar::maps::Environment::build(std::filesystem::path(HYCAR_SOURCE_DIR) / "maps/trinity.dxf",
-                                        hycar::maps::MapsConfig::load(hycar::config::ConfigFile()),
-                                        true));
+    const auto env =
+        std::make_shared<const hycar::maps::Environment>(hycar::maps::Environment::build(
+            std::filesystem::path(HYCAR_SOURCE_DIR) / "maps/trinity.dxf",
+            hycar::maps::MapsConfig::load(hycar::config::ConfigFile()), true));
     return std::make_shared<const PlanningMap>(env);
   }();
   return map;

@@ -49,9 +49,8 @@ TEST_CASE(
 TEST_CASE("layering: HyCAR's modules do not include the simulator", "[layering]") {
   const std::regex simulator(R"(#\s*include\s*["<]simrob3d/)");
   std::vector<std::string> found;
-  for (const char* module :
-       {"core", "config", "maps", "localizer", "deliberative", "blackboard", "vital", "functional",
-        "controller"}) {
+  for (const char* module : {"core", "config", "maps", "localizer", "deliberative", "blackboard",
+                             "vital", "functional", "controller"}) {
     for (const char* part : {"include/hycar", "src"}) {
       const fs::path dir = kSource / "libhycar" / part / module;
       if (!fs::exists(dir))
@@ -69,8 +68,9 @@ TEST_CASE("layering: the ABI adapter and the plug-in read only the controller AB
           "[layering]") {
   const std::regex other(R"(#\s*include\s*["<]simrob3d/(?!controller_api\.h))");
   std::vector<std::string> found;
-  for (const fs::path& dir : {kSource / "libhycar" / "include" / "hycar" / "abi",
-                             kSource / "libhycar" / "src" / "abi", kSource / "libhycar" / "plugin"}) {
+  for (const fs::path& dir :
+       {kSource / "libhycar" / "include" / "hycar" / "abi", kSource / "libhycar" / "src" / "abi",
+        kSource / "libhycar" / "plugin"}) {
     const auto more = includes_matching(dir, other);
     found.insert(found.end(), more.begin(), more.end());
   }

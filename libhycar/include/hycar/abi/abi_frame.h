@@ -18,6 +18,8 @@ SensorFrame frame_from_abi(const SR3_SensorFrame& frame);
 // aperture (first beam at -aperture/2), as the ABI defines it; sonars keep their cone.
 RobotModel robot_from_abi(const SR3_RobotInfo& robot);
 
-inline SR3_Command command_to_abi(const Command& c) { return {c.speed, c.turn}; }
+inline SR3_Command command_to_abi(const Command& c) {
+  return {c.speed, c.turn};
+}
 
 }  // namespace hycar::abi

@@ -19,7 +19,7 @@ namespace hycar::controller {
 // Everything the HyCAR controller reads of a configuration: the map it is given and how to
 // build its views, the localizer, the three layers, the mission and the controller's clock.
 struct HycarConfig {
-  std::string name;  // the file (or text) it came from, for messages
+  std::string name;           // the file (or text) it came from, for messages
   std::filesystem::path map;  // the blueprint, resolved
   maps::MapsConfig maps;
   localizer::LocalizerOptions localizer;

@@ -20,8 +20,7 @@ class NavigationObserver final : public simrob3d::CycleObserver {
  public:
   // `telemetry_header` is the controller's columns. A controller that lacks one this reads is
   // not the HyCAR controller: std::logic_error naming the column.
-  NavigationObserver(const std::string& telemetry_header, int goals,
-                     const ScoringOptions& scoring);
+  NavigationObserver(const std::string& telemetry_header, int goals, const ScoringOptions& scoring);
 
   std::string csv_header() const override;
   void observe(const simrob3d::CycleRecord& cycle, std::string& cells) override;

@@ -17,7 +17,7 @@ namespace hycar::functional {
 struct PlanMonitorOptions {
   // The near target is this far ahead along the plan: far enough for a car-like robot to turn
   // into it smoothly, near enough that it does not cut the corners the plan goes round.
-  double lookahead = 0.10;      // m
+  double lookahead = 0.10;       // m
   double goal_tolerance = 0.05;  // m
   double blocked_ahead = 0.60;   // m of the plan ahead checked against the overlay
   // A blockage must last this long to count: the overlay grows cell by cell as an obstacle comes
@@ -25,8 +25,8 @@ struct PlanMonitorOptions {
   // churn plans faster than the robot can follow any. The cost: half a second more driving
   // towards a real blockage.
   double blocked_persist_s = 0.5;
-  double stall_s = 10;           // no progress along the plan for this long is a stall
-  double progress_m = 0.03;      // what counts as progress
+  double stall_s = 10;       // no progress along the plan for this long is a stall
+  double progress_m = 0.03;  // what counts as progress
 };
 
 // What the monitor says of the plan being followed, one cycle.

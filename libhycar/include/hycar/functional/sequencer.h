@@ -36,8 +36,8 @@ struct SequencerOptions {
 struct SequencerInputs {
   double time = 0;  // s
   bool localized = false;
-  bool plan_ready = false;   // the plan asked for last has arrived
-  bool plan_found = false;   // ... and joins the robot to the goal
+  bool plan_ready = false;    // the plan asked for last has arrived
+  bool plan_found = false;    // ... and joins the robot to the goal
   bool goal_reached = false;  // the plan monitor's verdicts on the plan being followed
   bool path_blocked = false;
   bool stalled = false;
@@ -47,7 +47,7 @@ struct SequencerInputs {
 struct SequencerOutputs {
   SequencerState state = SequencerState::Localizing;
   bool request_plan = false;
-  int goal = 0;  // index of the current goal; == goal count once finished
+  int goal = 0;     // index of the current goal; == goal count once finished
   int replans = 0;  // of the whole mission
   int reached = 0;
 };

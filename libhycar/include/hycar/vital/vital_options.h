@@ -18,8 +18,8 @@ namespace hycar::vital {
 // [vital]: the elementary behaviours' knobs, their priority and the arbitrator's fusion rule.
 struct VitalOptions {
   // As the file spells it; `priority` below is what the layer uses.
-  std::vector<std::string> priority_names = {"stop", "go_back", "avoid_obstacles",
-                                             "move_to_target", "wander"};
+  std::vector<std::string> priority_names = {"stop", "go_back", "avoid_obstacles", "move_to_target",
+                                             "wander"};
   FusionRule fusion = FusionRule::Priority;
   double stop_safety_distance = StopBehaviour::Options{}.safety_distance;
   double stop_sector_deg = 34.4;
