@@ -659,3 +659,29 @@ TEST_CASE("cli: hycar plan-batch names a bad task's key", "[cli][plan]") {
   CHECK_THAT(r.err, Contains("[planning] goals goal 2") && Contains("Room 9"));
   CHECK(entries(box.out()).empty());
 }
+
+TEST_CASE("cli: hycar config --sequencer-dot draws the sequencer automaton", "[cli]") {
+  Sandbox box;
+  const Result r = box.run(exe("hycar") + " config --sequencer-dot");
+  report(r);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.rfind("digraph sequencer {", 0) == 0);
+  CHECK(r.out.find("following -> goal_reached") != std::string::npos);
+  CHECK(r.out.find("recovering -> planning") != std::string::npos);
+  CHECK(r.out.back() == '\n');
+}
+
+TEST_CASE("cli: a mission goal in a wall stops hycar run with one line and exit 2", "[cli]") {
+  Sandbox box;
+  const fs::path ini = box.in("bad-goal.ini");
+  write_text(ini, "@include " + (kSource / "config/navigation/trinity-tour.ini").string() +
+                      "\n[mission]\ngoals = Room 3, 1.24 0.20\n");
+  const Result r = box.run(exe("hycar") + " run " + quote(ini.string()) + " -o " +
+                           quote(box.out("run").string()));
+  report(r);
+  CHECK(r.exit_code == 2);
+  CHECK(line_count(r.err) == 1);
+  CHECK_THAT(r.err, Catch::Contains("[mission] goals"));
+  CHECK_THAT(r.err, Catch::Contains("goal 2"));
+  CHECK(entries(box.out()).empty());
+}
