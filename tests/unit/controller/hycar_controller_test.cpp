@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -97,4 +98,32 @@ TEST_CASE("HyCAR controller: its sections without it, or an unknown behaviour, a
                     Catch::Contains("[controller] type = hycar"));
   std::string text = mission("type = hycar", true) + "[vital]\npriority = stop, wandr\n";
   CHECK_THROWS_WITH(run(dir, "typo", text), Catch::Contains("did you mean 'wander'"));
+}
+
+TEST_CASE("HyCAR controller: a box the map lacks enters the overlay and is driven round",
+          "[controller]") {
+  hycar::test::TempDir dir;
+  std::string text = mission("type = hycar", true);
+  text.replace(text.find("Room 3, 1.80 1.13"), 17, "Room 3, 2.10 1.13");
+  text += "[obstacle.box]\nx = 1.75\ny = 1.13\nlength = 0.10\nwidth = 0.10\n";
+  const auto m = run(dir, "box", text)["metrics"];
+  CHECK(m["collisions"] == 0);
+  CHECK(m["nav_goal1_reached"] == 1);
+  CHECK(m["nav_replans"].get<double>() >= 1);
+  CHECK(m["nav_min_clearance_m"].get<double>() > 0.01);
+  // The overlay held the box: cells within a few centimetres of it, at some cycle.
+  std::ifstream cycles(dir.file("box") / "cycles.csv");
+  std::string line;
+  std::getline(cycles, line);
+  std::size_t column = 0;
+  for (std::size_t pos = 0; pos < line.find(",overlay_cells,"); pos = line.find(',', pos) + 1)
+    ++column;
+  int most = 0;
+  while (std::getline(cycles, line)) {
+    std::size_t start = 0;
+    for (std::size_t c = 0; c < column; ++c)
+      start = line.find(',', start) + 1;
+    most = std::max(most, std::stoi(line.substr(start)));
+  }
+  CHECK(most > 20);
 }
