@@ -109,17 +109,30 @@ TEST_CASE("HyCAR controller: time per cycle over the Trinity tour, lock-step",
     auto config = controller::HycarConfig::load(file, kScenario.parent_path());
     config.hycar.threaded = threaded;
     controller::HycarController brain(robot, config, module_seed(kSeed, kControllerStream));
-    const auto start = std::chrono::steady_clock::now();
-    for (const auto& f : frames)
+    // The mission proper ends when the sequencer says finished; the robot stands still after.
+    double s = 0, mission_s = 0;
+    std::size_t mission_cycles = 0;
+    bool finished = false;
+    for (const auto& f : frames) {
+      const auto start = std::chrono::steady_clock::now();
       brain.step(f);
-    const double s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("%s: %zu cycles, %.3f ms per cycle", threaded ? "threaded" : "one thread",
-                frames.size(), 1000 * s / static_cast<double>(frames.size()));
+      const double dt =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      s += dt;
+      if (!finished) {
+        mission_s += dt;
+        ++mission_cycles;
+        finished = brain.telemetry().rfind("finished,", 0) == 0;
+      }
+    }
+    std::printf("%s: %.3f ms per cycle over the mission's %zu cycles, %.3f over all %zu",
+                threaded ? "threaded" : "one thread",
+                1000 * mission_s / static_cast<double>(mission_cycles), mission_cycles,
+                1000 * s / static_cast<double>(frames.size()), frames.size());
     for (const auto& [name, busy] : brain.module_seconds())
       std::printf(", %s %.1f %%", name.c_str(), 100 * busy / s);
     std::printf("\n");
-    CHECK(brain.telemetry().rfind("finished,", 0) == 0);  // the replay flew the whole mission
+    CHECK(finished);  // the replay flew the whole mission
 
     BENCHMARK_ADVANCED(threaded ? "whole mission, threaded" : "whole mission, one thread")
     (Catch::Benchmark::Chronometer meter) {
