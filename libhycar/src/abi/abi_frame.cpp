@@ -16,6 +16,23 @@ SensorFrame frame_from_abi(const SR3_SensorFrame& frame) {
   return out;
 }
 
+std::vector<SensorMount> mounts_from_abi(const SR3_SensorInfo* sensors, int count) {
+  std::vector<SensorMount> mounts;
+  for (int i = 0; i < count; ++i) {
+    const SR3_SensorInfo& s = sensors[i];
+    const bool laser = s.kind == SR3_LASER;
+    const int beams = laser && s.beams > 1 ? s.beams : 1;
+    for (int b = 0; b < beams; ++b) {
+      double theta = s.theta;
+      if (laser && beams > 1)
+        theta = s.theta - s.aperture / 2 + s.aperture * b / (beams - 1);
+      mounts.push_back({s.id, b, s.x, s.y, theta, s.kind == SR3_SONAR ? s.aperture : 0.0,
+                        s.min_range, s.max_range});
+    }
+  }
+  return mounts;
+}
+
 RobotModel robot_from_abi(const SR3_RobotInfo& robot) {
   RobotModel out;
   out.drive = robot.kinematics == SR3_ACKERMANN ? Drive::Ackermann : Drive::Differential;
@@ -25,18 +42,7 @@ RobotModel robot_from_abi(const SR3_RobotInfo& robot) {
   out.max_speed = robot.max_speed;
   out.max_turn = robot.max_turn;
   out.cycle_time = robot.cycle_time;
-  for (int i = 0; i < robot.sensor_count; ++i) {
-    const SR3_SensorInfo& s = robot.sensors[i];
-    const bool laser = s.kind == SR3_LASER;
-    const int beams = laser && s.beams > 1 ? s.beams : 1;
-    for (int b = 0; b < beams; ++b) {
-      double theta = s.theta;
-      if (laser && beams > 1)
-        theta = s.theta - s.aperture / 2 + s.aperture * b / (beams - 1);
-      out.mounts.push_back({s.id, b, s.x, s.y, theta, s.kind == SR3_SONAR ? s.aperture : 0.0,
-                            s.min_range, s.max_range});
-    }
-  }
+  out.mounts = mounts_from_abi(robot.sensors, robot.sensor_count);
   return out;
 }
 

@@ -7,15 +7,10 @@ LocalizerModule::LocalizerModule(const localizer::LocalizerOptions& options,
                                  const maps::GridMap& grid, const RobotModel& robot,
                                  std::uint64_t seed, Board& board)
     : out_(board.localizer.claim_writer()) {
-  std::vector<localizer::RangeSensorMount> mounts;
-  for (std::size_t i = 0; i < robot.mounts.size(); ++i) {
-    const SensorMount& m = robot.mounts[i];
-    const int id = static_cast<int>(i);
-    mounts.push_back({id, m.x, m.y, m.theta, m.aperture, m.min_range, m.max_range});
-    mount_of_[{m.sensor, m.beam}] = id;
-  }
-  localizer_ =
-      std::make_unique<localizer::Localizer>(options, sonar_model, grid, std::move(mounts), seed);
+  for (std::size_t i = 0; i < robot.mounts.size(); ++i)
+    mount_of_[{robot.mounts[i].sensor, robot.mounts[i].beam}] = static_cast<int>(i);
+  localizer_ = std::make_unique<localizer::Localizer>(options, sonar_model, grid,
+                                                      localizer::mounts_of(robot), seed);
 }
 
 void LocalizerModule::step(const SensorFrame& frame) {

@@ -18,18 +18,14 @@ LocalizationObserver::LocalizationObserver(const ExperimentScenario& sc,
                                            const hycar::maps::GridMap& grid,
                                            const std::vector<RangeSensorSpec>& sensors,
                                            std::uint64_t seed) {
-  for (const auto& s : sensors) {
-    const int beams = s.kind == SR3_LASER ? s.beams : 1;
-    for (int b = 0; b < beams; ++b) {
-      double theta = s.theta;
-      if (s.kind == SR3_LASER && beams > 1)
-        theta = s.theta - s.aperture / 2 + s.aperture * b / (beams - 1);
-      const int id = static_cast<int>(mounts_.size());
-      mounts_.push_back(
-          {id, s.x, s.y, theta, s.kind == SR3_SONAR ? s.aperture : 0.0, s.min_range, s.max_range});
-      mount_of_[{s.id, b}] = id;
-    }
-  }
+  std::vector<SR3_SensorInfo> infos;
+  for (const auto& s : sensors)
+    infos.push_back(s.info());
+  RobotModel robot;
+  robot.mounts = abi::mounts_from_abi(infos.data(), static_cast<int>(infos.size()));
+  mounts_ = hycar::localizer::mounts_of(robot);
+  for (std::size_t i = 0; i < robot.mounts.size(); ++i)
+    mount_of_[{robot.mounts[i].sensor, robot.mounts[i].beam}] = static_cast<int>(i);
   try {
     localizer_ = std::make_unique<hycar::localizer::Localizer>(sc.localizer, sc.sonar_model, grid,
                                                                mounts_, seed);
