@@ -46,11 +46,7 @@ HycarController::HycarController(const RobotModel& robot, HycarConfig config, st
         std::make_unique<LocalizerModule>(config_.localizer, config_.sonar_model, env_->grid, robot,
                                           module_seed(seed, kLocalizerStream), board_);
   } catch (const InputError& e) {
-    if (!e.where().file.empty())
-      throw;
-    InputLocation where = e.where();
-    where.file = config_.name;
-    throw InputError(where, e.problem());
+    throw e.in_file(config_.name);
   }
   vital_ =
       std::make_unique<VitalModule>(config_.vital, robot, module_seed(seed, kVitalStream), board_);

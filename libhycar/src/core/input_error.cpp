@@ -32,4 +32,12 @@ std::string format(const InputLocation& w, const std::string& problem) {
 InputError::InputError(InputLocation where, const std::string& problem)
     : std::runtime_error(format(where, problem)), where_(std::move(where)), problem_(problem) {}
 
+InputError InputError::in_file(const std::string& file) const {
+  if (!where_.file.empty())
+    return *this;
+  InputLocation where = where_;
+  where.file = file;
+  return InputError(where, problem_);
+}
+
 }  // namespace hycar

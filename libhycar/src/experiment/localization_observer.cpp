@@ -32,11 +32,7 @@ LocalizationObserver::LocalizationObserver(const ExperimentScenario& sc,
   } catch (const hycar::InputError& e) {
     // Checks against the map (an initial pose in a wall) can only run now; they still name the
     // scenario file.
-    if (!e.where().file.empty())
-      throw;
-    hycar::InputLocation where = e.where();
-    where.file = sc.sim.file;
-    throw hycar::InputError(where, e.problem());
+    throw e.in_file(sc.sim.file);
   }
   score_ = std::make_unique<hycar::experiment::LocalizationScore>(hycar::experiment::ScoringOptions{
       sc.localizer.correct_xy, sc.localizer.correct_heading_deg * M_PI / 180,

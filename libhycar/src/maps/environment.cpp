@@ -42,11 +42,7 @@ Environment Environment::build(const std::filesystem::path& dxf, const MapsConfi
     }
   } catch (const InputError& e) {
     // A limit hit by this blueprint (the grid's memory cap) is reported against it.
-    if (!e.where().file.empty())
-      throw;
-    InputLocation where = e.where();
-    where.file = dxf.string();
-    throw InputError(where, e.problem());
+    throw e.in_file(dxf.string());
   }
   return env;
 }

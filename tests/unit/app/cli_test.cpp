@@ -17,6 +17,7 @@
 
 #include "hycar/maps/dxf_writer.h"
 #include "support/blueprints.h"
+#include "support/read_file.h"
 #include "support/temp_dir.h"
 
 namespace fs = std::filesystem;
@@ -51,11 +52,6 @@ std::string quote(const std::string& s) {
       q += c;
   }
   return q + "'";
-}
-
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 void write_text(const fs::path& p, const std::string& text) {
@@ -113,8 +109,8 @@ class Sandbox {
     const int status = std::system(cmd.c_str());
     if (status != -1 && WIFEXITED(status))
       r.exit_code = WEXITSTATUS(status);
-    r.out = read_all(log / "stdout");
-    r.err = read_all(log / "stderr");
+    r.out = hycar::test::read_file(log / "stdout");
+    r.err = hycar::test::read_file(log / "stderr");
     return r;
   }
 
@@ -205,7 +201,7 @@ TEST_CASE("cli: an empty DXF is named", "[cli]") {
 
 TEST_CASE("cli: a truncated DXF is named", "[cli]") {
   Sandbox box;
-  const std::string whole = read_all(two_rooms(box));
+  const std::string whole = hycar::test::read_file(two_rooms(box));
   REQUIRE(whole.size() > 100);
   const fs::path dxf = box.in("half.dxf");
   write_text(dxf, whole.substr(0, whole.size() / 2));
@@ -412,7 +408,7 @@ TEST_CASE("cli: hycar-dxf2topo converts trinity.dxf", "[cli]") {
   CHECK_THAT(r.out, Contains("regions") && Contains("edges") && Contains("portals"));
   CHECK(entries(box.out()) == std::set<std::string>{"t.topo.json", "t.dot", "t.topo.png"});
   CHECK(entries(box.cwd()).empty());
-  CHECK_THAT(read_all(box.out("t.topo.json")),
+  CHECK_THAT(hycar::test::read_file(box.out("t.topo.json")),
              Contains("\"format\": \"hycar-topo\"") || Contains("\"format\":\"hycar-topo\""));
 }
 
@@ -424,10 +420,10 @@ TEST_CASE("cli: hycar-dxf2topo output is byte-identical from run to run", "[cli]
     report(r);
     REQUIRE(r.exit_code == 0);
   }
-  const std::string a = read_all(box.out("a.topo.json"));
+  const std::string a = hycar::test::read_file(box.out("a.topo.json"));
   REQUIRE_FALSE(a.empty());
-  CHECK(a == read_all(box.out("b.topo.json")));
-  CHECK(read_all(box.out("a.dot")) == read_all(box.out("b.dot")));
+  CHECK(a == hycar::test::read_file(box.out("b.topo.json")));
+  CHECK(hycar::test::read_file(box.out("a.dot")) == hycar::test::read_file(box.out("b.dot")));
 }
 
 TEST_CASE("cli: hycar maps with no DXF converts the shipped arena", "[cli]") {
@@ -521,7 +517,7 @@ TEST_CASE("cli: hycar run records a run and refuses bad scenarios in one line", 
   CHECK(entries(box.out("r")) ==
         std::set<std::string>{"config.ini", "cycles.csv", "figure.png", "metrics.json", "seed",
                               "timing.json", "trajectory_odom.tum", "trajectory_true.tum"});
-  CHECK(read_all(box.out("r") / "seed") == "4\n");
+  CHECK(hycar::test::read_file(box.out("r") / "seed") == "4\n");
 
   struct Bad {
     const char* name;
@@ -581,7 +577,7 @@ TEST_CASE("cli: hycar plan writes plan.json and plan.png", "[cli][plan]") {
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK(entries(box.out()) == std::set<std::string>{"config.ini", "plan.json", "plan.png"});
-  const auto j = nlohmann::json::parse(read_all(box.out("plan.json")));
+  const auto j = nlohmann::json::parse(hycar::test::read_file(box.out("plan.json")));
   CHECK(j["planner"] == "hierarchical");
   CHECK(j["found"] == true);
   CHECK(j["waypoints"].size() >= 2);
@@ -602,7 +598,7 @@ TEST_CASE("cli: hycar plan exits 3 naming the regions cut off", "[cli][plan]") {
   CHECK(r.exit_code == 3);
   CHECK(line_count(r.err) == 1);
   CHECK_THAT(r.err, Contains("cut off") && Contains("Room 3"));
-  const auto j = nlohmann::json::parse(read_all(box.out("plan.json")));
+  const auto j = nlohmann::json::parse(hycar::test::read_file(box.out("plan.json")));
   CHECK(j["found"] == false);
 }
 
@@ -640,7 +636,7 @@ TEST_CASE("cli: hycar plan-batch reports every planner on every task", "[cli][pl
   REQUIRE(r.exit_code == 0);
   CHECK(entries(box.out()) ==
         std::set<std::string>{"REPORT.md", "config.ini", "summary.csv", "summary.json"});
-  const auto j = nlohmann::json::parse(read_all(box.out("summary.json")));
+  const auto j = nlohmann::json::parse(hycar::test::read_file(box.out("summary.json")));
   REQUIRE(j["tasks"].size() == 3);
   for (const auto& t : j["tasks"]) {
     CHECK(t["hierarchical"]["found"] == true);

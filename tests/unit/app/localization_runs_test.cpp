@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "support/read_file.h"
 #include "support/temp_dir.h"
 
 namespace fs = std::filesystem;
@@ -25,11 +26,6 @@ namespace {
 
 const fs::path kTools = HYCAR_TOOLS_DIR;
 const fs::path kSource = HYCAR_SOURCE_DIR;
-
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 // The value of `key` in `[section]` of an effective config.ini.
 std::string ini_value(const std::string& text, const std::string& section, const std::string& key) {
@@ -63,7 +59,7 @@ std::vector<Run> batch(const std::string& scenario, int runs) {
       << " --jobs 2 --seed 1 -o '" << out.string() << "' >'" << dir.file("log").string()
       << "' 2>&1";
   const int status = std::system(cmd.str().c_str());
-  INFO(read_all(dir.file("log")));
+  INFO(hycar::test::read_file(dir.file("log")));
   REQUIRE(WIFEXITED(status));
   REQUIRE(WEXITSTATUS(status) == 0);
   std::vector<Run> result;
@@ -71,8 +67,9 @@ std::vector<Run> batch(const std::string& scenario, int runs) {
     if (!entry.is_directory())
       continue;
     Run r;
-    r.metrics = nlohmann::json::parse(read_all(entry.path() / "metrics.json"))["metrics"];
-    r.config = read_all(entry.path() / "config.ini");
+    r.metrics =
+        nlohmann::json::parse(hycar::test::read_file(entry.path() / "metrics.json"))["metrics"];
+    r.config = hycar::test::read_file(entry.path() / "config.ini");
     result.push_back(std::move(r));
   }
   REQUIRE(result.size() == static_cast<std::size_t>(runs));

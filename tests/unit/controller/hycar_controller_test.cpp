@@ -14,6 +14,7 @@
 #include "hycar/core/input_error.h"
 #include "hycar/experiment/experiment_scenario.h"
 #include "hycar/experiment/scenario_run.h"
+#include "support/read_file.h"
 #include "support/temp_dir.h"
 
 namespace fs = std::filesystem;
@@ -22,11 +23,6 @@ namespace {
 
 const fs::path kSource = HYCAR_SOURCE_DIR;
 const fs::path kPlugins = HYCAR_PLUGIN_DIR;
-
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 // The paper's robot from its start pose to Room 3 and back out to the middle hallway.
 std::string mission(const std::string& controller, bool threaded) {
@@ -43,7 +39,7 @@ nlohmann::json run(const hycar::test::TempDir& dir, const std::string& name,
   std::ofstream(ini) << text;
   const auto sc = hycar::experiment::ExperimentScenario::load(ini);
   hycar::experiment::run_scenario(sc, seed, dir.file(name));
-  return nlohmann::json::parse(read_all(dir.file(name) / "metrics.json"));
+  return nlohmann::json::parse(hycar::test::read_file(dir.file(name) / "metrics.json"));
 }
 
 }  // namespace
@@ -62,13 +58,13 @@ TEST_CASE(
   CHECK(m["loc_error_xy_cm"].get<double>() < 5);
   run(dir, "sequential", mission("type = hycar", false));
   run(dir, "plugin", mission(plugin, true));
-  const std::string cycles = read_all(dir.file("builtin") / "cycles.csv");
+  const std::string cycles = hycar::test::read_file(dir.file("builtin") / "cycles.csv");
   CHECK(cycles.find(",state,active,command_by,") != std::string::npos);
   CHECK(cycles.find(",following,") != std::string::npos);
-  CHECK(read_all(dir.file("sequential") / "cycles.csv") == cycles);
-  CHECK(read_all(dir.file("plugin") / "cycles.csv") == cycles);
-  CHECK(read_all(dir.file("plugin") / "controller_trace.txt") ==
-        read_all(dir.file("builtin") / "controller_trace.txt"));
+  CHECK(hycar::test::read_file(dir.file("sequential") / "cycles.csv") == cycles);
+  CHECK(hycar::test::read_file(dir.file("plugin") / "cycles.csv") == cycles);
+  CHECK(hycar::test::read_file(dir.file("plugin") / "controller_trace.txt") ==
+        hycar::test::read_file(dir.file("builtin") / "controller_trace.txt"));
 }
 
 TEST_CASE("HyCAR controller: a goal in a wall or an unknown room is refused, naming it",

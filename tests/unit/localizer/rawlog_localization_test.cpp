@@ -16,6 +16,7 @@
 #include "hycar/config/config_file.h"
 #include "hycar/core/input_error.h"
 #include "localizer/rawlog_synthetic.h"
+#include "support/read_file.h"
 #include "support/temp_dir.h"
 
 namespace fs = std::filesystem;
@@ -26,13 +27,8 @@ using hycar::test::TempDir;
 
 namespace {
 
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 std::vector<std::string> lines_of(const fs::path& p) {
-  std::istringstream in(read_all(p));
+  std::istringstream in(hycar::test::read_file(p));
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);)
     lines.push_back(line);
@@ -107,7 +103,7 @@ TEST_CASE("localize_rawlog localizes a recorded run and writes its outputs",
   CHECK(hycar::localizer::LocalizerOptions::schema().load(config).particles == 4000);
   CHECK(hycar::localizer::RawlogOptions::schema().load(config).laser_beams == 30);
 
-  const auto summary = nlohmann::json::parse(read_all(job.out_dir / "summary.json"));
+  const auto summary = nlohmann::json::parse(hycar::test::read_file(job.out_dir / "summary.json"));
   CHECK(summary["steps"] == path.size());
   CHECK(summary["rawlog_format"] == "actions-sensory-frames");
   CHECK(summary["map_format"] == "gridmap");
@@ -123,10 +119,10 @@ TEST_CASE("localize_rawlog gives the same run for the same seed", "[localizer][r
   job.localizer.particles = 1000;
   std::ostringstream warnings;
   localize_rawlog(job, warnings);
-  const std::string first = read_all(job.out_dir / "steps.csv");
+  const std::string first = hycar::test::read_file(job.out_dir / "steps.csv");
   job.out_dir = dir.file("again");
   localize_rawlog(job, warnings);
-  CHECK(read_all(job.out_dir / "steps.csv") == first);
+  CHECK(hycar::test::read_file(job.out_dir / "steps.csv") == first);
 }
 
 TEST_CASE("localize_rawlog warns once and goes on when nothing matches the map",
@@ -189,17 +185,17 @@ TEST_CASE("hycar localize: exit 2 and one line for bad input, 0 for a good run",
   };
 
   CHECK(run("missing.rawlog", "room.gridmap.gz", dir.file("bad")) == 2);
-  const std::string err = read_all(dir.file("stderr"));
+  const std::string err = hycar::test::read_file(dir.file("stderr"));
   CHECK_THAT(err, Contains("missing.rawlog: no such file"));
   CHECK(std::count(err.begin(), err.end(), '\n') == 1);
   CHECK_FALSE(fs::exists(dir.file("bad")));
 
   CHECK(run("run.rawlog", "room.png", dir.file("bad")) == 2);
-  CHECK_THAT(read_all(dir.file("stderr")), Contains("room.png: unknown map format"));
+  CHECK_THAT(hycar::test::read_file(dir.file("stderr")), Contains("room.png: unknown map format"));
   CHECK_FALSE(fs::exists(dir.file("bad")));
 
   CHECK(run("run.rawlog", "room.gridmap.gz", dir.file("good")) == 0);
-  CHECK_THAT(read_all(dir.file("stdout")), Contains("41 steps"));
+  CHECK_THAT(hycar::test::read_file(dir.file("stdout")), Contains("41 steps"));
   for (const char* f : {"trajectory_est.tum", "steps.csv", "config.ini", "summary.json"})
     CHECK(fs::exists(dir.file("good") / f));
 }

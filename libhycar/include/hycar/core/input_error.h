@@ -25,6 +25,10 @@ class InputError : public std::runtime_error {
   const InputLocation& where() const noexcept { return where_; }
   const std::string& problem() const noexcept { return problem_; }
 
+  // This error, naming `file` when it names no file yet: a check that only a later input can
+  // make (a pose against the map) is still reported against the file the value came from.
+  InputError in_file(const std::string& file) const;
+
  private:
   InputLocation where_;
   std::string problem_;
