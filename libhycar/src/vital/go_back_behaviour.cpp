@@ -48,10 +48,13 @@ Proposal GoBackBehaviour::propose(const SensorFrame& frame, const VitalContext& 
       return {};
     backing_ = options_.back_cycles;
     progress_.clear();
-    // Reversing with the wheels turned against the last turn swings the nose out of the corner.
-    back_turn_ = robot.drive == Drive::Ackermann
-                     ? -std::copysign(robot.max_turn, context.last_command.turn)
-                     : 0.0;
+    // Reversing with the wheels turned against the turn the robot was making swings the nose
+    // further the same way: the second leg of a three-point turn. Held by the stop behaviour, the
+    // command sent was a halt with straight wheels; the turn wanted is the one to continue, or
+    // backing up would undo what the forward leg turned.
+    const double turning =
+        context.last_command.speed > 0 ? context.last_command.turn : context.last_wanted.turn;
+    back_turn_ = robot.drive == Drive::Ackermann ? -std::copysign(robot.max_turn, turning) : 0.0;
   }
   --backing_;
   Proposal p;

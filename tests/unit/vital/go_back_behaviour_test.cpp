@@ -53,6 +53,20 @@ TEST_CASE("go back: a stall under a forward command backs the robot up, then let
   CHECK(reversing == 5);
 }
 
+TEST_CASE("go back: held at a wall while turning right, it backs up steering left", "[vital]") {
+  const RobotModel robot = hycar::test::ring_robot();
+  GoBackBehaviour back({.stall_cycles = 10, .back_cycles = 5});
+  // The stop behaviour halts the robot (command 0, 0) while the behaviours want a right turn.
+  const VitalContext held{robot, {0.0, 0.0}, {}, {}, {0.05, -0.6}};
+  vital::Proposal p;
+  for (int c = 0; c < 10; ++c)
+    p = back.propose(moving(0.0), held);
+  REQUIRE(p.engaged);
+  CHECK(p.command.speed < 0);
+  // Reversing with the wheels left turns the heading right, as the forward leg did.
+  CHECK(p.command.turn == Approx(robot.max_turn));
+}
+
 TEST_CASE("go back: standing still on purpose is no stall", "[vital]") {
   const RobotModel robot = hycar::test::ring_robot();
   GoBackBehaviour back({});
