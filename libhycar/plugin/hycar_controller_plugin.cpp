@@ -68,4 +68,8 @@ __attribute__((visibility("default"))) const char* sr3_controller_trace(void* co
   return self(controller)->trace().c_str();
 }
 
+__attribute__((visibility("default"))) int32_t sr3_controller_finished(void* controller) {
+  return self(controller)->finished() ? 1 : 0;
+}
+
 }  // extern "C"

@@ -117,6 +117,10 @@ std::unique_ptr<ControllerPlugin> ControllerPlugin::load(const std::filesystem::
     plugin->telemetry_ = optional("sr3_controller_telemetry");
     plugin->trace_ = optional("sr3_controller_trace");
   }
+  if (theirs >= 4) {
+    if (void* fn = lookup(loaded, "sr3_controller_finished"))
+      plugin->finished_ = as_function<FinishedFn>(fn);
+  }
   return plugin;
 }
 
@@ -153,7 +157,8 @@ ControllerPlugin::ControllerPlugin(ControllerPlugin&& other) noexcept
       instance_(std::exchange(other.instance_, nullptr)),
       header_(other.header_),
       telemetry_(other.telemetry_),
-      trace_(other.trace_) {}
+      trace_(other.trace_),
+      finished_(other.finished_) {}
 
 ControllerPlugin& ControllerPlugin::operator=(ControllerPlugin&& other) noexcept {
   if (this != &other) {
@@ -169,6 +174,7 @@ ControllerPlugin& ControllerPlugin::operator=(ControllerPlugin&& other) noexcept
     header_ = other.header_;
     telemetry_ = other.telemetry_;
     trace_ = other.trace_;
+    finished_ = other.finished_;
   }
   return *this;
 }

@@ -191,12 +191,18 @@ void RunRecorder::write(const fs::path& run_dir, const Scenario& sc, std::uint64
   j["metrics"] = m;
   nlohmann::json collisions = nlohmann::json::array();
   for (const auto& c : world.collisions()) {
-    collisions.push_back({{"time", c.time}, {"x", c.where.x}, {"y", c.where.y}, {"with", c.with}});
+    collisions.push_back({{"time", c.time},
+                          {"x", c.where.x},
+                          {"y", c.where.y},
+                          {"with", c.with},
+                          {"robot_closing_mps", c.robot_closing},
+                          {"other_closing_mps", c.other_closing},
+                          {"caused_by", to_string(c.cause)}});
   }
   j["collision_log"] = collisions;
   // Timing is kept apart from the metrics so that metrics.json stays identical across runs.
   std::ostringstream timing;
-  timing << "{\"wall_time_s\": " << wall_s << ", \"cycles_per_second\": " << sc.run.cycles / wall_s
+  timing << "{\"wall_time_s\": " << wall_s << ", \"cycles_per_second\": " << m.at("cycles") / wall_s
          << "}\n";
 
   hycar::ensure_writable_directory(run_dir);

@@ -40,7 +40,13 @@ const SectionSchema<RunOptions>& RunOptions::schema() {
       {{"cycles", &RunOptions::cycles, "", Range::between(1, 1e8), "simulation cycles per run"},
        {"cycle_time", &RunOptions::cycle_time, "s", Range::open(0, 10), "simulated time per cycle"},
        {"seed", &RunOptions::seed, "", Range::at_least(0),
-        "base seed; --seed overrides it and batch runs derive theirs from it"}}};
+        "base seed; --seed overrides it and batch runs derive theirs from it"},
+       {"stop_when_finished",
+        &RunOptions::stop_when_finished,
+        "",
+        {},
+        "end the run when the controller reports its task over (a mission done); false: always "
+        "run every cycle"}}};
   return s;
 }
 

@@ -146,6 +146,7 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
   std::string cells;
   double min_clearance =
       footprint_clearance(world, world.robot_pose(), sc.robot.length, sc.robot.width);
+  int cycles_run = 0;
   for (int cycle = 0; cycle < sc.run.cycles; ++cycle) {
     const TPose2D pose = world.robot_pose();
     readings.clear();
@@ -179,18 +180,25 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
     recorder.record(record, cells, readings, odom, world, trace);
     min_clearance = std::min(min_clearance, footprint_clearance(world, world.robot_pose(),
                                                                 sc.robot.length, sc.robot.width));
+    ++cycles_run;
     if (progress)
       progress->advance();
+    if (sc.run.stop_when_finished && controller->finished())
+      break;
   }
 
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   const TPose2D end = world.robot_pose(), odom_end = recorder.odometry_end();
   Metrics m;
-  m["cycles"] = sc.run.cycles;
+  m["cycles"] = cycles_run;
   m["sim_time_s"] = world.time();
   m["distance_m"] = recorder.distance();
   m["collisions"] = static_cast<double>(world.collisions().size());
+  // The contacts the robot drove into, told apart from a moving body driving into the robot.
+  m["collisions_by_robot"] = static_cast<double>(
+      std::count_if(world.collisions().begin(), world.collisions().end(),
+                    [](const Collision& c) { return c.cause == ContactCause::Robot; }));
   // Ground truth: how near the robot's footprint came to a wall or an obstacle.
   m["min_clearance_m"] = min_clearance;
   m["first_collision_s"] = world.collisions().empty() ? -1.0 : world.collisions().front().time;

@@ -112,6 +112,10 @@ double circle_in_cone(const TPoint2D& o, const TPoint2D& r, const TPoint2D& l, b
 
 }  // namespace
 
+const char* to_string(ContactCause cause) {
+  return cause == ContactCause::Robot ? "robot" : "other";
+}
+
 struct World::Impl : public b2ContactListener {
   b2World world{b2Vec2(0.0f, 0.0f)};
   b2Body* walls = nullptr;
@@ -122,34 +126,62 @@ struct World::Impl : public b2ContactListener {
   std::size_t next_event = 0;
   World* owner = nullptr;
 
+  // Box2D calls this while stepping, before the solver: the bodies' velocities are the ones
+  // the cycle set, so the closing speeds are those of the motion that made the contact.
   void BeginContact(b2Contact* contact) override {
     b2Fixture* a = contact->GetFixtureA();
     b2Fixture* b = contact->GetFixtureB();
-    if (kind_of(b) == Kind::Robot)
+    b2WorldManifold manifold;
+    contact->GetWorldManifold(&manifold);
+    b2Vec2 normal = manifold.normal;  // from A to B
+    if (kind_of(b) == Kind::Robot) {
       std::swap(a, b);
+      normal = -normal;
+    }
     if (kind_of(a) != Kind::Robot)
       return;
+    const int points = contact->GetManifold()->pointCount;
+    b2Vec2 at = a->GetBody()->GetPosition();
+    if (points > 0) {
+      at = manifold.points[0];
+      if (points > 1)
+        at = 0.5f * (manifold.points[0] + manifold.points[1]);
+    }
+    Collision c = attributed(a, b, normal, at);
+    if (kind_of(b) == Kind::Robot) {
+      // Both robots collided; each gets its record.
+      owner->collisions_.push_back(c);
+      c = attributed(b, a, -normal, at);
+    }
+    owner->collisions_.push_back(c);
+  }
+
+  // The record of robot fixture `r` touching `other`, `normal` pointing from r to other.
+  Collision attributed(b2Fixture* r, b2Fixture* other, const b2Vec2& normal,
+                       const b2Vec2& at) const {
     Collision c;
     c.time = owner->time_;
-    c.robot = index_of(a);
+    c.robot = index_of(r);
     c.where = from_b2(robots[c.robot]->GetPosition());
-    switch (kind_of(b)) {
+    switch (kind_of(other)) {
       case Kind::Wall:
         c.with = "wall";
         break;
       case Kind::Obstacle:
-        c.with = owner->obstacle_specs_[index_of(b)].name;
+        c.with = owner->obstacle_specs_[index_of(other)].name;
         break;
       case Kind::Robot:
-        c.with = "robot " + std::to_string(index_of(b));
-        // Both robots collided; each gets its record.
-        owner->collisions_.push_back(c);
-        c.robot = index_of(b);
-        c.where = from_b2(robots[c.robot]->GetPosition());
-        c.with = "robot " + std::to_string(index_of(a));
+        c.with = "robot " + std::to_string(index_of(other));
         break;
     }
-    owner->collisions_.push_back(c);
+    c.robot_closing =
+        b2Dot(r->GetBody()->GetLinearVelocityFromWorldPoint(at), normal) / kUnitsPerMetre;
+    c.other_closing =
+        -b2Dot(other->GetBody()->GetLinearVelocityFromWorldPoint(at), normal) / kUnitsPerMetre;
+    c.cause = c.robot_closing > kClosingSpeedEpsilon || c.other_closing <= kClosingSpeedEpsilon
+                  ? ContactCause::Robot
+                  : ContactCause::Other;
+    return c;
   }
 };
 

@@ -21,8 +21,11 @@ enum Stream : std::uint64_t { kLocalizerStream = 1, kVitalStream = 2 };
 
 std::string behaviour_list(const std::vector<vital::BehaviourKind>& kinds) {
   std::string s;
-  for (const auto k : kinds)
-    s += (s.empty() ? "" : "+") + std::string(vital::to_string(k));
+  for (const auto k : kinds) {
+    if (!s.empty())
+      s += '+';
+    s += vital::to_string(k);
+  }
   return s.empty() ? "none" : s;
 }
 
@@ -68,6 +71,11 @@ Command HycarController::step(const SensorFrame& frame) {
   scheduler_->run_cycle(frame);
   record_trace(frame.cycle);
   return vital_->command();
+}
+
+bool HycarController::finished() const {
+  const auto seq = board_.sequencer.read();
+  return seq && seq->sequencer.state == functional::SequencerState::Finished;
 }
 
 std::vector<std::pair<std::string, double>> HycarController::module_seconds() const {
@@ -135,10 +143,11 @@ void HycarController::record_trace(std::uint64_t cycle) {
     trace_ += what;
     trace_ += "\n";
   };
-  if (const auto s = board_.sequencer.read())
-    line(1, "sequencer", s.version,
-         std::string(functional::to_string(s->sequencer.state)) + " goal " +
-             std::to_string(s->sequencer.goal) + " " + behaviour_list(s->active));
+  if (const auto s = board_.sequencer.read()) {
+    std::snprintf(buf, sizeof buf, "%s goal %d %s", functional::to_string(s->sequencer.state),
+                  s->sequencer.goal, behaviour_list(s->active).c_str());
+    line(1, "sequencer", s.version, buf);
+  }
   if (const auto r = board_.plan_request.read()) {
     std::snprintf(buf, sizeof buf, "request %llu from %.3f %.3f to %.3f %.3f",
                   static_cast<unsigned long long>(r->id), r->start.x, r->start.y, r->goal.x,

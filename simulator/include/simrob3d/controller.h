@@ -28,6 +28,9 @@ class Controller {
   virtual std::string telemetry_header() const { return {}; }
   virtual std::string telemetry() const { return {}; }
   virtual std::string trace() const { return {}; }
+  // Whether the controller's task is over (ABI version 4), after the last step; a controller
+  // that does not say is never finished and runs its scenario's cycles.
+  virtual bool finished() const { return false; }
 };
 
 // A controller that fails while the run goes on. This is not bad user input: the scenario was

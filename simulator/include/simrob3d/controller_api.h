@@ -1,4 +1,4 @@
-/* SimRob3D controller ABI, version 3: the only contract between the simulator (or a real robot)
+/* SimRob3D controller ABI, version 4: the only contract between the simulator (or a real robot)
  * and a controller (paper §3, Get_Sensors / Send_Command).
  *
  * A controller is a shared library exporting the four functions below with C linkage. Each
@@ -17,11 +17,12 @@
 extern "C" {
 #endif
 
-#define SR3_CONTROLLER_API_VERSION 3u
+#define SR3_CONTROLLER_API_VERSION 4u
 /* The oldest version a host still loads. Version 2 added SR3_RobotInfo.config at the end of the
  * struct (a version 1 controller never reads it) and sr3_controller_create_v2, through which a
  * controller says why it refuses to start. Version 3 added SR3_RobotInfo.config_file and the
- * optional telemetry entry points, through which a controller reports what it believes. */
+ * optional telemetry entry points, through which a controller reports what it believes. Version 4
+ * added the optional sr3_controller_finished, through which it says that its task is over. */
 #define SR3_CONTROLLER_API_MIN_VERSION 1u
 
 typedef enum SR3_SensorKind { SR3_SONAR = 1, SR3_INFRARED = 2, SR3_LASER = 3 } SR3_SensorKind;
@@ -101,6 +102,11 @@ void sr3_controller_destroy(void* controller);
 const char* sr3_controller_telemetry_header(void* controller);
 const char* sr3_controller_telemetry(void* controller);
 const char* sr3_controller_trace(void* controller);
+
+/* Optional, version 4: nonzero once the controller has nothing left to do (a mission reached or
+ * given up), after the step that finished it. A host may then end the run; one that goes on
+ * stepping gets the controller's idea of standing still. */
+int32_t sr3_controller_finished(void* controller);
 
 #ifdef __cplusplus
 }

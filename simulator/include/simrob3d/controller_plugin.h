@@ -36,6 +36,9 @@ class ControllerPlugin final : public Controller {
   std::string telemetry_header() const override { return report(header_); }
   std::string telemetry() const override { return report(telemetry_); }
   std::string trace() const override { return report(trace_); }
+  bool finished() const override {
+    return finished_ != nullptr && instance_ != nullptr && finished_(instance_) != 0;
+  }
 
   // The ABI version the library speaks.
   uint32_t api_version() const { return version_; }
@@ -49,6 +52,7 @@ class ControllerPlugin final : public Controller {
   using StepFn = int (*)(void*, const SR3_SensorFrame*, SR3_Command*);
   using DestroyFn = void (*)(void*);
   using ReportFn = const char* (*)(void*);
+  using FinishedFn = int32_t (*)(void*);
 
   ControllerPlugin(std::filesystem::path path, void* library, uint32_t version, CreateFn create,
                    CreateV2Fn create_v2, StepFn step, DestroyFn destroy);
@@ -67,6 +71,7 @@ class ControllerPlugin final : public Controller {
   ReportFn header_ = nullptr;
   ReportFn telemetry_ = nullptr;
   ReportFn trace_ = nullptr;
+  FinishedFn finished_ = nullptr;  // version 4, optional
 };
 
 }  // namespace simrob3d

@@ -20,6 +20,9 @@ struct RunOptions {
   int cycles = 2700;
   double cycle_time = 0.1;
   int seed = 1;
+  // End the run at the cycle the controller reports its task over (ABI version 4), rather than
+  // at `cycles`: a mission's runs then take as long as the mission.
+  bool stop_when_finished = true;
   static const hycar::config::SectionSchema<RunOptions>& schema();
 };
 

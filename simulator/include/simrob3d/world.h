@@ -41,12 +41,27 @@ struct ObstacleEvent {
   double x = 0, y = 0;
 };
 
+// Who drove into whom at a contact: the robot, when its own velocity at the contact point closed
+// the gap; otherwise the other body (a moving obstacle, or another robot) drove into a robot that
+// was standing or moving away.
+enum class ContactCause { Robot, Other };
+
 struct Collision {
   double time = 0;
   std::size_t robot = 0;
   mrpt::math::TPoint2D where;
   std::string with;  // "wall", the obstacle's name, or "robot N"
+  // Closing speeds at the contact point along the contact normal, m/s: the robot's towards the
+  // other body, and the other body's towards the robot (0 for a wall).
+  double robot_closing = 0;
+  double other_closing = 0;
+  ContactCause cause = ContactCause::Robot;
 };
+
+// Closing speeds below this, m/s, are resting contact, not driving into something.
+inline constexpr double kClosingSpeedEpsilon = 1e-3;
+
+const char* to_string(ContactCause cause);
 
 // The SimRob3D world on Box2D: static walls, robots, obstacles. It owns ground truth.
 // Box2D works in units of 10 cm here: its fixed contact skin (0.5 cm per unit) would otherwise

@@ -56,6 +56,9 @@ TEST_CASE(
   CHECK(m["nav_reached"] == 2);
   CHECK(m["collisions"] == 0);
   CHECK(m["loc_error_xy_cm"].get<double>() < 5);
+  // The mission over, the controller says so and the run ends before its 900 cycles.
+  CHECK(m["nav_finished"] == 1);
+  CHECK(m["cycles"].get<double>() < 900);
   run(dir, "sequential", mission("type = hycar", false));
   run(dir, "plugin", mission(plugin, true));
   const std::string cycles = hycar::test::read_file(dir.file("builtin") / "cycles.csv");

@@ -178,7 +178,34 @@ TEST_CASE("driving into a wall is a recorded collision", "[simulator][world]") {
   REQUIRE(!w.collisions().empty());
   CHECK(w.collisions().front().with == "wall");
   CHECK(w.collisions().front().where.x > 3.9);
+  CHECK(w.collisions().front().cause == ContactCause::Robot);
+  CHECK(w.collisions().front().robot_closing > 0);
   CHECK(w.robot_pose().x < 4.0);  // the wall held
+}
+
+TEST_CASE("a moving obstacle driving into a robot standing still is the obstacle's contact",
+          "[simulator][world]") {
+  World w;
+  add_room(w);
+  ObstacleSpec cart;
+  cart.name = "cart";
+  cart.x = 1.0;
+  cart.y = 2.0;
+  cart.length = 0.06;
+  cart.width = 0.06;
+  cart.waypoints = {{2.0, 2.0}};
+  cart.speed = 0.05;
+  cart.cyclic = false;
+  w.add_obstacle(cart);
+  w.place_robot(0.08, 0.06, {1.3, 2.0, 0.0});
+  for (int i = 0; i < 80 && w.collisions().empty(); ++i)
+    w.step({0.0, 0.0, 0.0}, 0.1);
+  REQUIRE(!w.collisions().empty());
+  const Collision& c = w.collisions().front();
+  CHECK(c.with == "cart");
+  CHECK(c.cause == ContactCause::Other);
+  CHECK(c.other_closing == Approx(0.05).margin(0.005));
+  CHECK(c.robot_closing == Approx(0.0).margin(1e-3));
 }
 
 TEST_CASE("bad sensor specs are refused by key", "[simulator][sensors][bad-input]") {

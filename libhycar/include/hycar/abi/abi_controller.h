@@ -20,6 +20,7 @@ class AbiController {
   const std::string& telemetry_header() const { return header_; }
   const std::string& telemetry() const { return telemetry_; }
   const std::string& trace() const { return brain_->trace(); }
+  bool finished() const { return brain_->finished(); }
 
  private:
   std::unique_ptr<controller::HycarController> brain_;

@@ -49,6 +49,8 @@ class HycarController {
   std::string telemetry() const;
   // The last step's blackboard publications, one line each: cycle,slot,version,content.
   const std::string& trace() const { return trace_; }
+  // Whether the mission is over: every goal reached or given up, as the sequencer last published.
+  bool finished() const;
 
   // Wall time spent in each module's steps so far (localizer, vital, functional, deliberative),
   // s: for profiling, never part of a run's outputs.

@@ -18,6 +18,7 @@ class BuiltinHycarController final : public simrob3d::Controller {
   std::string telemetry_header() const override;
   std::string telemetry() const override;
   std::string trace() const override;
+  bool finished() const override { return impl_ && impl_->finished(); }
 
  private:
   std::unique_ptr<abi::AbiController> impl_;
