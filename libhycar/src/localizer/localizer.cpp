@@ -286,8 +286,6 @@ void Localizer::refresh_state(bool scored) {
         state_.filtered.push_back({s.id, r, report.p_short[i],
                                    e.x + c * s.x - sn * s.y + r * std::cos(heading),
                                    e.y + sn * s.x + c * s.y + r * std::sin(heading)});
-        // Left out of the weights, but still a reading the map does not explain here.
-        ++scored_readings;
         continue;
       }
       const double expected = model_->expected(mount, state_.estimate.pose);
