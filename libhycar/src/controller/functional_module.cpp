@@ -99,6 +99,10 @@ void FunctionalModule::step(const SensorFrame& frame) {
     in.goal_reached = report.goal_reached;
     in.path_blocked = report.blocked;
     in.stalled = report.stalled;
+    in.remaining_m = report.remaining_m;
+    // What blocked the way is what the re-plan goes round: remembered longer than the rest.
+    if (report.blocked)
+      updater_.hold_obstacles();
   }
   const functional::SequencerOutputs& out = sequencer_.step(in);
   // A plan starts from the estimate, so it waits for the localizer's first word.

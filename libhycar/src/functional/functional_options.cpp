@@ -23,17 +23,35 @@ const config::SectionSchema<MissionOptions>& MissionOptions::schema() {
            "that is empty) with its spread; global: it starts lost and the robot wanders until "
            "it is localized",
            {"known", "global"}},
+          {"order",
+           config::enum_member<&O::order>(),
+           "",
+           {},
+           "tour: each run visits every goal in order; one_per_run: run i of a batch (hycar run "
+           "--run i) goes to goal i mod N alone",
+           {"tour", "one_per_run"}},
       }};
   return s;
 }
 
+MissionOptions MissionOptions::for_run(int index) const {
+  if (order == MissionOrder::Tour || goals.empty())
+    return *this;
+  MissionOptions one = *this;
+  one.goals = {goals[static_cast<std::size_t>(index) % goals.size()]};
+  one.order = MissionOrder::Tour;
+  return one;
+}
+
 SequencerOptions FunctionalOptions::sequencer(const MissionOptions& mission) const {
-  return {localized_cycles, lost_cycles, recover_s, max_replans, mission.goal_timeout_s};
+  return {localized_cycles, lost_cycles,       recover_s,
+          max_replans,      replan_progress_m, mission.goal_timeout_s};
 }
 
 MapUpdater::Options FunctionalOptions::map_updater() const {
   MapUpdater::Options o;
   o.decay_per_second = overlay_decay_per_second;
+  o.held_decay_per_second = overlay_held_decay_per_second;
   o.max_range_used = overlay_max_range;
   return o;
 }
@@ -55,7 +73,9 @@ const config::SectionSchema<FunctionalOptions>& FunctionalOptions::schema() {
           {"recover_s", &O::recover_s, "s", Range::at_least(0),
            "time spent wandering clear after a stall, before planning again"},
           {"max_replans", &O::max_replans, "", Range::at_least(0),
-           "re-plans per goal before it is given up"},
+           "re-plans in a row without progress before the goal is given up"},
+          {"replan_progress_m", &O::replan_progress_m, "m", Range::above(0),
+           "a plan followed this much nearer the goal clears the re-plan count"},
           {"lookahead", &O::lookahead, "m", Range::above(0),
            "the near target handed to the vital layer lies this far ahead along the plan"},
           {"blocked_ahead", &O::blocked_ahead, "m", Range::above(0),
@@ -68,6 +88,10 @@ const config::SectionSchema<FunctionalOptions>& FunctionalOptions::schema() {
           {"overlay_decay_per_second", &O::overlay_decay_per_second, "log-odds/s",
            Range::at_least(0),
            "map updater: how fast evidence fades, so that a moving obstacle leaves no ghost"},
+          {"overlay_held_decay_per_second", &O::overlay_held_decay_per_second, "log-odds/s",
+           Range::at_least(0),
+           "map updater: how fast the obstacles that blocked the path fade, so that the "
+           "re-plan's detour does not forget them"},
           {"overlay_max_range", &O::overlay_max_range, "m", Range::above(0),
            "map updater: readings count up to this range"},
       }};

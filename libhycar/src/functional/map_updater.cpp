@@ -29,7 +29,8 @@ void validate(const MapUpdater::Options& o) {
   require(o.leave < o.enter, "leave must be < enter");
   require(o.leave > o.min_log_odds && o.enter <= o.max_log_odds,
           "leave and enter must lie within (min_log_odds, max_log_odds]");
-  require(o.decay_per_second >= 0, "decay_per_second must be >= 0");
+  require(o.decay_per_second >= 0 && o.held_decay_per_second >= 0,
+          "decay_per_second and held_decay_per_second must be >= 0");
   require(o.max_range_used > 0 && o.max_reading_clear >= 0 && o.max_reading_margin >= 0 &&
               o.arc_width > 0,
           "ranges must be >= 0 (max_range_used and arc_width > 0)");
@@ -143,7 +144,8 @@ void MapUpdater::decay(Cell& cell) const {
   cell.stamp = now_;
   if (elapsed <= 0 || cell.log_odds == 0)
     return;
-  const double left = std::abs(cell.log_odds) - options_.decay_per_second * elapsed;
+  const double rate = cell.held ? options_.held_decay_per_second : options_.decay_per_second;
+  const double left = std::abs(cell.log_odds) - rate * elapsed;
   cell.log_odds = left <= 0 ? 0.0f : static_cast<float>(std::copysign(left, cell.log_odds));
 }
 
@@ -171,7 +173,17 @@ void MapUpdater::settle() {
   touched_.clear();
 }
 
+void MapUpdater::hold_obstacles() {
+  for (const std::uint32_t i : obstacles_) {
+    // Brought up to date at the old rate first: holding changes only what comes after.
+    decay(cells_[i]);
+    cells_[i].held = true;
+  }
+}
+
 void MapUpdater::set_obstacle(std::size_t index, bool obstacle) {
+  if (!obstacle)
+    cells_[index].held = false;
   const int w = grid_.width();
   const int cx = static_cast<int>(index % w), cy = static_cast<int>(index / w);
   if (obstacle)

@@ -38,6 +38,9 @@ Sequencer::Sequencer(const SequencerOptions& options, int goals, bool start_loca
 }
 
 void Sequencer::enter(SequencerState state, double time) {
+  // Progress is measured along each plan from where it was first followed.
+  if (state == SequencerState::Following && out_.state != SequencerState::Following)
+    plan_nearest_m_ = -1;
   out_.state = state;
   entered_at_ = time;
 }
@@ -111,6 +114,14 @@ void Sequencer::step_following(const SequencerInputs& in) {
   if (in.goal_reached) {
     next_goal(in.time, true);
     return;
+  }
+  if (in.remaining_m >= 0) {
+    if (plan_nearest_m_ < 0) {
+      plan_nearest_m_ = in.remaining_m;
+    } else if (in.remaining_m <= plan_nearest_m_ - options_.replan_progress_m) {
+      plan_nearest_m_ = in.remaining_m;
+      goal_replans_ = 0;
+    }
   }
   if (in.path_blocked || in.stalled)
     retry(in.time, in.path_blocked && !in.stalled);

@@ -157,6 +157,47 @@ TEST_CASE("sequencer: more re-plans than allowed give the goal up", "[functional
   CHECK(s.outputs().reached == 0);
 }
 
+TEST_CASE("sequencer: progress along a plan clears the re-plan count", "[functional]") {
+  Sequencer s(options(), 1, true);
+  into_following(s);
+  // Five blocks on the way, each after the plan took the robot 0.3 m nearer the goal: a long
+  // detour, not a robot stuck, so more than max_replans (2) of them are allowed.
+  double remaining = 5.0, time = 1;
+  for (int i = 0; i < 5; ++i) {
+    auto going = at(time);
+    going.remaining_m = remaining;
+    REQUIRE(s.step(going).state == SequencerState::Following);
+    going.time = time += 0.5;
+    going.remaining_m = remaining -= 0.3;
+    REQUIRE(s.step(going).state == SequencerState::Following);
+    auto blocked = at(time += 0.5);
+    blocked.path_blocked = true;
+    REQUIRE(s.step(blocked).state == SequencerState::Planning);
+    auto found = at(time += 0.5);
+    found.plan_ready = found.plan_found = true;
+    REQUIRE(s.step(found).state == SequencerState::Following);
+  }
+  CHECK(s.outputs().replans == 5);
+  // Progress of less than replan_progress_m (0.25) does not count: with the last block above,
+  // two more make three in a row, one more than allowed.
+  for (int i = 0; i < 2; ++i) {
+    auto creeping = at(time += 0.5);
+    creeping.remaining_m = remaining -= 0.1;
+    REQUIRE(s.step(creeping).state == SequencerState::Following);
+    auto blocked = at(time += 0.5);
+    blocked.path_blocked = true;
+    const SequencerState next = s.step(blocked).state;
+    if (i < 1) {
+      REQUIRE(next == SequencerState::Planning);
+      auto found = at(time += 0.5);
+      found.plan_ready = found.plan_found = true;
+      REQUIRE(s.step(found).state == SequencerState::Following);
+    } else {
+      CHECK(next == SequencerState::GoalFailed);
+    }
+  }
+}
+
 TEST_CASE("sequencer: lost while following, it localizes again and re-plans", "[functional]") {
   Sequencer s(options(), 1, true);
   into_following(s);

@@ -59,6 +59,14 @@ class MapUpdater {
     // forgotten, a saturated obstacle leaves the overlay (max_log_odds - leave) / decay = 4.8 s
     // after it was last seen.
     double decay_per_second = 0.5;
+    // The same for the cells held by hold_obstacles(), what the robot re-planned round: 0, they
+    // stay until a cone sees through them. A detour takes longer than the fast decay: a doorway
+    // found shut was forgotten while the robot drove round, and the next re-plan sent it back to
+    // the closed door (modified.ini, 10 runs: 3 reached their goal without holding, 7 with
+    // held cells fading in 48 s, 10 held until seen through).
+    // Clear evidence takes a held cell out as fast as any other, so a cart that blocked the way
+    // and went is forgotten once the robot looks there again.
+    double held_decay_per_second = 0.0;
     // Echoes and cones beyond this range are not used (m): at 0.8 m a 30 degree arc is 42 cm
     // wide and locates little, and the planners only need what the robot is about to meet.
     double max_range_used = 0.8;
@@ -80,6 +88,9 @@ class MapUpdater {
 
   // Folds one cycle's readings in. Returns whether the overlay changed.
   bool update(const MapUpdateInput& input);
+  // Holds every cell now in the overlay: each fades at held_decay_per_second until it leaves
+  // the overlay. For when the path was found blocked and the robot is sent round.
+  void hold_obstacles();
 
   // The overlay as of the last update, immutable, for the planners. Re-made (a copy of the
   // overlay's layers, about 3 bytes a cell) only when the overlay changed since the last call,
@@ -99,6 +110,7 @@ class MapUpdater {
     // instead of flags, so that nothing needs resetting between updates.
     std::uint32_t touched = 0;
     std::uint32_t cleared = 0;
+    bool held = false;  // fades at held_decay_per_second while in the overlay
   };
 
   ConeRing cone(const mrpt::math::TPose2D& pose, const SensorMount& mount, double inner,

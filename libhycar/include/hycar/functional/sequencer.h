@@ -26,9 +26,14 @@ struct SequencerOptions {
   // Consecutive localized updates before the robot plans: 3 s, long enough for the localizer to
   // leave a symmetric twin of the true pose that it first settled on.
   int localized_cycles = 30;
-  int lost_cycles = 20;         // consecutive not-localized updates that send it back to wander
-  double recover_s = 3.0;       // time spent recovering before planning again
-  int max_replans = 20;         // per goal, before the goal is given up
+  int lost_cycles = 20;    // consecutive not-localized updates that send it back to wander
+  double recover_s = 3.0;  // time spent recovering before planning again
+  // Re-plans in a row without progress before the goal is given up. A plan followed for
+  // `replan_progress_m` nearer the goal clears the count, so that a long detour round obstacles
+  // found one after the other is not given up as if it were stuck; goal_timeout_s still bounds
+  // it.
+  int max_replans = 20;
+  double replan_progress_m = 0.25;
   double goal_timeout_s = 300;  // per goal
 };
 
@@ -41,6 +46,7 @@ struct SequencerInputs {
   bool goal_reached = false;  // the plan monitor's verdicts on the plan being followed
   bool path_blocked = false;
   bool stalled = false;
+  double remaining_m = -1;  // along the plan being followed to the goal (-1: none)
 };
 
 // What it decides: the state, and whether a (new) plan must be asked for this cycle.
@@ -82,7 +88,8 @@ class Sequencer {
   double goal_started_at_ = 0;
   int localized_streak_ = 0;
   int lost_streak_ = 0;
-  int goal_replans_ = 0;
+  int goal_replans_ = 0;          // re-plans since the last progress along a plan
+  double plan_nearest_m_ = -1;    // the nearest the plan being followed has come to the goal
   bool pending_request_ = false;  // the initial state asks for a plan on the first step
 };
 
