@@ -53,11 +53,15 @@ int run_maps(const std::string& dxf_arg, const std::string& out_arg, const cli::
 }
 
 // `hycar run`: one run of a scenario, recorded in its run directory.
+// With `run_index`, it is run N of `hycar batch`: seed base + N, and a one_per_run mission's
+// goal N mod the goal count, so that one run of a batch can be repeated alone.
 int run_scenario(const std::string& file, std::optional<std::uint64_t> seed,
-                 const std::string& out_arg) {
-  const auto experiment_scenario = experiment::ExperimentScenario::load(file);
+                 std::optional<int> run_index, const std::string& out_arg) {
+  const auto experiment_scenario =
+      experiment::ExperimentScenario::load(file).for_run(run_index.value_or(0));
   const simrob3d::Scenario& scenario = experiment_scenario.sim;
-  const std::uint64_t s = seed.value_or(static_cast<std::uint64_t>(scenario.run.seed));
+  const std::uint64_t s = seed.value_or(static_cast<std::uint64_t>(scenario.run.seed)) +
+                          static_cast<std::uint64_t>(run_index.value_or(0));
   const fs::path out = out_arg.empty()
                            ? fs::path("results") / scenario.name / ("seed-" + std::to_string(s))
                            : fs::path(out_arg);
@@ -66,8 +70,8 @@ int run_scenario(const std::string& file, std::optional<std::uint64_t> seed,
   const auto metrics = experiment::run_scenario(experiment_scenario, s, out, &progress);
   progress.finish();
   std::printf(
-      "%s seed %llu: %d cycles, %.2f m driven, %.0f collisions, odometry drift %.3f m -> %s\n",
-      scenario.name.c_str(), static_cast<unsigned long long>(s), scenario.run.cycles,
+      "%s seed %llu: %.0f cycles, %.2f m driven, %.0f collisions, odometry drift %.3f m -> %s\n",
+      scenario.name.c_str(), static_cast<unsigned long long>(s), metrics.at("cycles"),
       metrics.at("distance_m"), metrics.at("collisions"), metrics.at("odometry_final_error_m"),
       out.string().c_str());
   return 0;
@@ -110,6 +114,11 @@ int main(int argc, char** argv) {
   std::optional<std::uint64_t> seed;
   run_cmd->add_option("scenario", scenario_file, "scenario INI")->required();
   run_cmd->add_option("--seed", seed, "seed (default: the scenario's [run] seed)");
+  std::optional<int> run_index;
+  run_cmd
+      ->add_option("--run", run_index,
+                   "repeat run N of hycar batch: seed + N, and goal N of a one_per_run mission")
+      ->check(CLI::Range(0, 100000));
   run_cmd->add_option("-o,--out", run_out, "run directory (default results/<scenario>/seed-N)");
 
   auto* batch_cmd = app.add_subcommand("batch", "Run a scenario with many seeds in parallel");
@@ -161,7 +170,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*run_cmd)
-      return run_scenario(scenario_file, seed, run_out);
+      return run_scenario(scenario_file, seed, run_index, run_out);
     if (*batch_cmd)
       return run_batch(scenario_file, seed, runs, jobs, run_out);
     // With no subcommand the main job runs on the shipped arena.

@@ -13,6 +13,7 @@
 #include "hycar/core/progress.h"
 #include "hycar/experiment/localization_plot.h"
 #include "hycar/experiment/localization_report.h"
+#include "hycar/experiment/navigation_report.h"
 #include "hycar/experiment/scenario_run.h"
 #include "hycar/experiment/spread.h"
 
@@ -49,7 +50,7 @@ BatchOutcome run_batch(const ExperimentScenario& scenario, std::uint64_t base_se
       }
       std::string error;
       try {
-        run_scenario(scenario, base_seed + static_cast<std::uint64_t>(i), dir);
+        run_scenario(scenario.for_run(i), base_seed + static_cast<std::uint64_t>(i), dir);
       } catch (const std::exception& e) {
         error = e.what();
       }
@@ -109,10 +110,18 @@ BatchOutcome run_batch(const ExperimentScenario& scenario, std::uint64_t base_se
   hycar::write_atomically(out / "summary.json",
                           [&](std::ostream& o) { o << summary.dump(1) << "\n"; });
   hycar::write_atomically(out / "summary.csv", [&](std::ostream& o) { o << csv; });
-  if (values.count("loc_converged")) {
+  // A navigation batch is reported as the paper's §4 does, a localization batch as a row of
+  // Table 1; both draw their localizers' errors.
+  if (values.count("nav_success")) {
+    hycar::write_atomically(out / "REPORT.md", [&](std::ostream& o) {
+      o << navigation_report(scenario.sim.name, summarize_navigation(values));
+    });
+  } else if (values.count("loc_converged")) {
     hycar::write_atomically(out / "REPORT.md", [&](std::ostream& o) {
       o << localization_report(scenario.sim.name, values, finished);
     });
+  }
+  if (values.count("loc_converged")) {
     std::vector<std::vector<double>> tracks;
     for (int i = 0; i < runs; ++i) {
       if (errors[static_cast<std::size_t>(i)].empty())

@@ -65,6 +65,13 @@ ExperimentScenario ExperimentScenario::load(const std::filesystem::path& path) {
   return sc;
 }
 
+ExperimentScenario ExperimentScenario::for_run(int index) const {
+  ExperimentScenario run = *this;
+  if (run.hycar)
+    run.hycar->mission = hycar->mission.for_run(index);
+  return run;
+}
+
 void ExperimentScenario::write(std::ostream& out) const {
   sim.write(out);
   out << "\n";

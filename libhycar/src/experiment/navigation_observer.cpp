@@ -37,7 +37,8 @@ NavigationObserver::NavigationObserver(const std::string& telemetry_header, int 
       score_(scoring),
       goal_time_(static_cast<std::size_t>(goals), -1.0),
       goal_distance_(static_cast<std::size_t>(goals), 0.0),
-      goal_reached_(static_cast<std::size_t>(goals), false) {
+      goal_reached_(static_cast<std::size_t>(goals), false),
+      goal_plan_m_(static_cast<std::size_t>(goals), -1.0) {
   const auto names = split(telemetry_header);
   for (std::size_t i = 0; i < names.size(); ++i)
     columns_[std::string(names[i])] = i;
@@ -78,6 +79,9 @@ void NavigationObserver::read_trace(std::string_view trace) {
           goal_points_.push_back({gx, gy});
       }
     } else if (fields[1] == "plan" && (what >> word >> id >> word) && word == "found") {
+      std::size_t count = 0;
+      double length = 0;
+      what >> count >> word >> length;
       const std::string content(fields[3]);
       const std::size_t via = content.find(" via");
       std::istringstream pts(via == std::string::npos ? std::string() : content.substr(via + 4));
@@ -94,6 +98,9 @@ void NavigationObserver::read_trace(std::string_view trace) {
         return p.goal_x == goal->second.x && p.goal_y == goal->second.y;
       });
       plans_.push_back({first, goal->second.x, goal->second.y, std::move(points)});
+      if (first && current_goal_ < goals_ &&
+          goal_plan_m_[static_cast<std::size_t>(current_goal_)] < 0)
+        goal_plan_m_[static_cast<std::size_t>(current_goal_)] = length;
     }
   }
 }
@@ -165,6 +172,11 @@ void NavigationObserver::add_metrics(std::map<std::string, double>& metrics) con
   metrics["nav_reached"] = reached_;
   metrics["nav_replans"] = replans_;
   metrics["nav_finished"] = current_goal_ >= goals_ ? 1.0 : 0.0;
+  // A run succeeds when it reached every goal of its mission.
+  metrics["nav_success"] = goals_ > 0 && reached_ >= goals_ ? 1.0 : 0.0;
+  // Distance driven over the first plans' length, for the goals reached: 1 is the planner's
+  // shortest way driven exactly.
+  double driven = 0, planned = 0;
   metrics["nav_oscillation"] = oscillation_.per_metre();
   if (const auto it = metrics.find("min_clearance_m"); it != metrics.end())
     metrics["nav_min_clearance_m"] = it->second;
@@ -176,7 +188,25 @@ void NavigationObserver::add_metrics(std::map<std::string, double>& metrics) con
       metrics[k + "_time_s"] = goal_time_[i];
       metrics[k + "_path_m"] = goal_distance_[i];
     }
+    if (goal_plan_m_[i] >= 0)
+      metrics[k + "_plan_m"] = goal_plan_m_[i];
+    if (goal_reached_[i] && goal_plan_m_[i] > 0) {
+      driven += goal_distance_[i];
+      planned += goal_plan_m_[i];
+    }
   }
+  if (planned > 0)
+    metrics["nav_path_ratio"] = driven / planned;
+  double time = 0;
+  int timed = 0;
+  for (int g = 0; g < goals_; ++g) {
+    if (goal_reached_[static_cast<std::size_t>(g)]) {
+      time += goal_time_[static_cast<std::size_t>(g)];
+      ++timed;
+    }
+  }
+  if (timed > 0)
+    metrics["nav_goal_time_s"] = time / timed;
 }
 
 void NavigationObserver::write_files(const std::filesystem::path& dir) const {

@@ -28,6 +28,9 @@ struct ExperimentScenario {
   static void register_sections(config::SchemaRegistry& registry);
   // The effective configuration: the simulator's sections, then the localizer's.
   void write(std::ostream& out) const;
+  // The scenario of run `index` of a batch: the same but for a one_per_run mission, whose goal
+  // the index picks. What config.ini and the controller then see is that run's mission.
+  ExperimentScenario for_run(int index) const;
 };
 
 }  // namespace hycar::experiment

@@ -45,6 +45,9 @@ class NavigationObserver final : public simrob3d::CycleObserver {
   std::vector<double> goal_time_;
   std::vector<double> goal_distance_;
   std::vector<bool> goal_reached_;
+  // Per goal: the length of its first plan (m, -1 while none), the shortest way the planner knew
+  // from where the goal was taken, against which the distance driven is measured.
+  std::vector<double> goal_plan_m_;
   int current_goal_ = 0;
   int reached_ = 0;
   double goal_started_ = 0;
