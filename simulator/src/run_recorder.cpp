@@ -28,6 +28,29 @@ TPose2D compose(const TPose2D& p, const Motion& m) {
           std::remainder(p.phi + m.dtheta, 2 * M_PI)};
 }
 
+// The legend in a white band above the figure, wrapped to its width.
+void draw_legend(cv::Mat& img, const std::vector<std::string>& entries) {
+  constexpr double kFont = 0.45;
+  constexpr int kLine = 18, kMargin = 8;
+  std::vector<std::string> lines{""};
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const std::string entry = entries[i] + (i + 1 < entries.size() ? "," : "");
+    const std::string longer = lines.back().empty() ? entry : lines.back() + " " + entry;
+    int baseline = 0;
+    const int width = cv::getTextSize(longer, cv::FONT_HERSHEY_SIMPLEX, kFont, 1, &baseline).width;
+    if (lines.back().empty() || width <= img.cols - 2 * kMargin)
+      lines.back() = longer;
+    else
+      lines.push_back(entry);
+  }
+  const int band = static_cast<int>(lines.size()) * kLine + kMargin;
+  cv::copyMakeBorder(img, img, band, 0, 0, 0, cv::BORDER_CONSTANT, cv::Scalar(255, 255, 255));
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    cv::putText(img, lines[i], cv::Point(kMargin, kLine * static_cast<int>(i + 1)),
+                cv::FONT_HERSHEY_SIMPLEX, kFont, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  }
+}
+
 void draw_figure(const fs::path& path, const hycar::maps::Environment& env, const World& world,
                  const std::vector<TPose2D>& truth, const std::vector<TPose2D>& odom,
                  const std::vector<CycleObserver*>& observers,
@@ -48,6 +71,23 @@ void draw_figure(const fs::path& path, const hycar::maps::Environment& env, cons
     return cv::Point(static_cast<int>(std::lround((p.x - g.x_min()) / g.resolution() * scale)),
                      static_cast<int>(std::lround(h - (p.y - g.y_min()) / g.resolution() * scale)));
   };
+  std::vector<FigureLayer> layers;
+  for (const CycleObserver* o : observers) {
+    for (FigureLayer& layer : o->figure_layers())
+      layers.push_back(std::move(layer));
+  }
+  const auto colour_of = [](const FigureLayer& l) {
+    return cv::Scalar(l.bgr[0], l.bgr[1], l.bgr[2]);
+  };
+  // The layers' cells first, so that every line stays visible over them.
+  for (const FigureLayer& layer : layers) {
+    const double half = layer.cell_size / 2;
+    for (const auto& c : layer.cells) {
+      cv::rectangle(img, px({c.x - half, c.y - half}), px({c.x + half, c.y + half}),
+                    colour_of(layer), cv::FILLED);
+    }
+  }
+  std::vector<std::string> legend{"true path (blue)", "odometry (yellow)"};
   // The world as it really is (it may differ from the map): its walls in red.
   for (const auto& ring : world.walls()) {
     std::vector<cv::Point> pts;
@@ -71,21 +111,17 @@ void draw_figure(const fs::path& path, const hycar::maps::Environment& env, cons
   };
   path_of(odom, cv::Scalar(0, 180, 240));
   path_of(truth, cv::Scalar(200, 80, 0));
-  std::string dots;
-  for (const CycleObserver* o : observers) {
-    for (const FigureLayer& layer : o->figure_layers()) {
-      const cv::Scalar colour(layer.bgr[0], layer.bgr[1], layer.bgr[2]);
-      for (const auto& line : layer.lines) {
-        std::vector<cv::Point> pts;
-        for (const auto& p : line)
-          pts.push_back(px(p));
-        cv::polylines(img, pts, false, colour, 1, cv::LINE_AA);
-      }
-      for (const auto& p : layer.markers)
-        cv::drawMarker(img, px(p), colour, cv::MARKER_CROSS, 14, 2);
-      if (!layer.label.empty())
-        dots += layer.label + ", ";
+  for (const FigureLayer& layer : layers) {
+    for (const auto& line : layer.lines) {
+      std::vector<cv::Point> pts;
+      for (const auto& p : line)
+        pts.push_back(px(p));
+      cv::polylines(img, pts, false, colour_of(layer), 1, cv::LINE_AA);
     }
+    for (const auto& p : layer.markers)
+      cv::drawMarker(img, px(p), colour_of(layer), cv::MARKER_CROSS, 14, 2);
+    if (!layer.label.empty())
+      legend.push_back(layer.label);
   }
   // Dots rather than a line: during global localization the estimate jumps between hypotheses.
   for (const CycleObserver* o : observers) {
@@ -93,7 +129,7 @@ void draw_figure(const fs::path& path, const hycar::maps::Environment& env, cons
     for (const auto& p : poses)
       cv::circle(img, px({p.x, p.y}), 1, cv::Scalar(180, 0, 180), cv::FILLED, cv::LINE_AA);
     if (!poses.empty())
-      dots += o->figure_label() + ", ";
+      legend.push_back(o->figure_label());
   }
   if (!truth.empty())
     cv::circle(img, px({truth.front().x, truth.front().y}), 5, cv::Scalar(0, 160, 0), cv::FILLED);
@@ -101,9 +137,9 @@ void draw_figure(const fs::path& path, const hycar::maps::Environment& env, cons
     const cv::Point p = px(c.where);
     cv::drawMarker(img, p, cv::Scalar(0, 0, 255), cv::MARKER_TILTED_CROSS, 12, 2);
   }
-  cv::putText(
-      img, "true path (blue), odometry (yellow), " + dots + "world walls (red), obstacles (orange)",
-      cv::Point(8, 18), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  legend.push_back("world walls (red)");
+  legend.push_back("obstacles (orange)");
+  draw_legend(img, legend);
   hycar::write_atomically_via_path(path, [&](const fs::path& tmp) {
     if (!cv::imwrite(tmp.string(), img))
       throw std::runtime_error("PNG encoder failed");

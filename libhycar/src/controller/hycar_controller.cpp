@@ -6,6 +6,7 @@
 #include "hycar/controller/functional_module.h"
 #include "hycar/controller/localizer_module.h"
 #include "hycar/controller/lockstep_scheduler.h"
+#include "hycar/controller/overlay_trace.h"
 #include "hycar/controller/vital_module.h"
 #include "hycar/core/input_error.h"
 #include "hycar/core/module_seed.h"
@@ -156,9 +157,11 @@ void HycarController::record_trace(std::uint64_t cycle) {
     }
     line(3, "plan", p.version, what);
   }
-  if (const auto o = board_.overlay.read())
-    line(4, "overlay", o.version,
-         std::to_string(o->overlay ? o->overlay->obstacle_cell_count() : 0) + " cells");
+  // What entered and left the overlay since the version traced last, not every cell again.
+  if (const auto o = board_.overlay.read(); o && o->overlay && o.version != seen_[4]) {
+    line(4, "overlay", o.version, overlay_trace(traced_overlay_.get(), *o->overlay));
+    traced_overlay_ = o->overlay;
+  }
   if (const auto c = board_.command.read()) {
     std::snprintf(buf, sizeof buf, "%.4f %.4f by %s", c->command.speed, c->command.turn,
                   winner_name(*c).c_str());

@@ -77,6 +77,8 @@ void NavigationObserver::read_trace(std::string_view trace) {
         if (goal_points_.empty() || goal_points_.back().x != gx || goal_points_.back().y != gy)
           goal_points_.push_back({gx, gy});
       }
+    } else if (fields[1] == "overlay") {
+      overlay_.read(fields[3]);
     } else if (fields[1] == "plan" && (what >> word >> id >> word) && word == "found") {
       const std::string content(fields[3]);
       const std::size_t via = content.find(" via");
@@ -110,7 +112,18 @@ std::vector<simrob3d::FigureLayer> NavigationObserver::figure_layers() const {
   goals.markers = goal_points_;
   goals.bgr[2] = 220;
   goals.label = "goals (red crosses)";
-  return {first, again, goals};
+  simrob3d::FigureLayer held, standing;
+  for (const auto& c : overlay_.ever())
+    (overlay_.cells().count(c) ? standing : held).cells.push_back(overlay_.centre(c));
+  held.cell_size = standing.cell_size = overlay_.resolution();
+  held.bgr[0] = 170;
+  held.bgr[1] = 215;
+  held.bgr[2] = 255;
+  held.label = "overlay cells (light orange: at some time, brown: at the end)";
+  standing.bgr[0] = 0;
+  standing.bgr[1] = 80;
+  standing.bgr[2] = 170;
+  return {held, standing, first, again, goals};
 }
 
 void NavigationObserver::observe(const simrob3d::CycleRecord& c, std::string& cells) {

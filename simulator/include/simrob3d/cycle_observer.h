@@ -25,10 +25,14 @@ struct CycleRecord {
   std::string_view trace;  // the controller's trace lines of this cycle, likewise
 };
 
-// Something an observer adds to the run's figure: lines and markers in world coordinates.
+// Something an observer adds to the run's figure: lines, markers and filled squares in world
+// coordinates.
 struct FigureLayer {
   std::vector<std::vector<mrpt::math::TPoint2D>> lines;
   std::vector<mrpt::math::TPoint2D> markers;
+  // Squares of side cell_size (m) centred on these points, filled, drawn under every line.
+  std::vector<mrpt::math::TPoint2D> cells;
+  double cell_size = 0;
   unsigned char bgr[3] = {0, 0, 0};
   std::string label;  // for the legend
 };
@@ -49,7 +53,7 @@ class CycleObserver {
   // Poses the figure shows as dots, and the legend's name for them.
   virtual std::vector<mrpt::math::TPose2D> figure_dots() const = 0;
   virtual std::string figure_label() const = 0;
-  // Further layers drawn under the dots: plans, goals.
+  // Further layers drawn under the dots: plans, goals, map cells.
   virtual std::vector<FigureLayer> figure_layers() const { return {}; }
 };
 

@@ -7,10 +7,12 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iterator>
 #include <string>
 
+#include "hycar/controller/overlay_trace.h"
 #include "hycar/core/input_error.h"
 #include "hycar/experiment/experiment_scenario.h"
 #include "hycar/experiment/scenario_run.h"
@@ -114,12 +116,35 @@ TEST_CASE("HyCAR controller: a box the map lacks enters the overlay and is drive
   std::size_t column = 0;
   for (std::size_t pos = 0; pos < line.find(",overlay_cells,"); pos = line.find(',', pos) + 1)
     ++column;
-  int most = 0;
+  int most = 0, last = 0;
   while (std::getline(cycles, line)) {
     std::size_t start = 0;
     for (std::size_t c = 0; c < column; ++c)
       start = line.find(',', start) + 1;
-    most = std::max(most, std::stoi(line.substr(start)));
+    last = std::stoi(line.substr(start));
+    most = std::max(most, last);
   }
   CHECK(most > 20);
+  // The trace's overlay lines, only what entered and left each time, rebuild it: the count each
+  // line states, the count at the end, and the box among the cells held.
+  std::ifstream trace(dir.file("box") / "controller_trace.txt");
+  hycar::controller::OverlayTraceReader overlay;
+  int lines = 0, mismatches = 0;
+  while (std::getline(trace, line)) {
+    const std::size_t slot = line.find(",overlay,");
+    if (slot == std::string::npos)
+      continue;
+    const std::string content = line.substr(line.find(',', slot + 9) + 1);
+    overlay.read(content);
+    ++lines;
+    if (std::stoul(content) != overlay.cells().size())  // "N cells ..."
+      ++mismatches;
+  }
+  CHECK(lines > 10);
+  CHECK(mismatches == 0);
+  CHECK(overlay.cells().size() == static_cast<std::size_t>(last));
+  CHECK(std::any_of(overlay.ever().begin(), overlay.ever().end(), [&](const auto& c) {
+    const auto p = overlay.centre(c);
+    return std::hypot(p.x - 1.75, p.y - 1.13) < 0.08;
+  }));
 }

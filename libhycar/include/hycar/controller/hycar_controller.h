@@ -67,6 +67,7 @@ class HycarController {
   std::unique_ptr<DeliberativeModule> deliberative_;
   std::unique_ptr<LockstepScheduler> scheduler_;
   std::uint64_t seen_[7] = {};  // each slot's version already traced
+  std::shared_ptr<const deliberative::ObstacleOverlay> traced_overlay_;  // the last one traced
   std::string trace_;
 };
 

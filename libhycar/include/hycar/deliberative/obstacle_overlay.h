@@ -34,6 +34,10 @@ class ObstacleOverlay {
   std::uint64_t version() const { return version_; }
   int width() const { return width_; }
   int height() const { return height_; }
+  // The grid's geometry: cell (cx, cy) is centred on x_min + (cx + 0.5) resolution, likewise y.
+  double x_min() const { return x_min_; }
+  double y_min() const { return y_min_; }
+  double resolution() const { return resolution_; }
 
  private:
   void spread(int cx, int cy, int delta);

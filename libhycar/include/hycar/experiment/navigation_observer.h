@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hycar/controller/overlay_trace.h"
 #include "hycar/experiment/localization_score.h"
 #include "hycar/vital/steering_oscillation.h"
 #include "simrob3d/cycle_observer.h"
@@ -28,7 +29,8 @@ class NavigationObserver final : public simrob3d::CycleObserver {
   void write_files(const std::filesystem::path& dir) const override;
   std::vector<mrpt::math::TPose2D> figure_dots() const override { return estimates_; }
   std::string figure_label() const override { return "estimate (magenta)"; }
-  // The goals, each goal's first plan and its re-plans, from the controller's trace.
+  // From the controller's trace: the goals, each goal's first plan and its re-plans, the cells
+  // the obstacle overlay held at some cycle and those it holds at the end.
   std::vector<simrob3d::FigureLayer> figure_layers() const override;
 
  private:
@@ -62,6 +64,7 @@ class NavigationObserver final : public simrob3d::CycleObserver {
     std::vector<mrpt::math::TPoint2D> points;
   };
   std::vector<Plan> plans_;
+  controller::OverlayTraceReader overlay_;
   vital::SteeringOscillation oscillation_{vital::SteeringOscillation::Options{}};
 };
 
