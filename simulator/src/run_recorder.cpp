@@ -87,7 +87,6 @@ void draw_figure(const fs::path& path, const hycar::maps::Environment& env, cons
                     colour_of(layer), cv::FILLED);
     }
   }
-  std::vector<std::string> legend{"true path (blue)", "odometry (yellow)"};
   // The world as it really is (it may differ from the map): its walls in red.
   for (const auto& ring : world.walls()) {
     std::vector<cv::Point> pts;
@@ -111,6 +110,7 @@ void draw_figure(const fs::path& path, const hycar::maps::Environment& env, cons
   };
   path_of(odom, cv::Scalar(0, 180, 240));
   path_of(truth, cv::Scalar(200, 80, 0));
+  std::vector<std::string> legend{"true path (blue)", "odometry (yellow)"};
   for (const FigureLayer& layer : layers) {
     for (const auto& line : layer.lines) {
       std::vector<cv::Point> pts;
