@@ -43,6 +43,7 @@ HycarConfig HycarConfig::load(const config::ConfigFile& file, const std::filesys
   c.functional = functional::FunctionalOptions::schema().load(file);
   c.mission = functional::MissionOptions::schema().load(file);
   c.hycar = HycarOptions::schema().load(file);
+  c.hycar.check(file);
   apply_mission_init(file, start_pose, c);
   try {
     c.localizer.validate();

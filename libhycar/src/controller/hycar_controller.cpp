@@ -5,7 +5,7 @@
 #include "hycar/controller/deliberative_module.h"
 #include "hycar/controller/functional_module.h"
 #include "hycar/controller/localizer_module.h"
-#include "hycar/controller/lockstep_scheduler.h"
+#include "hycar/controller/scheduler.h"
 #include "hycar/controller/vital_module.h"
 #include "hycar/core/input_error.h"
 #include "hycar/core/module_seed.h"
@@ -35,7 +35,7 @@ std::string winner_name(const CommandSlot& c) {
 }  // namespace
 
 HycarController::HycarController(const RobotModel& robot, HycarConfig config, std::uint64_t seed)
-    : config_(std::move(config)), board_(blackboard::Visibility::AtCommit) {
+    : config_(std::move(config)), board_(Scheduler::visibility(config_.hycar.timing)) {
   env_ = std::make_shared<const maps::Environment>(
       maps::Environment::build(config_.map, config_.maps, true));
   map_ = std::make_shared<const deliberative::PlanningMap>(env_);
@@ -53,13 +53,9 @@ HycarController::HycarController(const RobotModel& robot, HycarConfig config, st
   functional_ = std::make_unique<FunctionalModule>(config_.functional, config_.mission,
                                                    std::move(goals), robot, map_, board_);
   deliberative_ = std::make_unique<DeliberativeModule>(config_.planner, map_, board_);
-  scheduler_ = std::make_unique<LockstepScheduler>(
-      std::vector<LockstepScheduler::Entry>{
-          {localizer_.get(), 1},
-          {vital_.get(), 1},
-          {functional_.get(), config_.hycar.functional_period},
-          {deliberative_.get(), config_.hycar.deliberative_period}},
-      [this] { board_.commit(); }, config_.hycar.threaded);
+  scheduler_ = Scheduler::create(
+      config_.hycar, {localizer_.get(), vital_.get(), functional_.get(), deliberative_.get()},
+      [this] { board_.commit(); });
 }
 
 HycarController::~HycarController() = default;
@@ -67,7 +63,8 @@ HycarController::~HycarController() = default;
 Command HycarController::step(const SensorFrame& frame) {
   scheduler_->run_cycle(frame);
   record_trace(frame.cycle);
-  return vital_->command();
+  const auto command = board_.command.read();
+  return command ? command->command : Command{};
 }
 
 std::vector<std::pair<std::string, double>> HycarController::module_seconds() const {

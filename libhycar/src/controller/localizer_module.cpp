@@ -1,5 +1,7 @@
 #include "hycar/controller/localizer_module.h"
 
+#include "hycar/core/odometry.h"
+
 namespace hycar::controller {
 
 LocalizerModule::LocalizerModule(const localizer::LocalizerOptions& options,
@@ -23,6 +25,8 @@ void LocalizerModule::step(const SensorFrame& frame) {
   LocalizerSlot slot;
   slot.state = localizer_->update(frame.odometry, readings_);
   slot.readings = frame.readings;
+  odometry_ = compose(odometry_, frame.odometry);
+  slot.odometry = odometry_;
   out_.publish(std::move(slot), frame.cycle);
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hycar/core/odometry.h"
+
 namespace hycar::controller {
 
 namespace {
@@ -39,8 +41,16 @@ void VitalModule::step(const SensorFrame& frame) {
   const auto localizer = board_.localizer.read();
   const auto sequencer = board_.sequencer.read();
   vital::VitalContext context{robot_, command_, std::nullopt, std::nullopt, wanted_};
-  if (localizer)
-    context.pose = advance(localizer->state.estimate.pose, frame.odometry);
+  odometry_ = compose(odometry_, frame.odometry);
+  if (localizer) {
+    // The odometry since the estimate's frame: this frame's own when the estimate was made at the
+    // frame of the last step (always so in lock-step), else the dead-reckoned difference.
+    const Odometry since = localizer.cycle == previous_cycle_
+                               ? frame.odometry
+                               : between(localizer->odometry, odometry_);
+    context.pose = advance(localizer->state.estimate.pose, since);
+  }
+  previous_cycle_ = frame.cycle;
   if (sequencer)
     context.target = sequencer->target;
 

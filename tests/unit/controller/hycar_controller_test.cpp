@@ -7,8 +7,10 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 
 #include "hycar/core/input_error.h"
@@ -65,6 +67,30 @@ TEST_CASE(
   CHECK(hycar::test::read_file(dir.file("plugin") / "cycles.csv") == cycles);
   CHECK(hycar::test::read_file(dir.file("plugin") / "controller_trace.txt") ==
         hycar::test::read_file(dir.file("builtin") / "controller_trace.txt"));
+}
+
+TEST_CASE("HyCAR controller: free-running in real time on a paced run, it drives to its goal",
+          "[controller][realtime]") {
+  // 12 s of wall time: the simulator paces its cycles, the modules run at their own rates.
+  hycar::test::TempDir dir;
+  std::string text = mission("type = hycar", true);
+  text.replace(text.find("cycles = 900"), 12, "cycles = 120\npace = realtime");
+  text.replace(text.find("Room 3, 1.80 1.13"), 17, "2.23 1.60");
+  text += "timing = realtime\n";
+  const auto m = run(dir, "realtime", text)["metrics"];
+  CHECK(m["collisions"] == 0);
+  CHECK(m["nav_goals"] == 1);
+  // The last true pose (TUM: time x y ...) is nearer the goal than the start, 0.46 m from it.
+  std::ifstream tum(dir.file("realtime") / "trajectory_true.tum");
+  std::string line, last;
+  while (std::getline(tum, line))
+    last = line.empty() || line[0] == '#' ? last : line;
+  std::istringstream in(last);
+  double t = 0, x = 0, y = 0;
+  REQUIRE(in >> t >> x >> y);
+  CHECK(std::hypot(x - 2.23, y - 1.60) < 0.30);
+  const std::string cycles = hycar::test::read_file(dir.file("realtime") / "cycles.csv");
+  CHECK(cycles.find(",following,") != std::string::npos);
 }
 
 TEST_CASE("HyCAR controller: a goal in a wall or an unknown room is refused, naming it",

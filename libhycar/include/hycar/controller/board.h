@@ -20,10 +20,13 @@
 namespace hycar::controller {
 
 // The localizer's slot: its state after the cycle's update, and the readings it was given, so
-// that the map updater pairs each reading with the pose it was filtered at.
+// that the map updater pairs each reading with the pose it was filtered at; and the odometry from
+// the first frame to this update's, so that a module that has seen other frames can tell how far
+// the robot has moved since the estimate.
 struct LocalizerSlot {
   localizer::LocalizerState state;
   std::vector<RangeReading> readings;
+  Odometry odometry;
 };
 
 // The sequencer's slot: its state, the behaviours it lets the arbitrator hear and their

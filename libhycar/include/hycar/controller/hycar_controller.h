@@ -25,12 +25,15 @@ class LocalizerModule;
 class VitalModule;
 class FunctionalModule;
 class DeliberativeModule;
-class LockstepScheduler;
+class Scheduler;
 
 // The HyCAR controller (paper §2, Fig. 1): the localizer and the vital, functional and
 // deliberative layers, each a module in its own thread, talking only through the blackboard.
 // It sees what a robot's controller sees (the robot's description, its configuration, one sensor
 // frame per cycle) and answers with one command: never ground truth, never the simulator.
+// [hycar] timing picks the clock: lock-step (step waits for the cycle's steps; reproducible) or
+// real time (step hands the frame over and returns the newest command at once; not
+// reproducible).
 class HycarController {
  public:
   // Builds the map's views, the localizer's tables, the planner and the layers, and resolves the
@@ -41,6 +44,8 @@ class HycarController {
   HycarController(const HycarController&) = delete;
   HycarController& operator=(const HycarController&) = delete;
 
+  // The command for `frame`: lock-step, the one the vital layer made from it; real time, the
+  // newest one (a stop before the vital layer's first step). Rethrows a module's failure.
   Command step(const SensorFrame& frame);
 
   // What the controller reports of itself each cycle, for the host's records: column names, and
@@ -65,7 +70,7 @@ class HycarController {
   std::unique_ptr<VitalModule> vital_;
   std::unique_ptr<FunctionalModule> functional_;
   std::unique_ptr<DeliberativeModule> deliberative_;
-  std::unique_ptr<LockstepScheduler> scheduler_;
+  std::unique_ptr<Scheduler> scheduler_;
   std::uint64_t seen_[7] = {};  // each slot's version already traced
   std::string trace_;
 };

@@ -27,6 +27,7 @@ class LocalizerModule final : public Module {
   std::unique_ptr<localizer::Localizer> localizer_;
   blackboard::Slot<LocalizerSlot>::Writer out_;
   std::vector<localizer::RangeReading> readings_;
+  Odometry odometry_;  // since the first frame
 };
 
 }  // namespace hycar::controller

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "hycar/controller/module.h"
+#include "hycar/controller/scheduler.h"
 
 namespace hycar::controller {
 
@@ -20,7 +21,7 @@ namespace hycar::controller {
 // this cycle's publications visible. Nothing a module reads depends on which thread ran first,
 // so a run's outputs are the same on one core or many. The price is a wake-up and a join per
 // cycle (tens of microseconds), and a cycle as slow as its slowest module.
-class LockstepScheduler {
+class LockstepScheduler final : public Scheduler {
  public:
   struct Entry {
     Module* module;
@@ -29,16 +30,14 @@ class LockstepScheduler {
 
   // `threaded` false steps the modules in order on the caller's thread: the same outputs.
   LockstepScheduler(std::vector<Entry> modules, std::function<void()> commit, bool threaded);
-  ~LockstepScheduler();
+  ~LockstepScheduler() override;
   LockstepScheduler(const LockstepScheduler&) = delete;
   LockstepScheduler& operator=(const LockstepScheduler&) = delete;
 
   // One cycle; rethrows the first failure of a module, in module order.
-  void run_cycle(const SensorFrame& frame);
-
-  // Wall time each module has spent in its steps so far, s, in module order: for profiling
-  // only, never for anything a run's outputs depend on. Two clock reads a step.
-  std::vector<double> busy_seconds() const;
+  void run_cycle(const SensorFrame& frame) override;
+  // Two clock reads a step.
+  std::vector<double> busy_seconds() const override;
 
  private:
   bool due(std::size_t i, std::uint64_t cycle) const {
