@@ -40,7 +40,15 @@ const SectionSchema<RunOptions>& RunOptions::schema() {
       {{"cycles", &RunOptions::cycles, "", Range::between(1, 1e8), "simulation cycles per run"},
        {"cycle_time", &RunOptions::cycle_time, "s", Range::open(0, 10), "simulated time per cycle"},
        {"seed", &RunOptions::seed, "", Range::at_least(0),
-        "base seed; --seed overrides it and batch runs derive theirs from it"}}};
+        "base seed; --seed overrides it and batch runs derive theirs from it"},
+       {"pace",
+        hycar::config::enum_member<&RunOptions::pace>(),
+        "",
+        {},
+        "none: cycles as fast as they compute; realtime: the frame of simulated time t is not "
+        "handed to the controller before t seconds of wall time have passed since the first, for "
+        "a controller that runs on its own clock",
+        {"none", "realtime"}}}};
   return s;
 }
 

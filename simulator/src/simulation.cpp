@@ -6,6 +6,7 @@
 #include <memory>
 #include <random>
 #include <sstream>
+#include <thread>
 
 #include "hycar/core/input_error.h"
 #include "hycar/core/progress.h"
@@ -146,7 +147,12 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
   std::string cells;
   double min_clearance =
       footprint_clearance(world, world.robot_pose(), sc.robot.length, sc.robot.width);
+  const auto paced_from = std::chrono::steady_clock::now();
   for (int cycle = 0; cycle < sc.run.cycles; ++cycle) {
+    if (sc.run.pace == Pace::Realtime)
+      std::this_thread::sleep_until(paced_from +
+                                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                        std::chrono::duration<double>(cycle * dt)));
     const TPose2D pose = world.robot_pose();
     readings.clear();
     for (const auto& s : sensors) {

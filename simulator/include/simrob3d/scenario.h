@@ -15,11 +15,16 @@
 
 namespace simrob3d {
 
+// How a run's cycles keep time with the wall clock: as fast as they compute (batch runs), or
+// never ahead of it, so that simulated time is wall time for a controller with a clock of its own.
+enum class Pace { None, Realtime };
+
 // [run]
 struct RunOptions {
   int cycles = 2700;
   double cycle_time = 0.1;
   int seed = 1;
+  Pace pace = Pace::None;
   static const hycar::config::SectionSchema<RunOptions>& schema();
 };
 

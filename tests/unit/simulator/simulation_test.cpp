@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <fstream>
 #include <sstream>
 
@@ -96,6 +97,31 @@ TEST_CASE("a run writes its directory, and the same seed gives the same bytes",
   CHECK(std::count(csv.begin(), csv.end(), '\n') == 301);
   const std::string header = csv.substr(0, csv.find('\n'));
   CHECK(std::count(header.begin(), header.end(), ',') == 11 + 16 - 1);
+}
+
+TEST_CASE("a paced run keeps to the wall clock and writes the same bytes", "[simulator][run]") {
+  hycar::test::TempDir dir;
+  // Six cycles: what follows `pace` in [run] continues that section.
+  const auto six = [&](const std::string& pace, const std::string& name) {
+    const fs::path path = dir.file(name);
+    std::ofstream(path) << "@include " << kSource << "/config/defaults/paper-robot.ini\n"
+                        << "[world]\nmap = " << kSource << "/maps/trinity.dxf\n"
+                        << "[run]\ncycles = 6\n"
+                        << pace << kLoop;
+    return path;
+  };
+  const Scenario fast = Scenario::load(six("", "fast.ini"));
+  const Scenario paced = Scenario::load(six("pace = realtime\n", "paced.ini"));
+  CHECK(fast.run.pace == Pace::None);
+  REQUIRE(paced.run.pace == Pace::Realtime);
+  Simulation::run(fast, 3, dir.file("fast"));
+  const auto start = std::chrono::steady_clock::now();
+  Simulation::run(paced, 3, dir.file("paced"));
+  // The sixth frame, at 0.5 s of simulated time, cannot have come sooner.
+  CHECK(std::chrono::steady_clock::now() - start >= std::chrono::milliseconds(500));
+  CHECK(slurp(dir.file("paced") / "cycles.csv") == slurp(dir.file("fast") / "cycles.csv"));
+  CHECK_THAT(error_of(six("pace = wall\n", "bad.ini")),
+             Contains("[run] pace") && Contains("none, realtime"));
 }
 
 TEST_CASE("batch runs give the same files whatever the number of jobs", "[simulator][batch]") {
