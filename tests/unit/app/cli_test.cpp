@@ -667,17 +667,34 @@ TEST_CASE("cli: hycar config --sequencer-dot draws the sequencer automaton", "[c
   CHECK(r.out.back() == '\n');
 }
 
-TEST_CASE("cli: a mission goal in a wall stops hycar run with one line and exit 2", "[cli]") {
+namespace {
+
+// `hycar run` on the tour with `extra` appended must stop with one line on stderr and exit 2,
+// writing nothing; the line is returned.
+std::string refused_tour_run(const std::string& extra) {
   Sandbox box;
-  const fs::path ini = box.in("bad-goal.ini");
-  write_text(ini, "@include " + (kSource / "config/navigation/trinity-tour.ini").string() +
-                      "\n[mission]\ngoals = Room 3, 1.24 0.20\n");
+  const fs::path ini = box.in("bad.ini");
+  write_text(
+      ini, "@include " + (kSource / "config/navigation/trinity-tour.ini").string() + "\n" + extra);
   const Result r = box.run(exe("hycar") + " run " + quote(ini.string()) + " -o " +
                            quote(box.out("run").string()));
   report(r);
   CHECK(r.exit_code == 2);
   CHECK(line_count(r.err) == 1);
-  CHECK_THAT(r.err, Catch::Contains("[mission] goals"));
-  CHECK_THAT(r.err, Catch::Contains("goal 2"));
   CHECK(entries(box.out()).empty());
+  return r.err;
+}
+
+}  // namespace
+
+TEST_CASE("cli: a mission goal in a wall stops hycar run with one line and exit 2", "[cli]") {
+  const std::string err = refused_tour_run("[mission]\ngoals = Room 3, 1.24 0.20\n");
+  CHECK_THAT(err, Catch::Contains("[mission] goals"));
+  CHECK_THAT(err, Catch::Contains("goal 2"));
+}
+
+TEST_CASE("cli: real-time timing on one thread stops hycar run with one line and exit 2", "[cli]") {
+  const std::string err = refused_tour_run("[hycar]\ntiming = realtime\nthreaded = false\n");
+  CHECK_THAT(err, Catch::Contains("[hycar] threaded"));
+  CHECK_THAT(err, Catch::Contains("timing = realtime"));
 }
