@@ -18,9 +18,9 @@ const config::SectionSchema<HycarOptions>& HycarOptions::schema() {
            {},
            "lockstep: each module steps once per cycle (or per period) on the snapshots of the "
            "cycle before, so a run's outputs depend only on its seed; realtime: each module runs "
-           "free in its own thread at its *_rate_hz on the newest frame and sees the others' "
-           "publications at once (a real robot, or a run with [run] pace = realtime); its runs "
-           "are not reproducible",
+           "free in its own thread at its own rate (the ..._rate_hz keys) on the newest frame and "
+           "sees the others' publications at once (a real robot, or a run with [run] pace = "
+           "realtime); its runs are not reproducible",
            {"lockstep", "realtime"}},
           {"threaded",
            &O::threaded,
