@@ -46,7 +46,15 @@ const SectionSchema<RunOptions>& RunOptions::schema() {
         "",
         {},
         "end the run when the controller reports its task over (a mission done); false: always "
-        "run every cycle"}}};
+        "run every cycle"},
+       {"pace",
+        hycar::config::enum_member<&RunOptions::pace>(),
+        "",
+        {},
+        "none: cycles as fast as they compute; realtime: the frame of simulated time t is not "
+        "handed to the controller before t seconds of wall time have passed since the first, for "
+        "a controller that runs on its own clock",
+        {"none", "realtime"}}}};
   return s;
 }
 

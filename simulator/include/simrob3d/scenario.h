@@ -15,6 +15,10 @@
 
 namespace simrob3d {
 
+// How a run's cycles keep time with the wall clock: as fast as they compute (batch runs), or
+// never ahead of it, so that simulated time is wall time for a controller with a clock of its own.
+enum class Pace { None, Realtime };
+
 // [run]
 struct RunOptions {
   int cycles = 2700;
@@ -23,6 +27,7 @@ struct RunOptions {
   // End the run at the cycle the controller reports its task over (ABI version 4), rather than
   // at `cycles`: a mission's runs then take as long as the mission.
   bool stop_when_finished = true;
+  Pace pace = Pace::None;
   static const hycar::config::SectionSchema<RunOptions>& schema();
 };
 
