@@ -273,7 +273,7 @@ void Localizer::refresh_state(bool scored) {
   state_.filtered.clear();
   const SonarMcl::UpdateReport& report = pdf_->last_update();
   if (scored) {
-    int scored_readings = 0, matching = 0;
+    int kept = 0, matching = 0;
     for (std::size_t i = 0; i < report.mounts.size(); ++i) {
       const int mount = report.mounts[i];
       const SonarModel& model = model_->model(mount);
@@ -293,9 +293,15 @@ void Localizer::refresh_state(bool scored) {
                             expected >= model.max_range() - model.options().max_range_tolerance;
       const bool near =
           std::abs(r - expected) <= options_.match_sigmas * model.options().sigma(expected);
-      ++scored_readings;
+      ++kept;
       matching += (both_max || near) ? 1 : 0;
     }
+    // What the filter left out is a reading the map does not explain here, but also what an
+    // unmapped obstacle in view looks like (LocalizerOptions::filtered_in_match).
+    const int filtered = static_cast<int>(state_.filtered.size());
+    const bool count_filtered =
+        options_.filtered_in_match == FilteredInMatch::Always || filtered > kept;
+    const int scored_readings = count_filtered ? kept + filtered : kept;
     if (scored_readings > 0) {
       state_.match = static_cast<double>(matching) / scored_readings;
       // One scan can be unlucky (a corner, an obstacle passing); the status follows the

@@ -206,6 +206,14 @@ const config::SectionSchema<LocalizerOptions>& LocalizerOptions::schema() {
           {"relocalize_after", &O::relocalize_after, "updates", Range::at_least(1),
            "once localized, this many updates in a row not localized restart global "
            "localization"},
+          {"filtered_in_match",
+           config::enum_member<&O::filtered_in_match>(),
+           "",
+           {},
+           "always: readings the distance filter left out count against the pose in the match "
+           "(quickest to see a kidnap); when_most: only when it left out more than it kept, so "
+           "that a large unmapped obstacle is not taken for a wrong pose",
+           {"always", "when_most"}},
           {"table_headings", &O::table_headings, "", Range::between(4, 3600),
            "headings of the expected-range tables"},
           {"table_max_memory_mib", &O::table_max_memory_mib, "MiB", Range::above(0),

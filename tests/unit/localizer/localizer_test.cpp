@@ -250,6 +250,39 @@ TEST_CASE("localizer: the distance filter leaves out readings of an unmapped box
   }
 }
 
+TEST_CASE("localizer: a wall the map lacks is no wrong pose unless the filter counts against it",
+          "[localizer]") {
+  const Rig& r = rig();
+  const TPose2D truth{0.70, 0.24, 0.0};
+  // Across the whole bottom arm, 15 cm ahead: the front sonars all see a wall the map lacks.
+  RangeSimulator with_wall = r.sim;
+  with_wall.add_box(0.85, 0.0, 0.88, 0.5);
+  const auto clear = r.sim.read(truth);
+  const auto blocked = with_wall.read(truth);
+  const auto run = [&](hycar::localizer::FilteredInMatch mode) {
+    LocalizerOptions o = local_options(truth);
+    o.filtered_in_match = mode;
+    Localizer loc(o, SonarModelOptions{}, r.grid, hycar::test::sonar_ring(), 4);
+    for (int i = 0; i < 20 && !loc.state().localized; ++i)
+      loc.update({}, clear);
+    REQUIRE(loc.state().localized);
+    // The filter does see the wall: the front sonars' readings are left out.
+    CHECK(loc.update({}, blocked).filtered.size() >= 3);
+    int restarts = 0;
+    for (int i = 0; i < 3 * o.relocalize_after; ++i)
+      restarts += loc.update({}, blocked).relocalizing ? 1 : 0;
+    return std::pair{restarts, loc.state()};
+  };
+  // Counted against the pose, the wall's readings drop the match below localized_match and
+  // global localization restarts, from a pose that was right.
+  CHECK(run(hycar::localizer::FilteredInMatch::Always).first > 0);
+  // Judged by the readings it kept, the localizer keeps the pose.
+  const auto [restarts, state] = run(hycar::localizer::FilteredInMatch::WhenMost);
+  CHECK(restarts == 0);
+  CHECK(state.localized);
+  CHECK(correct(state, truth, 0.03, 5 * kDeg));
+}
+
 TEST_CASE("localizer: global localization converges in the L-shaped room", "[localizer]") {
   const Rig& r = rig();
   // First update both localized and within 5 cm / 10 deg, 1000 particles, seeds 1, 2, 3:
@@ -346,6 +379,8 @@ TEST_CASE("localizer: a kidnapped robot is re-localized", "[localizer]") {
   LocalizerOptions o = local_options(kStartA, 1000);
   // Without renewal only re-localization can recover, which is what this test is about.
   o.renewal = hycar::localizer::Renewal::None;
+  // As the Table 1 runs: every reading the filter leaves out counts against the pose.
+  o.filtered_in_match = hycar::localizer::FilteredInMatch::Always;
   std::vector<int> after_restart;
   for (std::uint64_t seed = 1; seed <= kKidnapSeeds; ++seed) {
     const Kidnap k = kidnap(o, seed);
@@ -381,9 +416,11 @@ TEST_CASE("localizer: a kidnap is recovered with the default renewal", "[localiz
   // Renewed samples may find the new pose before relocalize_after updates have passed, without
   // a restart, so only the recovery is asserted.
   std::vector<int> recovered;
+  LocalizerOptions o = local_options(kStartA, 1000);
+  o.filtered_in_match = hycar::localizer::FilteredInMatch::Always;  // as the Table 1 runs
   for (std::uint64_t seed = 1; seed <= kKidnapSeeds; ++seed) {
     INFO("seed " << seed);
-    const Kidnap k = kidnap(local_options(kStartA, 1000), seed);
+    const Kidnap k = kidnap(o, seed);
     CHECK(k.contradicted);
     REQUIRE(k.recovered > 0);
     // Observed the first correct localized estimate 3 to 50 updates after the kidnap over seeds
@@ -394,6 +431,29 @@ TEST_CASE("localizer: a kidnap is recovered with the default renewal", "[localiz
     CHECK(correct(k.last, k.truth));
   }
   // Observed a median of 12 over these seeds.
+  std::sort(recovered.begin(), recovered.end());
+  CHECK(recovered[recovered.size() / 2] <= 25);
+}
+
+TEST_CASE(
+    "localizer: a kidnap is still seen and recovered when the filter's readings count "
+    "only when most",
+    "[localizer]") {
+  // The default: a kidnapped robot's readings mostly miss the map where it believes it is, and
+  // those the filter keeps do not match either, so the pose is still found wrong.
+  std::vector<int> recovered;
+  for (std::uint64_t seed = 1; seed <= kKidnapSeeds; ++seed) {
+    INFO("seed " << seed);
+    const Kidnap k = kidnap(local_options(kStartA, 1000), seed);
+    CHECK(k.contradicted);
+    REQUIRE(k.recovered > 0);
+    // Observed 3 to 15 updates for seeds 1..8 but seed 4's 75.
+    CHECK(k.recovered <= 90);
+    recovered.push_back(k.recovered);
+    CHECK(k.last.localized);
+    CHECK(correct(k.last, k.truth));
+  }
+  // Observed a median of 12, as with `always`.
   std::sort(recovered.begin(), recovered.end());
   CHECK(recovered[recovered.size() / 2] <= 25);
 }

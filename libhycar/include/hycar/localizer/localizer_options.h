@@ -10,6 +10,14 @@ enum class InitMode { Local, Global };
 enum class Resampling { Multinomial, Residual, Stratified, Systematic };
 enum class Renewal { None, Fixed, Augmented };
 
+// Whether the readings the distance filter left out count against the pose in the match share.
+// always: every one does, the quickest to see a kidnap (Table 1's re-localization). when_most:
+// only when the filter left out more readings than it kept; otherwise the share is over the
+// kept ones, so that a large obstacle the map lacks (a closed doorway filling the front sonars)
+// is not taken for a wrong pose, which with `always` restarted global localization in front of
+// it and settled on a look-alike dead end 1.5 m away.
+enum class FilteredInMatch { Always, WhenMost };
+
 // [localizer]: Monte Carlo localization on MRPT's particle filter. Distances in m, angles in
 // degrees where the key says so.
 struct LocalizerOptions {
@@ -63,6 +71,7 @@ struct LocalizerOptions {
   double localized_match = 0.75;
   double match_smoothing = 0.3;
   int relocalize_after = 10;
+  FilteredInMatch filtered_in_match = FilteredInMatch::WhenMost;
 
   // Expected-range tables.
   int table_headings = 72;
