@@ -178,7 +178,10 @@ struct World::Impl : public b2ContactListener {
         b2Dot(r->GetBody()->GetLinearVelocityFromWorldPoint(at), normal) / kUnitsPerMetre;
     c.other_closing =
         -b2Dot(other->GetBody()->GetLinearVelocityFromWorldPoint(at), normal) / kUnitsPerMetre;
-    c.cause = c.robot_closing > kClosingSpeedEpsilon || c.other_closing <= kClosingSpeedEpsilon
+    // Only a body in motion can drive into the robot: touching a wall or a standing obstacle is
+    // the robot's doing even when it grazes at no closing speed.
+    const double other_speed = other->GetBody()->GetLinearVelocity().Length() / kUnitsPerMetre;
+    c.cause = c.robot_closing > kClosingSpeedEpsilon || other_speed <= kClosingSpeedEpsilon
                   ? ContactCause::Robot
                   : ContactCause::Other;
     return c;

@@ -42,8 +42,8 @@ struct ObstacleEvent {
 };
 
 // Who drove into whom at a contact: the robot, when its own velocity at the contact point closed
-// the gap; otherwise the other body (a moving obstacle, or another robot) drove into a robot that
-// was standing or moving away.
+// the gap or the other body stood still; otherwise the other body (a moving obstacle, or another
+// robot) drove into, or brushed, a robot that was standing, sliding past or moving away.
 enum class ContactCause { Robot, Other };
 
 struct Collision {
