@@ -181,7 +181,7 @@ ExpectedRangeTable ExpectedRangeTable::build(const maps::GridMap& grid, double a
   const double to_units = 65535.0 / limit;
   table.ranges_.assign(samples.size() * static_cast<std::size_t>(headings), 65535);
 
-  cv::parallel_for_(cv::Range(0, static_cast<int>(samples.size())), [&](const cv::Range& r) {
+  const auto fill = [&](const cv::Range& r) {
     std::vector<double> ray(fan.dx.size());
     for (int s = r.start; s < r.end; ++s) {
       // Padded coordinates of the sample's cell centre.
@@ -200,7 +200,16 @@ ExpectedRangeTable ExpectedRangeTable::build(const maps::GridMap& grid, double a
         out[k] = static_cast<std::uint16_t>(std::lround(nearest * to_units));
       }
     }
-  });
+  };
+  const cv::Range all(0, static_cast<int>(samples.size()));
+#if defined(__SANITIZE_THREAD__)
+  // OpenCV's TBB pool hands the rows out and joins through atomics and futexes an uninstrumented
+  // library does not show ThreadSanitizer, which then reports every row written as a race. An
+  // instrumented build fills the table on the calling thread: same table, a few times slower.
+  fill(all);
+#else
+  cv::parallel_for_(all, fill);
+#endif
   return table;
 }
 
