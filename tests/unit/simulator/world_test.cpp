@@ -21,6 +21,16 @@ void add_room(World& w, double size = 4.0) {
                {{0, 0}, {size, 0}, {size, size}, {0, size}}});
 }
 
+ObstacleSpec square(const std::string& name, double x, double y, double side) {
+  ObstacleSpec box;
+  box.name = name;
+  box.x = x;
+  box.y = y;
+  box.length = side;
+  box.width = side;
+  return box;
+}
+
 RangeSensorSpec forward_sensor(SR3_SensorKind kind, double aperture, double noise = 0.0) {
   RangeSensorSpec s;
   s.kind = kind;
@@ -156,13 +166,7 @@ TEST_CASE("start poses inside obstacles or outside the world are refused",
           "[simulator][world][bad-input]") {
   World w;
   add_room(w);
-  ObstacleSpec box;
-  box.name = "crate";
-  box.x = 2.0;
-  box.y = 2.0;
-  box.length = 0.5;
-  box.width = 0.5;
-  w.add_obstacle(box);
+  w.add_obstacle(square("crate", 2.0, 2.0, 0.5));
   CHECK_THROWS_WITH(w.place_robot(0.08, 0.06, {2.0, 2.0, 0.0}), Contains("overlaps"));
   CHECK_THROWS_WITH(w.place_robot(0.08, 0.06, {9.0, 9.0, 0.0}), Contains("outside the world"));
   CHECK_THROWS_WITH(w.place_robot(0.08, 0.06, {-0.5, 2.0, 0.0}), Contains("overlaps"));
@@ -187,12 +191,7 @@ TEST_CASE("a moving obstacle driving into a robot standing still is the obstacle
           "[simulator][world]") {
   World w;
   add_room(w);
-  ObstacleSpec cart;
-  cart.name = "cart";
-  cart.x = 1.0;
-  cart.y = 2.0;
-  cart.length = 0.06;
-  cart.width = 0.06;
+  ObstacleSpec cart = square("cart", 1.0, 2.0, 0.06);
   cart.waypoints = {{2.0, 2.0}};
   cart.speed = 0.05;
   cart.cyclic = false;
