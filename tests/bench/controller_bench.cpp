@@ -99,7 +99,9 @@ TEST_CASE("HyCAR controller: time per cycle over the Trinity tour, lock-step",
   const fs::path out = fs::temp_directory_path() / "hycar-bench" / "controller-tour";
   experiment::run_scenario(sc, kSeed, out);
   const auto frames = frames_of(out / "cycles.csv");
-  REQUIRE(frames.size() == static_cast<std::size_t>(sc.sim.run.cycles));
+  // The run ends at the cycle the mission does ([run] stop_when_finished).
+  REQUIRE(!frames.empty());
+  REQUIRE(frames.size() <= static_cast<std::size_t>(sc.sim.run.cycles));
   const RobotModel robot = robot_of(sc);
   std::ostringstream text;
   sc.write(text);
