@@ -1,11 +1,14 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "cli_support.h"
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/progress.h"
 #include "hycar/experiment/batch.h"
+#include "hycar/experiment/batch_shards.h"
 #include "hycar/experiment/experiment_scenario.h"
 #include "hycar/experiment/scenario_run.h"
 #include "hycar/functional/sequencer.h"
@@ -77,19 +80,49 @@ int run_scenario(const std::string& file, std::optional<std::uint64_t> seed,
   return 0;
 }
 
-// `hycar batch`: many seeds in parallel, with a summary.
+// `hycar batch`: many seeds in parallel, with a summary; with a shard, only that share of the
+// runs, and the shard record hycar merge joins.
 int run_batch(const std::string& file, std::optional<std::uint64_t> seed, int runs, int jobs,
-              const std::string& out_arg) {
+              const std::string& shard_arg, const std::string& out_arg) {
+  const std::optional<experiment::Shard> shard =
+      shard_arg.empty() ? std::nullopt : std::optional(experiment::Shard::parse(shard_arg));
   const auto experiment_scenario = experiment::ExperimentScenario::load(file);
   const simrob3d::Scenario& scenario = experiment_scenario.sim;
   const std::uint64_t base = seed.value_or(static_cast<std::uint64_t>(scenario.run.seed));
   const fs::path out = out_arg.empty() ? fs::path("results") / scenario.name : fs::path(out_arg);
   check_directory_creatable(out);
-  const auto outcome = experiment::run_batch(experiment_scenario, base, runs, jobs, out, std::cerr);
-  std::printf("%s: %d runs done, %d already finished, %d failed -> %s\n", scenario.name.c_str(),
-              outcome.completed, outcome.skipped, outcome.failed,
-              (out / "summary.csv").string().c_str());
+  if (!shard) {
+    const auto outcome =
+        experiment::run_batch(experiment_scenario, base, runs, jobs, out, std::cerr);
+    std::printf("%s: %d runs done, %d already finished, %d failed -> %s\n", scenario.name.c_str(),
+                outcome.completed, outcome.skipped, outcome.failed,
+                (out / "summary.csv").string().c_str());
+    return outcome.failed > 0 ? 1 : 0;
+  }
+  const auto outcome =
+      experiment::run_batch(experiment_scenario, base, runs, jobs, *shard, out, std::cerr);
+  std::printf(
+      "%s shard %s: %d runs done, %d already finished, %d failed -> %s (hycar merge joins the "
+      "shards)\n",
+      scenario.name.c_str(), shard->name().c_str(), outcome.completed, outcome.skipped,
+      outcome.failed, (out / experiment::ShardRecord::file_name(*shard)).string().c_str());
   return outcome.failed > 0 ? 1 : 0;
+}
+
+// `hycar merge`: a batch's shards joined, with the summary the whole batch would have written.
+int run_merge(const std::vector<std::string>& dir_args, const std::string& out_arg, bool allow_gaps,
+              bool link) {
+  std::vector<fs::path> dirs(dir_args.begin(), dir_args.end());
+  const fs::path out(out_arg);
+  check_directory_creatable(out);
+  const auto m = experiment::merge_shards(dirs, out, {.allow_gaps = allow_gaps, .link = link});
+  std::printf("%s: %d of %d runs from %d shard records (%d brought in), %zu failed",
+              m.batch.scenario_name.c_str(), m.finished, m.batch.runs, m.shard_records, m.copied,
+              m.batch.failed.size());
+  if (!m.missing.empty())
+    std::printf(", %zu missing", m.missing.size());
+  std::printf(" -> %s\n", (out / "summary.csv").string().c_str());
+  return m.batch.failed.empty() ? 0 : 1;
 }
 
 }  // namespace
@@ -128,6 +161,28 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--jobs", jobs, "runs at a time")->check(CLI::Range(1, 256));
   batch_cmd->add_option("--seed", seed, "base seed (default: the scenario's [run] seed)");
   batch_cmd->add_option("-o,--out", run_out, "output directory (default results/<scenario>)");
+  std::string shard;
+  batch_cmd->add_option(
+      "--shard", shard,
+      "K/M: run only shard K of M, the run indices i with i mod M == K-1 (run-NNN keeps the "
+      "batch's numbering), and write OUT/shard-K-of-M.json instead of the summary; hycar merge "
+      "joins the shards");
+
+  auto* merge_cmd = app.add_subcommand(
+      "merge",
+      "Join the shards of a batch (hycar batch --shard K/M) and write the summary, REPORT.md and "
+      "figures one hycar batch of all the runs would have written");
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  bool allow_gaps = false, link = false;
+  merge_cmd->add_option("dirs", merge_dirs, "the shards' output directories (they may share one)")
+      ->required();
+  merge_cmd->add_option("-o,--out", merge_out, "output directory (may be one of the DIRs)")
+      ->required();
+  merge_cmd->add_flag("--allow-gaps", allow_gaps,
+                      "summarise even when some runs are in none of the directories");
+  merge_cmd->add_flag("--link", link,
+                      "hard-link the runs' files into the output instead of copying them");
 
   auto* config_cmd = app.add_subcommand("config",
                                         "Print the configuration reference or the "
@@ -172,7 +227,9 @@ int main(int argc, char** argv) {
     if (*run_cmd)
       return run_scenario(scenario_file, seed, run_index, run_out);
     if (*batch_cmd)
-      return run_batch(scenario_file, seed, runs, jobs, run_out);
+      return run_batch(scenario_file, seed, runs, jobs, shard, run_out);
+    if (*merge_cmd)
+      return run_merge(merge_dirs, merge_out, allow_gaps, link);
     // With no subcommand the main job runs on the shipped arena.
     return run_maps(dxf, out, map_options);
   });

@@ -8,9 +8,12 @@
 #include <fstream>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include "hycar/core/atomic_file.h"
+#include "hycar/core/input_error.h"
 #include "hycar/core/progress.h"
+#include "hycar/experiment/batch_shards.h"
 #include "hycar/experiment/localization_plot.h"
 #include "hycar/experiment/localization_report.h"
 #include "hycar/experiment/navigation_report.h"
@@ -20,27 +23,67 @@
 namespace hycar::experiment {
 namespace fs = std::filesystem;
 
-namespace {
+Shard Shard::parse(const std::string& text) {
+  const auto bad = [&](const std::string& why) {
+    return InputError({.key = "--shard"}, "'" + text + "' " + why);
+  };
+  const auto slash = text.find('/');
+  if (slash == std::string::npos)
+    throw bad("is not K/M (shard K of M, e.g. 1/4)");
+  const auto number = [&](const std::string& part) {
+    if (part.empty() || part.size() > 6 ||
+        !std::all_of(part.begin(), part.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      throw bad("is not K/M (shard K of M, e.g. 1/4)");
+    return std::stoi(part);
+  };
+  Shard s;
+  s.index = number(text.substr(0, slash));
+  s.count = number(text.substr(slash + 1));
+  if (s.count < 1)
+    throw bad("has no shards: M must be at least 1");
+  if (s.index < 1 || s.index > s.count)
+    throw bad("is out of range: K must be 1.." + std::to_string(s.count));
+  return s;
+}
 
-fs::path run_dir(const fs::path& out, int i) {
+std::string Shard::name() const {
+  return std::to_string(index) + "/" + std::to_string(count);
+}
+
+BatchSummaryInput BatchSummaryInput::of(const ExperimentScenario& scenario, std::uint64_t base_seed,
+                                        int runs) {
+  BatchSummaryInput b;
+  b.scenario_file = scenario.sim.file;
+  b.scenario_name = scenario.sim.name;
+  b.base_seed = base_seed;
+  b.runs = runs;
+  b.correct_xy = scenario.localizer.correct_xy;
+  return b;
+}
+
+fs::path batch_run_dir(const fs::path& out, int i) {
   char name[32];
   std::snprintf(name, sizeof name, "run-%03d", i);
   return out / name;
 }
 
-}  // namespace
+namespace {
 
-BatchOutcome run_batch(const ExperimentScenario& scenario, std::uint64_t base_seed, int runs,
-                       int jobs, const fs::path& out, std::ostream& log) {
+// Runs the listed run indices of a batch, `jobs` at a time; failures go into `failed`.
+BatchOutcome run_runs(const ExperimentScenario& scenario, std::uint64_t base_seed,
+                      const std::vector<int>& indices, int jobs, const fs::path& out,
+                      std::ostream& log, std::map<int, std::string>& failed,
+                      const std::string& label) {
   hycar::ensure_writable_directory(out);
   BatchOutcome outcome;
-  std::vector<std::string> errors(static_cast<std::size_t>(runs));
   std::mutex mutex;
-  hycar::Progress progress("batch " + scenario.sim.name, static_cast<std::size_t>(runs));
+  const int count = static_cast<int>(indices.size());
+  hycar::Progress progress(label, static_cast<std::size_t>(count));
   std::atomic<int> next{0};
   auto worker = [&] {
-    for (int i = next++; i < runs; i = next++) {
-      const fs::path dir = run_dir(out, i);
+    for (int k = next++; k < count; k = next++) {
+      const int i = indices[static_cast<std::size_t>(k)];
+      const fs::path dir = batch_run_dir(out, i);
       std::error_code ec;
       if (fs::exists(dir / "metrics.json", ec)) {
         std::lock_guard lock(mutex);
@@ -59,7 +102,7 @@ BatchOutcome run_batch(const ExperimentScenario& scenario, std::uint64_t base_se
         ++outcome.completed;
       } else {
         ++outcome.failed;
-        errors[static_cast<std::size_t>(i)] = error;
+        failed[i] = error;
         log << "run " << i << " (seed " << base_seed + static_cast<std::uint64_t>(i)
             << ") failed: " << error << "\n";
       }
@@ -67,23 +110,28 @@ BatchOutcome run_batch(const ExperimentScenario& scenario, std::uint64_t base_se
     }
   };
   std::vector<std::thread> pool;
-  for (int j = 0; j < std::max(1, std::min(jobs, runs)); ++j)
+  for (int j = 0; j < std::max(1, std::min(jobs, count)); ++j)
     pool.emplace_back(worker);
   for (auto& t : pool)
     t.join();
   progress.finish();
+  return outcome;
+}
 
+}  // namespace
+
+void write_batch_summary(const BatchSummaryInput& batch, const fs::path& out) {
   // The summary reads every finished run back, in run order, so it does not depend on which
-  // worker finished first.
+  // worker, or which shard, finished first.
   std::map<std::string, std::vector<double>> values;
   nlohmann::json failed = nlohmann::json::array();
   int finished = 0;
-  for (int i = 0; i < runs; ++i) {
-    if (!errors[static_cast<std::size_t>(i)].empty()) {
-      failed.push_back({{"run", i}, {"error", errors[static_cast<std::size_t>(i)]}});
+  for (int i = 0; i < batch.runs; ++i) {
+    if (const auto f = batch.failed.find(i); f != batch.failed.end()) {
+      failed.push_back({{"run", i}, {"error", f->second}});
       continue;
     }
-    std::ifstream in(run_dir(out, i) / "metrics.json");
+    std::ifstream in(batch_run_dir(out, i) / "metrics.json");
     if (!in)
       continue;
     const auto j = nlohmann::json::parse(in);
@@ -92,9 +140,9 @@ BatchOutcome run_batch(const ExperimentScenario& scenario, std::uint64_t base_se
     ++finished;
   }
   nlohmann::json summary;
-  summary["scenario"] = scenario.sim.file;
-  summary["base_seed"] = base_seed;
-  summary["runs"] = runs;
+  summary["scenario"] = batch.scenario_file;
+  summary["base_seed"] = batch.base_seed;
+  summary["runs"] = batch.runs;
   summary["finished"] = finished;
   summary["failed"] = failed;
   std::string csv = "metric,mean,sd,min,max,n\n";
@@ -114,21 +162,49 @@ BatchOutcome run_batch(const ExperimentScenario& scenario, std::uint64_t base_se
   // Table 1; both draw their localizers' errors.
   if (values.count("nav_success")) {
     hycar::write_atomically(out / "REPORT.md", [&](std::ostream& o) {
-      o << navigation_report(scenario.sim.name, summarize_navigation(values));
+      o << navigation_report(batch.scenario_name, summarize_navigation(values));
     });
   } else if (values.count("loc_converged")) {
     hycar::write_atomically(out / "REPORT.md", [&](std::ostream& o) {
-      o << localization_report(scenario.sim.name, values, finished);
+      o << localization_report(batch.scenario_name, values, finished);
     });
   }
   if (values.count("loc_converged")) {
     std::vector<std::vector<double>> tracks;
-    for (int i = 0; i < runs; ++i) {
-      if (errors[static_cast<std::size_t>(i)].empty())
-        tracks.push_back(read_position_errors(run_dir(out, i) / "cycles.csv"));
+    for (int i = 0; i < batch.runs; ++i) {
+      if (!batch.failed.count(i))
+        tracks.push_back(read_position_errors(batch_run_dir(out, i) / "cycles.csv"));
     }
-    draw_localization_errors(out / "localization.png", tracks, scenario.localizer.correct_xy);
+    draw_localization_errors(out / "localization.png", tracks, batch.correct_xy);
   }
+}
+
+BatchOutcome run_batch(const ExperimentScenario& scenario, std::uint64_t base_seed, int runs,
+                       int jobs, const fs::path& out, std::ostream& log) {
+  std::vector<int> all(static_cast<std::size_t>(runs));
+  for (int i = 0; i < runs; ++i)
+    all[static_cast<std::size_t>(i)] = i;
+  auto batch = BatchSummaryInput::of(scenario, base_seed, runs);
+  const auto outcome = run_runs(scenario, base_seed, all, jobs, out, log, batch.failed,
+                                "batch " + scenario.sim.name);
+  write_batch_summary(batch, out);
+  return outcome;
+}
+
+BatchOutcome run_batch(const ExperimentScenario& scenario, std::uint64_t base_seed, int runs,
+                       int jobs, const Shard& shard, const fs::path& out, std::ostream& log) {
+  std::vector<int> mine;
+  for (int i = 0; i < runs; ++i) {
+    if (shard.has(i))
+      mine.push_back(i);
+  }
+  ShardRecord record;
+  record.batch = BatchSummaryInput::of(scenario, base_seed, runs);
+  record.shard = shard;
+  record.config = effective_config(scenario);
+  const auto outcome = run_runs(scenario, base_seed, mine, jobs, out, log, record.batch.failed,
+                                "batch " + scenario.sim.name + " shard " + shard.name());
+  record.write(out);
   return outcome;
 }
 
