@@ -54,7 +54,14 @@ const SectionSchema<RunOptions>& RunOptions::schema() {
         "none: cycles as fast as they compute; realtime: the frame of simulated time t is not "
         "handed to the controller before t seconds of wall time have passed since the first, for "
         "a controller that runs on its own clock",
-        {"none", "realtime"}}}};
+        {"none", "realtime"}},
+       {"rawlog",
+        &RunOptions::rawlog,
+        "",
+        {},
+        "also write run.rawlog, the run as an MRPT rawlog (odometry actions, sonar, infrared and "
+        "laser observations), and run_groundtruth.txt beside it; hycar run --rawlog asks for it "
+        "too"}}};
   return s;
 }
 

@@ -16,6 +16,7 @@
 #include "simrob3d/controller_plugin.h"
 #include "simrob3d/model_import.h"
 #include "simrob3d/range_sensor.h"
+#include "simrob3d/rawlog_recorder.h"
 #include "simrob3d/trajectory_driver.h"
 #include "simrob3d/world.h"
 
@@ -136,6 +137,8 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
   if (hooks.observers)
     owned = hooks.observers({env, sensors, seed, progress, telemetry_header});
   std::vector<CycleObserver*> observers;
+  if (sc.run.rawlog || hooks.rawlog)
+    owned.push_back(std::make_unique<RawlogRecorder>(sensors, sc.robot.encoder_noise));
   for (const auto& o : owned)
     observers.push_back(o.get());
 

@@ -28,6 +28,8 @@ struct RunOptions {
   // at `cycles`: a mission's runs then take as long as the mission.
   bool stop_when_finished = true;
   Pace pace = Pace::None;
+  // Also record the run as an MRPT rawlog (run.rawlog, with run_groundtruth.txt).
+  bool rawlog = false;
   static const hycar::config::SectionSchema<RunOptions>& schema();
 };
 

@@ -43,6 +43,9 @@ struct RunHooks {
   std::function<void(std::ostream&)> write_config;
   // Makes the controller of [controller] type = hycar, which the host program builds in.
   std::function<std::unique_ptr<Controller>()> builtin_controller;
+  // Record the run as an MRPT rawlog as [run] rawlog = true does, without changing the
+  // scenario (so config.ini stays the same): `hycar run --rawlog`, or one run of a batch.
+  bool rawlog = false;
 };
 
 // Observers draw their generators from module_seed(seed, kFirstObserverModule + k): the ids
@@ -51,7 +54,8 @@ inline constexpr std::uint64_t kFirstObserverModule = 5;
 
 // One run of a scenario with one seed: builds the maps, the world, the robot and its controller,
 // runs the cycles, and writes the run directory (config.ini, seed, cycles.csv, metrics.json,
-// trajectory_true.tum, trajectory_odom.tum, figure.png, and what the observers add) all at once.
+// trajectory_true.tum, trajectory_odom.tum, figure.png, run.rawlog and run_groundtruth.txt when
+// asked for, and what the observers add) all at once.
 // The same scenario and seed give byte-identical files, whatever else runs at the same time.
 class Simulation {
  public:
