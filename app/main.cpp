@@ -56,7 +56,8 @@ int run_maps(const std::string& dxf_arg, const std::string& out_arg, const cli::
 // With `run_index`, it is run N of `hycar batch`: seed base + N, and a one_per_run mission's
 // goal N mod the goal count, so that one run of a batch can be repeated alone.
 int run_scenario(const std::string& file, std::optional<std::uint64_t> seed,
-                 std::optional<int> run_index, const std::string& out_arg) {
+                 std::optional<int> run_index, const std::string& out_arg,
+                 const experiment::ExtraOutputs& extra) {
   const auto experiment_scenario =
       experiment::ExperimentScenario::load(file).for_run(run_index.value_or(0));
   const simrob3d::Scenario& scenario = experiment_scenario.sim;
@@ -67,7 +68,7 @@ int run_scenario(const std::string& file, std::optional<std::uint64_t> seed,
                            : fs::path(out_arg);
   check_directory_creatable(out);
   Progress progress("run " + scenario.name, static_cast<std::size_t>(scenario.run.cycles));
-  const auto metrics = experiment::run_scenario(experiment_scenario, s, out, &progress);
+  const auto metrics = experiment::run_scenario(experiment_scenario, s, out, &progress, extra);
   progress.finish();
   std::printf(
       "%s seed %llu: %.0f cycles, %.2f m driven, %.0f collisions, odometry drift %.3f m -> %s\n",
@@ -120,6 +121,9 @@ int main(int argc, char** argv) {
                    "repeat run N of hycar batch: seed + N, and goal N of a one_per_run mission")
       ->check(CLI::Range(0, 100000));
   run_cmd->add_option("-o,--out", run_out, "run directory (default results/<scenario>/seed-N)");
+  experiment::ExtraOutputs extra;
+  run_cmd->add_flag("--rawlog", extra.rawlog,
+                    "also write run.rawlog (MRPT rawlog) and run_groundtruth.txt");
 
   auto* batch_cmd = app.add_subcommand("batch", "Run a scenario with many seeds in parallel");
   int runs = 10, jobs = 2;
@@ -170,7 +174,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*run_cmd)
-      return run_scenario(scenario_file, seed, run_index, run_out);
+      return run_scenario(scenario_file, seed, run_index, run_out, extra);
     if (*batch_cmd)
       return run_batch(scenario_file, seed, runs, jobs, run_out);
     // With no subcommand the main job runs on the shipped arena.

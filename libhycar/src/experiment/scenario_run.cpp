@@ -43,11 +43,12 @@ simrob3d::ObserverFactory observers_for(const ExperimentScenario& sc) {
 
 simrob3d::Simulation::Metrics run_scenario(const ExperimentScenario& sc, std::uint64_t seed,
                                            const std::filesystem::path& run_dir,
-                                           hycar::Progress* progress) {
+                                           hycar::Progress* progress, const ExtraOutputs& extra) {
   simrob3d::RunHooks hooks;
   hooks.observers = observers_for(sc);
   hooks.write_config = [&sc](std::ostream& out) { sc.write(out); };
   hooks.builtin_controller = [] { return std::make_unique<BuiltinHycarController>(); };
+  hooks.rawlog = extra.rawlog;
   return simrob3d::Simulation::run(sc.sim, seed, run_dir, progress, hooks);
 }
 
