@@ -8,6 +8,7 @@ packages=(
   libmrpt-dev libeigen3-dev libopencv-dev libbox2d-dev libassimp-dev
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   catch2 libdxflib-dev nlohmann-json3-dev libcli11-dev
+  mrpt-apps
 )
 
 missing=()
