@@ -11,6 +11,8 @@ packages=(
   # The sharded-batch recipes and their tests: GNU parallel, and a single-node Slurm cluster
   # that the [slurm] test starts itself (no service is enabled or configured here).
   parallel slurmctld slurmd slurm-client
+  # rawlog-edit, which the [rawlog] test runs on a run's rawlog.
+  mrpt-apps
 )
 
 missing=()
