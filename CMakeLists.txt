@@ -31,7 +31,7 @@ find_package(mrpt-config REQUIRED)
 find_package(mrpt-io REQUIRED)
 find_package(mrpt-slam REQUIRED)
 find_package(mrpt-nav REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 # CGAL's own build-type check warns about Release on every configure; we set the type ourselves.
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL REQUIRED)

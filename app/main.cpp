@@ -56,9 +56,10 @@ int run_maps(const std::string& dxf_arg, const std::string& out_arg, const cli::
 // With `run_index`, it is run N of `hycar batch`: seed base + N, and a one_per_run mission's
 // goal N mod the goal count, so that one run of a batch can be repeated alone.
 int run_scenario(const std::string& file, std::optional<std::uint64_t> seed,
-                 std::optional<int> run_index, const std::string& out_arg) {
-  const auto experiment_scenario =
+                 std::optional<int> run_index, const std::string& out_arg, bool video) {
+  auto experiment_scenario =
       experiment::ExperimentScenario::load(file).for_run(run_index.value_or(0));
+  experiment_scenario.sim.run.video |= video;
   const simrob3d::Scenario& scenario = experiment_scenario.sim;
   const std::uint64_t s = seed.value_or(static_cast<std::uint64_t>(scenario.run.seed)) +
                           static_cast<std::uint64_t>(run_index.value_or(0));
@@ -120,6 +121,8 @@ int main(int argc, char** argv) {
                    "repeat run N of hycar batch: seed + N, and goal N of a one_per_run mission")
       ->check(CLI::Range(0, 100000));
   run_cmd->add_option("-o,--out", run_out, "run directory (default results/<scenario>/seed-N)");
+  bool video = false;
+  run_cmd->add_flag("--video", video, "also write run.mp4 ([run] video = true)");
 
   auto* batch_cmd = app.add_subcommand("batch", "Run a scenario with many seeds in parallel");
   int runs = 10, jobs = 2;
@@ -170,7 +173,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*run_cmd)
-      return run_scenario(scenario_file, seed, run_index, run_out);
+      return run_scenario(scenario_file, seed, run_index, run_out, video);
     if (*batch_cmd)
       return run_batch(scenario_file, seed, runs, jobs, run_out);
     // With no subcommand the main job runs on the shipped arena.

@@ -8,9 +8,11 @@
 #include <cstdio>
 #include <sstream>
 
+#include "figure_canvas.h"
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/staged_outputs.h"
 #include "hycar/maps/environment.h"
+#include "run_video.h"
 #include "simrob3d/scenario.h"
 #include "simrob3d/tum_line.h"
 #include "simrob3d/world.h"
@@ -55,71 +57,32 @@ void draw_figure(const fs::path& path, const hycar::maps::Environment& env, cons
                  const std::vector<TPose2D>& truth, const std::vector<TPose2D>& odom,
                  const std::vector<CycleObserver*>& observers,
                  const std::vector<std::vector<TPoint2D>>& obstacle_paths) {
-  const auto& g = env.grid;
-  const double scale = std::max(1.0, 900.0 / std::max(g.width(), g.height()));
-  const int w = static_cast<int>(g.width() * scale), h = static_cast<int>(g.height() * scale);
-  cv::Mat small(g.height(), g.width(), CV_8UC3);
-  for (int cy = 0; cy < g.height(); ++cy) {
-    for (int cx = 0; cx < g.width(); ++cx) {
-      small.at<cv::Vec3b>(g.height() - 1 - cy, cx) =
-          g.is_free(cx, cy) ? cv::Vec3b(255, 255, 255) : cv::Vec3b(90, 90, 90);
-    }
-  }
-  cv::Mat img;
-  cv::resize(small, img, cv::Size(w, h), 0, 0, cv::INTER_NEAREST);
-  auto px = [&](const TPoint2D& p) {
-    return cv::Point(static_cast<int>(std::lround((p.x - g.x_min()) / g.resolution() * scale)),
-                     static_cast<int>(std::lround(h - (p.y - g.y_min()) / g.resolution() * scale)));
-  };
+  const FigureCanvas canvas(env.grid);
+  cv::Mat img = canvas.background().clone();
   std::vector<FigureLayer> layers;
   for (const CycleObserver* o : observers) {
     for (FigureLayer& layer : o->figure_layers())
       layers.push_back(std::move(layer));
   }
-  const auto colour_of = [](const FigureLayer& l) {
-    return cv::Scalar(l.bgr[0], l.bgr[1], l.bgr[2]);
-  };
   // The layers' cells first, so that every line stays visible over them.
-  for (const FigureLayer& layer : layers) {
-    const double half = layer.cell_size / 2;
-    for (const auto& c : layer.cells) {
-      cv::rectangle(img, px({c.x - half, c.y - half}), px({c.x + half, c.y + half}),
-                    colour_of(layer), cv::FILLED);
-    }
-  }
-  // The world as it really is (it may differ from the map): its walls in red.
-  for (const auto& ring : world.walls()) {
-    std::vector<cv::Point> pts;
-    for (const auto& p : ring)
-      pts.push_back(px(p));
-    cv::polylines(img, pts, true, cv::Scalar(40, 40, 200), 1, cv::LINE_AA);
-  }
-  for (std::size_t i = 0; i < obstacle_paths.size(); ++i) {
-    std::vector<cv::Point> pts;
-    for (const auto& p : obstacle_paths[i])
-      pts.push_back(px(p));
-    cv::polylines(img, pts, false, cv::Scalar(0, 140, 255), 1, cv::LINE_AA);
-    if (!pts.empty())
-      cv::circle(img, pts.back(), 4, cv::Scalar(0, 140, 255), cv::FILLED);
+  canvas.draw_cells(img, layers);
+  canvas.draw_walls(img, world);
+  for (const auto& path : obstacle_paths) {
+    canvas.draw_polyline(img, path, false, cv::Scalar(0, 140, 255), 1);
+    if (!path.empty())
+      cv::circle(img, canvas.px(path.back()), 4, cv::Scalar(0, 140, 255), cv::FILLED);
   }
   auto path_of = [&](const std::vector<TPose2D>& poses, const cv::Scalar& colour) {
-    std::vector<cv::Point> pts;
+    std::vector<TPoint2D> points;
     for (const auto& p : poses)
-      pts.push_back(px({p.x, p.y}));
-    cv::polylines(img, pts, false, colour, 2, cv::LINE_AA);
+      points.push_back({p.x, p.y});
+    canvas.draw_polyline(img, points, false, colour, 2);
   };
   path_of(odom, cv::Scalar(0, 180, 240));
   path_of(truth, cv::Scalar(200, 80, 0));
   std::vector<std::string> legend{"true path (blue)", "odometry (yellow)"};
+  canvas.draw_lines(img, layers);
   for (const FigureLayer& layer : layers) {
-    for (const auto& line : layer.lines) {
-      std::vector<cv::Point> pts;
-      for (const auto& p : line)
-        pts.push_back(px(p));
-      cv::polylines(img, pts, false, colour_of(layer), 1, cv::LINE_AA);
-    }
-    for (const auto& p : layer.markers)
-      cv::drawMarker(img, px(p), colour_of(layer), cv::MARKER_CROSS, 14, 2);
     if (!layer.label.empty())
       legend.push_back(layer.label);
   }
@@ -127,16 +90,15 @@ void draw_figure(const fs::path& path, const hycar::maps::Environment& env, cons
   for (const CycleObserver* o : observers) {
     const auto poses = o->figure_dots();
     for (const auto& p : poses)
-      cv::circle(img, px({p.x, p.y}), 1, cv::Scalar(180, 0, 180), cv::FILLED, cv::LINE_AA);
+      cv::circle(img, canvas.px({p.x, p.y}), 1, cv::Scalar(180, 0, 180), cv::FILLED, cv::LINE_AA);
     if (!poses.empty())
       legend.push_back(o->figure_label());
   }
   if (!truth.empty())
-    cv::circle(img, px({truth.front().x, truth.front().y}), 5, cv::Scalar(0, 160, 0), cv::FILLED);
-  for (const auto& c : world.collisions()) {
-    const cv::Point p = px(c.where);
-    cv::drawMarker(img, p, cv::Scalar(0, 0, 255), cv::MARKER_TILTED_CROSS, 12, 2);
-  }
+    cv::circle(img, canvas.px({truth.front().x, truth.front().y}), 5, cv::Scalar(0, 160, 0),
+               cv::FILLED);
+  for (const auto& c : world.collisions())
+    cv::drawMarker(img, canvas.px(c.where), cv::Scalar(0, 0, 255), cv::MARKER_TILTED_CROSS, 12, 2);
   legend.push_back("world walls (red)");
   legend.push_back("obstacles (orange)");
   draw_legend(img, legend);
@@ -219,7 +181,7 @@ void RunRecorder::record(const CycleRecord& c, const std::string& observer_cells
 void RunRecorder::write(const fs::path& run_dir, const Scenario& sc, std::uint64_t seed,
                         const std::string& controller, const std::map<std::string, double>& m,
                         double wall_s, const hycar::maps::Environment& env, const World& world,
-                        const std::string& config) const {
+                        const std::string& config, RunVideo* video) const {
   nlohmann::json j;
   j["scenario"] = sc.file;
   j["seed"] = seed;
@@ -254,6 +216,8 @@ void RunRecorder::write(const fs::path& run_dir, const Scenario& sc, std::uint64
       o->write_files(dir);
     hycar::write_atomically(dir / "timing.json", [&](std::ostream& o) { o << timing.str(); });
     draw_figure(dir / "figure.png", env, world, truth_, odom_path_, observers_, obstacle_paths_);
+    if (video)
+      video->finish_into(dir);
     // Last, so that a run directory with metrics.json is a finished run.
     hycar::write_atomically(dir / "metrics.json", [&](std::ostream& o) { o << j.dump(1) << "\n"; });
   });

@@ -21,13 +21,14 @@ struct Environment;
 
 namespace simrob3d {
 
+class RunVideo;
 class World;
 struct Scenario;
 
 // The record of one run: cycles.csv (the host's columns, the controller's, each observer's, then
 // every reading), the controller's trace,
-// the true and odometry trajectories, the figure, metrics.json and timing.json, written together
-// into the run directory or not at all.
+// the true and odometry trajectories, the figure, metrics.json and timing.json, and the video
+// when there is one, written together into the run directory or not at all.
 class RunRecorder {
  public:
   // `telemetry_header`: the controller's own columns (comma-separated, empty for none), which
@@ -48,7 +49,7 @@ class RunRecorder {
   void write(const std::filesystem::path& run_dir, const Scenario& scenario, std::uint64_t seed,
              const std::string& controller, const std::map<std::string, double>& metrics,
              double wall_s, const hycar::maps::Environment& env, const World& world,
-             const std::string& config) const;
+             const std::string& config, RunVideo* video) const;
 
  private:
   const std::vector<RangeSensorSpec>& sensors_;

@@ -54,7 +54,18 @@ const SectionSchema<RunOptions>& RunOptions::schema() {
         "none: cycles as fast as they compute; realtime: the frame of simulated time t is not "
         "handed to the controller before t seconds of wall time have passed since the first, for "
         "a controller that runs on its own clock",
-        {"none", "realtime"}}}};
+        {"none", "realtime"}},
+       {"video",
+        &RunOptions::video,
+        "",
+        {},
+        "also write run.mp4: the map, the world, the robot, its sonar cones and what the "
+        "observers draw (plans, overlay cells, estimate, sequencer state); hycar run --video sets "
+        "it"},
+       {"video_period_cycles", &RunOptions::video_period_cycles, "", Range::between(1, 1e6),
+        "cycles per video frame"},
+       {"video_fps", &RunOptions::video_fps, "", Range::between(1, 120),
+        "video frames per second of playback"}}};
   return s;
 }
 

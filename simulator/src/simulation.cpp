@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <thread>
@@ -12,6 +13,7 @@
 #include "hycar/core/progress.h"
 #include "hycar/maps/environment.h"
 #include "run_recorder.h"
+#include "run_video.h"
 #include "simrob3d/clearance.h"
 #include "simrob3d/controller_plugin.h"
 #include "simrob3d/model_import.h"
@@ -140,6 +142,9 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
     observers.push_back(o.get());
 
   RunRecorder recorder(sensors, observers, world, sc.obstacles.size(), telemetry_header);
+  std::optional<RunVideo> video;
+  if (sc.run.video)
+    video.emplace(sc, env.grid, sensors, observers);
   std::vector<SR3_Reading> readings;
   Motion odom{};
   std::size_t bumps_seen = 0;
@@ -180,6 +185,8 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
     if (!std::isfinite(command.speed) || !std::isfinite(command.turn)) {
       throw ControllerError(controller->name(), static_cast<uint64_t>(cycle), "non-finite command");
     }
+    if (video)
+      video->add(record, world);
     const Motion motion = kinematics->advance(command, dt, actuators);
     world.step(motion, dt);
     odom = kinematics->odometry(motion, encoders);
@@ -214,7 +221,8 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
   m["driver_uses_ground_truth"] = sc.controller.type == ControllerType::Trajectory ? 1.0 : 0.0;
   for (const CycleObserver* o : observers)
     o->add_metrics(m);
-  recorder.write(run_dir, sc, seed, controller->name(), m, wall_s, env, world, config.str());
+  recorder.write(run_dir, sc, seed, controller->name(), m, wall_s, env, world, config.str(),
+                 video ? &*video : nullptr);
   return m;
 }
 

@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "simrob3d/controller_api.h"
@@ -37,6 +38,15 @@ struct FigureLayer {
   std::string label;  // for the legend
 };
 
+// What an observer adds to one frame of the run's video ([run] video), as of the cycle it last
+// observed: layers drawn over the world as it stands then, lines for the frame's caption, and
+// which of that cycle's readings its localizer's distance filter left out.
+struct FrameDrawing {
+  std::vector<FigureLayer> layers;
+  std::vector<std::string> captions;
+  std::vector<std::pair<int, int>> left_out;  // (sensor id, beam)
+};
+
 // Something that watches a run without steering it, such as a localizer scored against ground
 // truth in the Table 1 runs. It sees every cycle once the controller has answered and adds to
 // the run's record: columns of cycles.csv, metrics, files and dots on the figure.
@@ -55,6 +65,8 @@ class CycleObserver {
   virtual std::string figure_label() const = 0;
   // Further layers drawn under the dots: plans, goals, map cells.
   virtual std::vector<FigureLayer> figure_layers() const { return {}; }
+  // Adds to the video frame of the cycle just observed; asked only when the run has a video.
+  virtual void draw_frame(FrameDrawing& /*frame*/) const {}
 };
 
 }  // namespace simrob3d

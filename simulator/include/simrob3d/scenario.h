@@ -28,6 +28,10 @@ struct RunOptions {
   // at `cycles`: a mission's runs then take as long as the mission.
   bool stop_when_finished = true;
   Pace pace = Pace::None;
+  // Also write run.mp4: a top-down frame every video_period_cycles cycles, played at video_fps.
+  bool video = false;
+  int video_period_cycles = 10;
+  int video_fps = 20;
   static const hycar::config::SectionSchema<RunOptions>& schema();
 };
 

@@ -51,7 +51,8 @@ inline constexpr std::uint64_t kFirstObserverModule = 5;
 
 // One run of a scenario with one seed: builds the maps, the world, the robot and its controller,
 // runs the cycles, and writes the run directory (config.ini, seed, cycles.csv, metrics.json,
-// trajectory_true.tum, trajectory_odom.tum, figure.png, and what the observers add) all at once.
+// trajectory_true.tum, trajectory_odom.tum, figure.png, run.mp4 with [run] video, and what the
+// observers add) all at once.
 // The same scenario and seed give byte-identical files, whatever else runs at the same time.
 class Simulation {
  public:
