@@ -1,5 +1,6 @@
 #include "hycar/experiment/localization_observer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -24,8 +25,10 @@ LocalizationObserver::LocalizationObserver(const ExperimentScenario& sc,
   RobotModel robot;
   robot.mounts = abi::mounts_from_abi(infos.data(), static_cast<int>(infos.size()));
   mounts_ = hycar::localizer::mounts_of(robot);
-  for (std::size_t i = 0; i < robot.mounts.size(); ++i)
+  for (std::size_t i = 0; i < robot.mounts.size(); ++i) {
     mount_of_[{robot.mounts[i].sensor, robot.mounts[i].beam}] = static_cast<int>(i);
+    reading_of_.emplace_back(robot.mounts[i].sensor, robot.mounts[i].beam);
+  }
   try {
     localizer_ = std::make_unique<hycar::localizer::Localizer>(sc.localizer, sc.sonar_model, grid,
                                                                mounts_, seed);
@@ -64,6 +67,38 @@ void LocalizationObserver::observe(const CycleRecord& c, std::string& cells) {
       est.particles, est.filtered.size(), est.renewed, est.relocalizing ? 1 : 0);
   cells += buf;
   tum_ += simrob3d::tum_line(frame.time, e.pose);
+}
+
+void LocalizationObserver::draw_frame(simrob3d::FrameDrawing& frame) const {
+  // Every n-th particle, so that a frame shows the cloud's shape without a thousand dots.
+  constexpr std::size_t kShown = 250;
+  const auto& pdf = localizer_->particles();
+  const std::size_t count = pdf.particlesCount();
+  simrob3d::FigureLayer particles, estimate;
+  for (std::size_t i = 0; i < count; i += std::max<std::size_t>(1, count / kShown)) {
+    const auto p = pdf.getParticlePose(i);
+    particles.cells.push_back({p.x, p.y});
+  }
+  particles.cell_size = 0.01;
+  particles.bgr[0] = 230;
+  particles.bgr[1] = 130;
+  particles.bgr[2] = 230;
+  const auto& state = localizer_->state();
+  const auto& e = state.estimate.pose;
+  estimate.markers.push_back({e.x, e.y});
+  estimate.lines.push_back(
+      {{e.x, e.y}, {e.x + 0.1 * std::cos(e.phi), e.y + 0.1 * std::sin(e.phi)}});
+  estimate.bgr[0] = estimate.bgr[2] = 180;
+  frame.layers.push_back(std::move(particles));
+  frame.layers.push_back(std::move(estimate));
+  for (const auto& f : state.filtered)
+    frame.left_out.push_back(reading_of_.at(static_cast<std::size_t>(f.sensor_id)));
+  char line[160];
+  std::snprintf(line, sizeof line,
+                "localizer: %d particles, error %.3f m, certainty %.2f, %zu readings left out, %s",
+                state.particles, score_->last_error_xy(), state.estimate.certainty,
+                state.filtered.size(), state.localized ? "localized" : "not localized");
+  frame.captions.push_back(line);
 }
 
 void LocalizationObserver::add_metrics(std::map<std::string, double>& metrics) const {

@@ -15,7 +15,8 @@ namespace {
 
 constexpr const char* kNeeded[] = {
     "est_x",   "est_y",     "est_theta",    "certainty", "dispersion_xy", "dispersion_theta",
-    "grouped", "localized", "relocalizing", "goal",      "goals_reached", "replans"};
+    "grouped", "localized", "relocalizing", "goal",      "goals_reached", "replans",
+    "state",   "active",    "command_by",   "target_x",  "target_y"};
 
 std::vector<std::string_view> split(std::string_view text) {
   std::vector<std::string_view> out;
@@ -133,6 +134,55 @@ std::vector<simrob3d::FigureLayer> NavigationObserver::figure_layers() const {
   return {held, standing, first, again, goals};
 }
 
+void NavigationObserver::draw_frame(simrob3d::FrameDrawing& frame) const {
+  simrob3d::FigureLayer standing, earlier, current, goal, estimate;
+  for (const auto& c : overlay_.cells())
+    standing.cells.push_back(overlay_.centre(c));
+  standing.cell_size = overlay_.resolution();
+  standing.bgr[1] = 80;
+  standing.bgr[2] = 170;
+  // The plan answered last, and the plans to its goal before it: the re-plans' history.
+  if (!plans_.empty()) {
+    const Plan& now = plans_.back();
+    for (std::size_t i = 0; i + 1 < plans_.size(); ++i) {
+      if (plans_[i].goal_x == now.goal_x && plans_[i].goal_y == now.goal_y)
+        earlier.lines.push_back(plans_[i].points);
+    }
+    current.lines.push_back(now.points);
+    goal.markers.push_back({now.goal_x, now.goal_y});
+  }
+  earlier.bgr[0] = 220;
+  earlier.bgr[1] = 200;
+  current.bgr[1] = 150;
+  current.markers.push_back(target_);
+  goal.bgr[2] = 220;
+  const auto& e = estimate_.pose;
+  std::vector<mrpt::math::TPoint2D> heading{{e.x, e.y}};
+  heading.push_back({e.x + 0.1 * std::cos(e.phi), e.y + 0.1 * std::sin(e.phi)});
+  estimate.lines.push_back(heading);
+  std::vector<mrpt::math::TPoint2D> dispersion;
+  constexpr int kSides = 24;
+  for (int k = 0; k <= kSides; ++k) {
+    const double a = 2 * M_PI * k / kSides;
+    dispersion.push_back(
+        {e.x + estimate_.dispersion_xy * std::cos(a), e.y + estimate_.dispersion_xy * std::sin(a)});
+  }
+  estimate.lines.push_back(dispersion);
+  estimate.markers.push_back({e.x, e.y});
+  estimate.bgr[0] = estimate.bgr[2] = 180;
+  for (auto* layer : {&standing, &earlier, &current, &goal, &estimate})
+    frame.layers.push_back(std::move(*layer));
+  char line[256];
+  std::snprintf(line, sizeof line, "sequencer %s, goal %d of %d, %d reached, %g re-plans",
+                state_.c_str(), std::min(current_goal_ + 1, goals_), goals_, reached_, replans_);
+  frame.captions.push_back(line);
+  frame.captions.push_back("behaviours " + active_ + ", command by " + command_by_);
+  std::snprintf(line, sizeof line, "estimate: error %.3f m, certainty %.2f, dispersion %.3f m, %s",
+                score_.last_error_xy(), estimate_.certainty, estimate_.dispersion_xy,
+                localized_ ? "localized" : "not localized");
+  frame.captions.push_back(line);
+}
+
 void NavigationObserver::observe(const simrob3d::CycleRecord& c, std::string& cells) {
   read_trace(c.trace);
   fields_ = split(c.telemetry);
@@ -146,6 +196,12 @@ void NavigationObserver::observe(const simrob3d::CycleRecord& c, std::string& ce
   state.localized = col("localized") != 0;
   state.relocalizing = col("relocalizing") != 0;
   score_.add(c.cycle, state, c.truth);
+  estimate_ = state.estimate;
+  localized_ = state.localized;
+  state_ = fields_[columns_.at("state")];
+  active_ = fields_[columns_.at("active")];
+  command_by_ = fields_[columns_.at("command_by")];
+  target_ = {col("target_x"), col("target_y")};
   estimates_.push_back(state.estimate.pose);
   const double time = c.frame->time;
   tum_ += simrob3d::tum_line(time, state.estimate.pose);

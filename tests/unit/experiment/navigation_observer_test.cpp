@@ -159,3 +159,28 @@ TEST_CASE("Overlay trace: lines carry what entered and left, and rebuild the ove
     return !l.cells.empty() && l.label.find("overlay") != std::string::npos;
   }));
 }
+
+TEST_CASE("Video frame: the overlay's cells as they stand, and the sequencer as text",
+          "[experiment][video]") {
+  const maps::GridMap grid = test::grid_of(test::l_room(), 0.02, 0.04);
+  ObstacleOverlay overlay(grid);
+  Trace trace(overlay);
+  trace.publish();
+  overlay.add_disc({1.20, 0.25}, 0.05);
+  trace.publish();
+  overlay.clear();
+  overlay.add_disc({0.50, 0.20}, 0.03);
+  trace.publish();
+  simrob3d::FrameDrawing frame;
+  trace.observer().draw_frame(frame);
+  // The second disc only: a frame shows the overlay of its cycle, not every cell it ever held.
+  Cells drawn;
+  for (const auto& l : frame.layers) {
+    for (const auto& p : l.cells)
+      drawn.insert({grid.cell_x(p.x), grid.cell_y(p.y)});
+  }
+  CHECK(drawn == cells_of(overlay));
+  REQUIRE(frame.captions.size() == 3);
+  CHECK_THAT(frame.captions[0], Catch::Matchers::Contains("sequencer 0, goal 1 of 1"));
+  CHECK(frame.left_out.empty());
+}

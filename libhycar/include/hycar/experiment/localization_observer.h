@@ -36,11 +36,15 @@ class LocalizationObserver final : public simrob3d::CycleObserver {
   void write_files(const std::filesystem::path& dir) const override;
   std::vector<mrpt::math::TPose2D> figure_dots() const override { return estimates_; }
   std::string figure_label() const override { return "estimate (magenta)"; }
+  // The video frame's: a subsample of the particles, the estimate and the readings the distance
+  // filter left out.
+  void draw_frame(simrob3d::FrameDrawing& frame) const override;
 
  private:
   // One localizer mount per sonar, infrared sensor and laser beam, in frame order.
   std::vector<hycar::localizer::RangeSensorMount> mounts_;
   std::map<std::pair<int, int>, int> mount_of_;  // (sensor id, beam) -> mount id
+  std::vector<std::pair<int, int>> reading_of_;  // mount id -> (sensor id, beam)
   std::unique_ptr<hycar::localizer::Localizer> localizer_;
   std::unique_ptr<hycar::experiment::LocalizationScore> score_;
   std::vector<mrpt::math::TPose2D> estimates_;

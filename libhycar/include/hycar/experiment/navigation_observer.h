@@ -32,6 +32,9 @@ class NavigationObserver final : public simrob3d::CycleObserver {
   // From the controller's trace: the goals, each goal's first plan and its re-plans, the cells
   // the obstacle overlay held at some cycle and those it holds at the end.
   std::vector<simrob3d::FigureLayer> figure_layers() const override;
+  // The video frame's: the overlay's cells now, the plans to the current goal, the estimate with
+  // its dispersion (the particles do not cross the ABI), and the sequencer's state as text.
+  void draw_frame(simrob3d::FrameDrawing& frame) const override;
 
  private:
   double number(std::size_t column) const;
@@ -56,6 +59,11 @@ class NavigationObserver final : public simrob3d::CycleObserver {
   double replans_ = 0;
   bool have_last_ = false;
   mrpt::math::TPose2D last_truth_;
+  // The last cycle's sequencer and localizer, for the video's caption.
+  std::string state_, active_, command_by_;
+  mrpt::math::TPoint2D target_;
+  localizer::PoseEstimate estimate_;
+  bool localized_ = false;
   double last_turn_ = 0;
   // From the trace: each plan request's goal, and the plans in order with whether each is the
   // first for its goal.
