@@ -60,9 +60,10 @@ int run_maps(const std::string& dxf_arg, const std::string& out_arg, const cli::
 // goal N mod the goal count, so that one run of a batch can be repeated alone.
 int run_scenario(const std::string& file, std::optional<std::uint64_t> seed,
                  std::optional<int> run_index, const std::string& out_arg,
-                 const experiment::ExtraOutputs& extra) {
-  const auto experiment_scenario =
+                 const experiment::ExtraOutputs& extra, bool video) {
+  auto experiment_scenario =
       experiment::ExperimentScenario::load(file).for_run(run_index.value_or(0));
+  experiment_scenario.sim.run.video |= video;
   const simrob3d::Scenario& scenario = experiment_scenario.sim;
   const std::uint64_t s = seed.value_or(static_cast<std::uint64_t>(scenario.run.seed)) +
                           static_cast<std::uint64_t>(run_index.value_or(0));
@@ -157,6 +158,8 @@ int main(int argc, char** argv) {
   experiment::ExtraOutputs extra;
   run_cmd->add_flag("--rawlog", extra.rawlog,
                     "also write run.rawlog (MRPT rawlog) and run_groundtruth.txt");
+  bool video = false;
+  run_cmd->add_flag("--video", video, "also write run.mp4 ([run] video = true)");
 
   auto* batch_cmd = app.add_subcommand("batch", "Run a scenario with many seeds in parallel");
   int runs = 10, jobs = 2;
@@ -229,7 +232,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*run_cmd)
-      return run_scenario(scenario_file, seed, run_index, run_out, extra);
+      return run_scenario(scenario_file, seed, run_index, run_out, extra, video);
     if (*batch_cmd)
       return run_batch(scenario_file, seed, runs, jobs, shard, run_out);
     if (*merge_cmd)

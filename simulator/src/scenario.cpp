@@ -61,7 +61,18 @@ const SectionSchema<RunOptions>& RunOptions::schema() {
         {},
         "also write run.rawlog, the run as an MRPT rawlog (odometry actions, sonar, infrared and "
         "laser observations), and run_groundtruth.txt beside it; hycar run --rawlog asks for it "
-        "too"}}};
+        "too"},
+       {"video",
+        &RunOptions::video,
+        "",
+        {},
+        "also write run.mp4: the map, the world, the robot, its sonar cones and what the "
+        "observers draw (plans, overlay cells, estimate, sequencer state); hycar run --video sets "
+        "it"},
+       {"video_period_cycles", &RunOptions::video_period_cycles, "", Range::between(1, 1e6),
+        "cycles per video frame"},
+       {"video_fps", &RunOptions::video_fps, "", Range::between(1, 120),
+        "video frames per second of playback"}}};
   return s;
 }
 

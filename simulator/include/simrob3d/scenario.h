@@ -30,6 +30,10 @@ struct RunOptions {
   Pace pace = Pace::None;
   // Also record the run as an MRPT rawlog (run.rawlog, with run_groundtruth.txt).
   bool rawlog = false;
+  // Also write run.mp4: a top-down frame every video_period_cycles cycles, played at video_fps.
+  bool video = false;
+  int video_period_cycles = 10;
+  int video_fps = 20;
   static const hycar::config::SectionSchema<RunOptions>& schema();
 };
 

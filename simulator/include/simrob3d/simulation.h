@@ -55,7 +55,7 @@ inline constexpr std::uint64_t kFirstObserverModule = 5;
 // One run of a scenario with one seed: builds the maps, the world, the robot and its controller,
 // runs the cycles, and writes the run directory (config.ini, seed, cycles.csv, metrics.json,
 // trajectory_true.tum, trajectory_odom.tum, figure.png, run.rawlog and run_groundtruth.txt when
-// asked for, and what the observers add) all at once.
+// asked for, run.mp4 with [run] video, and what the observers add) all at once.
 // The same scenario and seed give byte-identical files, whatever else runs at the same time.
 class Simulation {
  public:
