@@ -7,6 +7,8 @@ namespace {
 
 bool forbids(const Proposal& veto, const Command& c) {
   switch (veto.vetoes) {
+    case Motion::None:
+      return false;
     case Motion::Any:
       return true;
     case Motion::Forward:
@@ -17,13 +19,21 @@ bool forbids(const Proposal& veto, const Command& c) {
   return true;
 }
 
-// The behaviours' choice, then the first engaged veto that forbids it.
+// The behaviours' choice, then the first engaged veto that forbids it: its own command, or the
+// choice with the turn its sweep allows.
 Arbitration guarded(const std::vector<Proposal>& proposals, Arbitration choice) {
   choice.wanted = choice.command;
   for (std::size_t i = 0; i < proposals.size(); ++i) {
     const Proposal& p = proposals[i];
-    if (p.engaged && p.veto && forbids(p, choice.command)) {
+    if (!p.engaged || !p.veto)
+      continue;
+    if (forbids(p, choice.command)) {
       choice.command = p.command;
+      choice.winner = static_cast<int>(i);
+      return choice;
+    }
+    if (p.sweep && p.sweep->closes_in(choice.command)) {
+      choice.command = p.sweep->nearest_safe(choice.command);
       choice.winner = static_cast<int>(i);
       return choice;
     }

@@ -98,6 +98,11 @@ const config::SectionSchema<VitalOptions>& VitalOptions::schema() {
            "stop: halt before a reading this close to the footprint in the direction of travel"},
           {"stop_sector_deg", &O::stop_sector_deg, "deg", Range::between(1, 90),
            "stop: half-width of the sector ahead whose readings count"},
+          {"stop_sweep_s", &O::stop_sweep_s, "s", Range::at_least(0),
+           "stop: a command's arc over this time must not swing the footprint into an echo "
+           "within stop_sweep_margin of it (0: the sides are not watched)"},
+          {"stop_sweep_margin", &O::stop_sweep_margin, "m", Range::above(0),
+           "stop: echoes this close to the footprint narrow a turn that would swing into them"},
           {"target_speed", &O::target_speed, "m/s", Range::above(0),
            "move to target: cruise speed (capped at the robot's)"},
           {"target_slow_distance", &O::target_slow_distance, "m", Range::above(0),
@@ -131,8 +136,9 @@ std::unique_ptr<Behaviour> make_behaviour(BehaviourKind kind, const VitalOptions
                                           std::uint64_t seed) {
   switch (kind) {
     case BehaviourKind::Stop:
-      return std::make_unique<StopBehaviour>(StopBehaviour::Options{
-          o.stop_safety_distance, o.stop_sector_deg * std::numbers::pi / 180});
+      return std::make_unique<StopBehaviour>(
+          StopBehaviour::Options{o.stop_safety_distance, o.stop_sector_deg * std::numbers::pi / 180,
+                                 o.stop_sweep_s, o.stop_sweep_margin});
     case BehaviourKind::Wander: {
       WanderBehaviour::Options w;
       w.cruise_speed = o.wander_speed;

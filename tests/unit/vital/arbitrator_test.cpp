@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "hycar/vital/arbitrator.h"
+#include "support/ring_robot.h"
 
 using hycar::vital::Arbitration;
 using hycar::vital::Arbitrator;
@@ -80,5 +81,24 @@ TEST_CASE("arbitrator: a veto of forward motion lets the robot back away", "[vit
     CHECK(ahead.command.speed == 0.0);
     CHECK(ahead.winner == 0);
     CHECK(ahead.wanted.speed == 0.1);  // what was asked, for the go-back behaviour's stall check
+  }
+}
+
+TEST_CASE("arbitrator: a veto's sweep narrows the turn, and only when it closes in", "[vital]") {
+  const hycar::RobotModel robot = hycar::test::ring_robot();
+  Proposal beside = engaged(0, 0, 1, true);
+  beside.vetoes = hycar::vital::Motion::None;
+  beside.sweep = std::make_shared<const hycar::vital::FootprintSweep>(
+      robot, std::vector<mrpt::math::TPoint2D>{{-0.04, 0.04}, {-0.03, 0.04}}, 0.03, 0.5);
+  for (const FusionRule rule : {FusionRule::Priority, FusionRule::WeightedSum}) {
+    const auto a = Arbitrator::create(rule);
+    const auto right = a->decide({beside, engaged(0.05, -0.6)});
+    CHECK(right.winner == 0);
+    CHECK(right.command.speed == 0.05);
+    CHECK(right.command.turn > -0.6);
+    CHECK(right.wanted.turn == -0.6);
+    const auto straight = a->decide({beside, engaged(0.05, 0.0)});
+    CHECK(straight.winner == 1);
+    CHECK(straight.command.speed == 0.05);
   }
 }

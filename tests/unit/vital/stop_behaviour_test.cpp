@@ -80,3 +80,24 @@ TEST_CASE("stop: readings of unknown sensors and max-range readings are ignored"
   frame.readings = {{99, 0, 0.01}, {0, 0, 1.0}, {0, 3, 0.01}};
   CHECK_FALSE(stop.propose(frame, {robot, {0.1, 0}, {}, {}}).engaged);
 }
+
+TEST_CASE("stop: an obstacle beside the robot narrows a turn that would swing into it", "[vital]") {
+  const RobotModel robot = hycar::test::ring_robot();
+  StopBehaviour stop({.safety_distance = 0.03});
+  // A wall 1.5 cm left of the footprint's side, along the whole robot.
+  SensorFrame frame;
+  for (const auto& m : robot.mounts) {
+    const double s = std::sin(m.theta);
+    const double r = s > 0.3 ? (0.045 - m.y) / s : m.max_range;
+    frame.readings.push_back({m.sensor, m.beam, std::min(r, m.max_range)});
+  }
+  const auto beside = stop.propose(frame, {robot, {0.05, -0.6}, {}, {}});
+  REQUIRE(beside.engaged);
+  CHECK(beside.vetoes == vital::Motion::None);
+  REQUIRE(beside.sweep);
+  CHECK(beside.sweep->closes_in({0.05, -0.6}));
+  CHECK_FALSE(beside.sweep->closes_in({0.05, 0}));
+  // Without the sweep, the sides are not watched.
+  StopBehaviour ahead_only({.safety_distance = 0.03, .sweep_horizon = 0});
+  CHECK_FALSE(ahead_only.propose(frame, {robot, {0.05, -0.6}, {}, {}}).engaged);
+}

@@ -23,6 +23,8 @@ struct VitalOptions {
   FusionRule fusion = FusionRule::Priority;
   double stop_safety_distance = StopBehaviour::Options{}.safety_distance;
   double stop_sector_deg = 34.4;
+  double stop_sweep_s = StopBehaviour::Options{}.sweep_horizon;
+  double stop_sweep_margin = StopBehaviour::Options{}.sweep_margin;
   double target_speed = MoveToTargetBehaviour::Options{}.cruise_speed;
   double target_slow_distance = MoveToTargetBehaviour::Options{}.slow_distance;
   double wander_speed = WanderBehaviour::Options{}.cruise_speed;
