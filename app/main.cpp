@@ -1,3 +1,4 @@
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -100,6 +101,10 @@ int main(int argc, char** argv) {
       "simulator.",
       "hycar"};
   app.require_subcommand(0, 1);
+  bool no_table_cache = false;
+  app.add_flag("--no-table-cache", no_table_cache,
+               "build expected-range tables afresh: [localizer] table_cache = user keeps none "
+               "(sets HYCAR_TABLE_CACHE=off)");
 
   auto* maps_cmd = app.add_subcommand(
       "maps", "Convert a DXF blueprint into grid and topological maps, with pictures");
@@ -149,6 +154,8 @@ int main(int argc, char** argv) {
   auto* plan_batch_cmd = cli::add_plan_batch_command(app, plan_batch_args);
 
   return cli::run(argc, argv, app, [&]() -> int {
+    if (no_table_cache)
+      ::setenv("HYCAR_TABLE_CACHE", "off", 1);
     if (*localize_cmd)
       return cli::run_localize(localize_args);
     if (*plan_cmd)

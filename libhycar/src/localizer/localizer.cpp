@@ -11,6 +11,7 @@
 
 #include "hycar/core/input_error.h"
 #include "hycar/localizer/expected_range_table.h"
+#include "hycar/localizer/table_cache.h"
 #include "hycar/maps/grid_map.h"
 
 namespace hycar::localizer {
@@ -51,7 +52,7 @@ ObservationModel::OracleFactory table_factory(const LocalizerOptions& o, const m
   const auto cap =
       static_cast<std::size_t>(o.table_max_memory_mib * 1048576.0 / static_cast<double>(kinds));
   const int headings = o.table_headings;
-  const std::filesystem::path cache = o.table_cache_dir;
+  const std::filesystem::path cache = table_cache_directory(o);
   return [&grid, cap, headings, cache](double aperture, double, double max_range) {
     return ExpectedRangeTable::shared(grid, aperture, max_range, headings, cap, cache);
   };

@@ -28,6 +28,8 @@ LocalizerOptions::Pose LocalizerOptions::initial_pose() const {
 }
 
 void LocalizerOptions::validate() const {
+  if (table_cache == TableCacheMode::Dir && table_cache_dir.empty())
+    reject("table_cache_dir", "table_cache = dir needs the directory");
   if (particles < 1 || particles > kMaxParticles)
     reject("particles", "must be in [1, " + std::to_string(kMaxParticles) + "], got " +
                             std::to_string(particles));
@@ -218,12 +220,20 @@ const config::SectionSchema<LocalizerOptions>& LocalizerOptions::schema() {
            "headings of the expected-range tables"},
           {"table_max_memory_mib", &O::table_max_memory_mib, "MiB", Range::above(0),
            "memory cap for the expected-range tables; coarser tables are built to fit"},
+          {"table_cache",
+           config::enum_member<&O::table_cache>(),
+           "",
+           {},
+           "where expected-range tables are kept between runs (a large map's take tens of "
+           "seconds to build): user: $XDG_CACHE_HOME/hycar, else ~/.cache/hycar, unless the "
+           "environment sets HYCAR_TABLE_CACHE=off (hycar --no-table-cache); off: nowhere; dir: "
+           "table_cache_dir",
+           {"user", "off", "dir"}},
           {"table_cache_dir",
            &O::table_cache_dir,
            "",
            {},
-           "directory that keeps expected-range tables between runs, relative to the working "
-           "directory; empty: none (a large map's tables take tens of seconds to build)"},
+           "with table_cache = dir: the directory, relative to the working directory"},
           {"correct_xy", &O::correct_xy, "m", Range::above(0),
            "scoring: an estimate within this distance of the truth..."},
           {"correct_heading_deg", &O::correct_heading_deg, "deg", Range::above(0),

@@ -13,6 +13,7 @@
 #include "hycar/core/progress.h"
 #include "hycar/core/staged_outputs.h"
 #include "hycar/localizer/expected_range_table.h"
+#include "hycar/localizer/table_cache.h"
 #include "hycar/localizer/localizer.h"
 #include "hycar/localizer/rawlog_map.h"
 #include "hycar/localizer/rawlog_reader.h"
@@ -55,7 +56,7 @@ ObservationModel::OracleFactory oracle_factory(const RawlogJob& job, const maps:
   const auto cap = static_cast<std::size_t>(job.localizer.table_max_memory_mib * 1048576.0 /
                                             std::max(tables, 1));
   const int headings = job.localizer.table_headings;
-  const std::filesystem::path cache = job.localizer.table_cache_dir;
+  const std::filesystem::path cache = table_cache_directory(job.localizer);
   return [&grid, &built, ray_cast, cap, headings, cache](
              double aperture, double, double max_range) -> std::shared_ptr<const RangeOracle> {
     if (ray_cast && aperture == 0) {

@@ -1,6 +1,7 @@
 #include "hycar/localizer/table_cache.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -9,6 +10,7 @@
 
 #include "hycar/core/atomic_file.h"
 #include "hycar/localizer/expected_range_table.h"
+#include "hycar/localizer/localizer_options.h"
 #include "hycar/maps/grid_map.h"
 
 namespace hycar::localizer {
@@ -19,7 +21,36 @@ std::uint64_t mix(std::uint64_t h, const T& value) {
   return TableCache::digest(&value, sizeof value, h);
 }
 
+// A directory from the environment, when the variable holds an absolute path (the XDG base
+// directory specification says a relative one is to be ignored).
+std::filesystem::path from_environment(const char* variable) {
+  const char* value = std::getenv(variable);
+  if (value == nullptr || *value == '\0')
+    return {};
+  const std::filesystem::path p(value);
+  return p.is_absolute() ? p : std::filesystem::path();
+}
+
 }  // namespace
+
+std::filesystem::path table_cache_directory(const LocalizerOptions& options) {
+  switch (options.table_cache) {
+    case TableCacheMode::Off:
+      return {};
+    case TableCacheMode::Dir:
+      return options.table_cache_dir;
+    case TableCacheMode::User:
+      break;
+  }
+  const char* off = std::getenv("HYCAR_TABLE_CACHE");
+  if (off != nullptr && std::strcmp(off, "off") == 0)
+    return {};
+  if (const auto xdg = from_environment("XDG_CACHE_HOME"); !xdg.empty())
+    return xdg / "hycar";
+  if (const auto home = from_environment("HOME"); !home.empty())
+    return home / ".cache" / "hycar";
+  return {};
+}
 
 std::uint64_t TableCache::digest(const void* data, std::size_t size, std::uint64_t h) {
   constexpr std::uint64_t kPrime = 1099511628211ull;

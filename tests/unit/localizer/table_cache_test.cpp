@@ -5,13 +5,18 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <cstdlib>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <sstream>
+#include <string>
 #include <vector>
 
+#include "hycar/core/input_error.h"
 #include "hycar/localizer/expected_range_table.h"
+#include "hycar/localizer/localizer_options.h"
 #include "hycar/maps/grid_map.h"
 #include "support/sonar_robot.h"
 #include "support/temp_dir.h"
@@ -171,4 +176,62 @@ TEST_CASE("table cache: a cache that cannot be written costs a warning, not the 
   const TableCache cache("/proc/hycar-no-such-cache");
   CHECK_NOTHROW(cache.store(built, g));
   CHECK(cache.load(g, kAperture, kRange, kHeadings, kNoCap) == nullptr);
+}
+
+namespace {
+
+// Sets an environment variable for the scope of one check, and puts the old value back.
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const char* value) : name_(name) {
+    if (const char* old = std::getenv(name))
+      old_ = old;
+    if (value)
+      ::setenv(name, value, 1);
+    else
+      ::unsetenv(name);
+  }
+  ~ScopedEnv() {
+    if (old_)
+      ::setenv(name_, old_->c_str(), 1);
+    else
+      ::unsetenv(name_);
+  }
+
+ private:
+  const char* name_;
+  std::optional<std::string> old_;
+};
+
+}  // namespace
+
+TEST_CASE("table cache: by default in the user's cache directory, off by one switch",
+          "[localizer]") {
+  using hycar::localizer::LocalizerOptions;
+  using hycar::localizer::TableCacheMode;
+  using hycar::localizer::table_cache_directory;
+  LocalizerOptions o;
+  REQUIRE(o.table_cache == TableCacheMode::User);
+  const ScopedEnv no_switch("HYCAR_TABLE_CACHE", nullptr);
+  {
+    const ScopedEnv xdg("XDG_CACHE_HOME", "/var/cache/someone");
+    CHECK(table_cache_directory(o) == "/var/cache/someone/hycar");
+    const ScopedEnv off("HYCAR_TABLE_CACHE", "off");
+    CHECK(table_cache_directory(o).empty());
+  }
+  {
+    // A relative XDG_CACHE_HOME is to be ignored; then the home directory's .cache.
+    const ScopedEnv xdg("XDG_CACHE_HOME", "relative/cache");
+    const ScopedEnv home("HOME", "/home/someone");
+    CHECK(table_cache_directory(o) == "/home/someone/.cache/hycar");
+    const ScopedEnv no_home("HOME", nullptr);
+    CHECK(table_cache_directory(o).empty());
+  }
+  o.table_cache = TableCacheMode::Off;
+  CHECK(table_cache_directory(o).empty());
+  o.table_cache = TableCacheMode::Dir;
+  o.table_cache_dir = "tables";
+  CHECK(table_cache_directory(o) == "tables");
+  o.table_cache_dir.clear();
+  CHECK_THROWS_AS(o.validate(), hycar::InputError);
 }

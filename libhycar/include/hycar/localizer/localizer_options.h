@@ -17,6 +17,8 @@ enum class Renewal { None, Fixed, Augmented };
 // is not taken for a wrong pose, which with `always` restarted global localization in front of
 // it and settled on a look-alike dead end 1.5 m away.
 enum class FilteredInMatch { Always, WhenMost };
+// Where expected-range tables are kept between processes (TableCache).
+enum class TableCacheMode { User, Off, Dir };
 
 // [localizer]: Monte Carlo localization on MRPT's particle filter. Distances in m, angles in
 // degrees where the key says so.
@@ -76,7 +78,8 @@ struct LocalizerOptions {
   // Expected-range tables.
   int table_headings = 72;
   double table_max_memory_mib = 1024;
-  std::string table_cache_dir = "";  // empty: tables are not kept between processes
+  TableCacheMode table_cache = TableCacheMode::User;
+  std::string table_cache_dir = "";  // with table_cache = dir
 
   // Scoring against ground truth (only the experiment harness reads these).
   double correct_xy = 0.05;

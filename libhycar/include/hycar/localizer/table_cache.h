@@ -12,6 +12,12 @@ class GridMap;
 namespace hycar::localizer {
 
 class ExpectedRangeTable;
+struct LocalizerOptions;
+
+// The directory the options keep tables in, or an empty path for none. The user's cache is
+// $XDG_CACHE_HOME/hycar, else $HOME/.cache/hycar, and none when the environment has neither or
+// sets HYCAR_TABLE_CACHE=off, so that one switch turns the cache off for every run of a process.
+std::filesystem::path table_cache_directory(const LocalizerOptions& options);
 
 // Expected-range tables kept on disk between processes: a table for a large map takes tens of
 // seconds to build, and every run of a scenario builds the same one again.
