@@ -13,11 +13,11 @@
 #include "hycar/core/progress.h"
 #include "hycar/core/staged_outputs.h"
 #include "hycar/localizer/expected_range_table.h"
-#include "hycar/localizer/table_cache.h"
 #include "hycar/localizer/localizer.h"
 #include "hycar/localizer/rawlog_map.h"
 #include "hycar/localizer/rawlog_reader.h"
 #include "hycar/localizer/ray_cast_oracle.h"
+#include "hycar/localizer/table_cache.h"
 
 namespace hycar::localizer {
 namespace {

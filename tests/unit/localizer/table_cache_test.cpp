@@ -3,9 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <cstdlib>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -208,8 +208,8 @@ class ScopedEnv {
 TEST_CASE("table cache: by default in the user's cache directory, off by one switch",
           "[localizer]") {
   using hycar::localizer::LocalizerOptions;
-  using hycar::localizer::TableCacheMode;
   using hycar::localizer::table_cache_directory;
+  using hycar::localizer::TableCacheMode;
   LocalizerOptions o;
   REQUIRE(o.table_cache == TableCacheMode::User);
   const ScopedEnv no_switch("HYCAR_TABLE_CACHE", nullptr);
