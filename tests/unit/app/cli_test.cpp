@@ -17,11 +17,15 @@
 
 #include "hycar/maps/dxf_writer.h"
 #include "support/blueprints.h"
+#include "support/dir_entries.h"
 #include "support/read_file.h"
+#include "support/shell.h"
 #include "support/temp_dir.h"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
+using hycar::test::entries_of;
+using hycar::test::shell_quote;
 using hycar::test::TempDir;
 
 namespace {
@@ -43,17 +47,6 @@ const char* tool_name(Tool t) {
   return "?";
 }
 
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) {
-    if (c == '\'')
-      q += "'\\''";
-    else
-      q += c;
-  }
-  return q + "'";
-}
-
 void write_text(const fs::path& p, const std::string& text) {
   std::ofstream out(p, std::ios::binary);
   out << text;
@@ -63,16 +56,6 @@ void write_text(const fs::path& p, const std::string& text) {
 std::size_t line_count(const std::string& s) {
   return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')) +
          (!s.empty() && s.back() != '\n' ? 1 : 0);
-}
-
-std::set<std::string> entries(const fs::path& dir) {
-  std::set<std::string> names;
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec))
-    return names;
-  for (const auto& e : fs::directory_iterator(dir))
-    names.insert(e.path().filename().string());
-  return names;
 }
 
 struct Result {
@@ -103,9 +86,10 @@ class Sandbox {
     Result r;
     const fs::path log = dir_.file("log");
     r.command = program_and_args;
-    const std::string cmd = "cd " + quote((cwd.empty() ? this->cwd() : cwd).string()) + " && " +
-                            program_and_args + " >" + quote((log / "stdout").string()) + " 2>" +
-                            quote((log / "stderr").string()) + " </dev/null";
+    const std::string cmd = "cd " + shell_quote((cwd.empty() ? this->cwd() : cwd).string()) +
+                            " && " + program_and_args + " >" +
+                            shell_quote((log / "stdout").string()) + " 2>" +
+                            shell_quote((log / "stderr").string()) + " </dev/null";
     const int status = std::system(cmd.c_str());
     if (status != -1 && WIFEXITED(status))
       r.exit_code = WEXITSTATUS(status);
@@ -119,20 +103,21 @@ class Sandbox {
 };
 
 std::string exe(const std::string& name) {
-  return quote((kTools / name).string());
+  return shell_quote((kTools / name).string());
 }
 
 // The command line of `tool` converting `dxf` into the sandbox's output directory.
 std::string command(Tool tool, const fs::path& dxf, const Sandbox& box,
                     const std::string& extra = {}) {
-  const std::string in = quote(dxf.string());
+  const std::string in = shell_quote(dxf.string());
   switch (tool) {
     case Tool::Grid:
-      return exe("hycar-dxf2grid") + " " + in + " -o " + quote(box.out("x").string()) + extra;
+      return exe("hycar-dxf2grid") + " " + in + " -o " + shell_quote(box.out("x").string()) + extra;
     case Tool::Topo:
-      return exe("hycar-dxf2topo") + " " + in + " -o " + quote(box.out("x").string()) + extra;
+      return exe("hycar-dxf2topo") + " " + in + " -o " + shell_quote(box.out("x").string()) + extra;
     case Tool::Maps:
-      return exe("hycar") + " maps " + in + " -o " + quote(box.out("outdir").string()) + extra;
+      return exe("hycar") + " maps " + in + " -o " + shell_quote(box.out("outdir").string()) +
+             extra;
   }
   return {};
 }
@@ -154,13 +139,13 @@ void check_bad_input(const Result& r, const Sandbox& box, Tool tool,
   for (const std::string& n : names)
     CHECK_THAT(r.err, Contains(n));
   CHECK(r.out.empty());
-  std::set<std::string> left = entries(box.out());
+  std::set<std::string> left = entries_of(box.out());
   if (tool == Tool::Maps && left.count("outdir")) {
-    CHECK(entries(box.out("outdir")).empty());
+    CHECK(entries_of(box.out("outdir")).empty());
     left.erase("outdir");
   }
   CHECK(left.empty());
-  CHECK(entries(box.cwd()).empty());
+  CHECK(entries_of(box.cwd()).empty());
 }
 
 void check_tools(const std::vector<Tool>& tools, const Sandbox& box, const fs::path& dxf,
@@ -254,7 +239,7 @@ TEST_CASE("cli: resolution 0 in a config file names file, section, key and line"
   Sandbox box;
   const fs::path ini = box.in("zero.ini");
   write_text(ini, "; coarse\n[grid]\nresolution = 0\n");
-  check_tools(kAllTools, box, trinity(), " --config " + quote(ini.string()),
+  check_tools(kAllTools, box, trinity(), " --config " + shell_quote(ini.string()),
               {ini.string() + ":3:", "[grid]", "resolution"});
 }
 
@@ -262,7 +247,7 @@ TEST_CASE("cli: an unknown config key names the nearest valid one", "[cli]") {
   Sandbox box;
   const fs::path ini = box.in("typo.ini");
   write_text(ini, "[grid]\nresolutoin = 0.02\n");
-  check_tools(kAllTools, box, trinity(), " --config " + quote(ini.string()),
+  check_tools(kAllTools, box, trinity(), " --config " + shell_quote(ini.string()),
               {ini.string() + ":2:", "resolutoin", "did you mean 'resolution'"});
 }
 
@@ -270,14 +255,14 @@ TEST_CASE("cli: an unknown config section names the nearest valid one", "[cli]")
   Sandbox box;
   const fs::path ini = box.in("section.ini");
   write_text(ini, "[dxf]\nunits = m\n[gird]\nresolution = 0.02\n");
-  check_tools(kAllTools, box, trinity(), " --config " + quote(ini.string()),
+  check_tools(kAllTools, box, trinity(), " --config " + shell_quote(ini.string()),
               {ini.string() + ":3:", "[gird]", "[grid]"});
 }
 
 TEST_CASE("cli: a missing config file is named", "[cli]") {
   Sandbox box;
   const fs::path ini = box.in("absent.ini");
-  check_tools(kAllTools, box, trinity(), " --config " + quote(ini.string()), {ini.string()});
+  check_tools(kAllTools, box, trinity(), " --config " + shell_quote(ini.string()), {ini.string()});
 }
 
 // The grid-size check knows the key; the line must also name the blueprint it was for.
@@ -287,8 +272,8 @@ TEST_CASE("cli: a grid over the memory cap is refused naming the file", "[cli]")
   write_text(ini, "[grid]\nmax_memory_mib = 1\n");
   for (Tool t : kAllTools) {
     INFO(tool_name(t));
-    const Result r = box.run(
-        command(t, trinity(), box, " --config " + quote(ini.string()) + " --resolution 0.001"));
+    const Result r = box.run(command(
+        t, trinity(), box, " --config " + shell_quote(ini.string()) + " --resolution 0.001"));
     check_bad_input(r, box, t, {"max_memory_mib"});
     const bool names_a_file = r.err.find(trinity().string()) != std::string::npos ||
                               r.err.find(ini.string()) != std::string::npos;
@@ -302,8 +287,8 @@ TEST_CASE("cli: a grid over the memory cap is refused before anything is written
   write_text(ini, "[grid]\nmax_memory_mib = 1\n");
   for (Tool t : kAllTools) {
     INFO(tool_name(t));
-    const Result r = box.run(
-        command(t, trinity(), box, " --config " + quote(ini.string()) + " --resolution 0.001"));
+    const Result r = box.run(command(
+        t, trinity(), box, " --config " + shell_quote(ini.string()) + " --resolution 0.001"));
     check_bad_input(r, box, t, {"[grid] max_memory_mib"});
   }
 }
@@ -315,8 +300,8 @@ TEST_CASE("cli: an output prefix in a missing directory is refused", "[cli]") {
   REQUIRE_FALSE(fs::exists(dir));
   for (const char* tool : {"hycar-dxf2grid", "hycar-dxf2topo"}) {
     INFO(tool);
-    const Result r =
-        box.run(exe(tool) + " " + quote(trinity().string()) + " -o " + quote((dir / "x").string()));
+    const Result r = box.run(exe(tool) + " " + shell_quote(trinity().string()) + " -o " +
+                             shell_quote((dir / "x").string()));
     check_bad_input(r, box, Tool::Grid, {"/nonexistent-dir/x"});
     CHECK_FALSE(fs::exists(dir));
   }
@@ -326,11 +311,12 @@ TEST_CASE("cli: an output prefix under /proc is refused", "[cli]") {
   Sandbox box;
   for (const char* tool : {"hycar-dxf2grid", "hycar-dxf2topo"}) {
     INFO(tool);
-    const Result r = box.run(exe(tool) + " " + quote(trinity().string()) + " -o /proc/x");
+    const Result r = box.run(exe(tool) + " " + shell_quote(trinity().string()) + " -o /proc/x");
     check_bad_input(r, box, Tool::Grid, {"/proc/x"});
   }
   // `hycar maps -o` names a directory to create; /proc refuses that too.
-  const Result r = box.run(exe("hycar") + " maps " + quote(trinity().string()) + " -o /proc/x");
+  const Result r =
+      box.run(exe("hycar") + " maps " + shell_quote(trinity().string()) + " -o /proc/x");
   check_bad_input(r, box, Tool::Maps, {"/proc/x"});
 }
 
@@ -350,15 +336,15 @@ TEST_CASE("cli: a run failing on a later output leaves none of the earlier ones"
     // A directory where an output file must go makes that one write fail.
     fs::create_directories(box.out(c.blocker));
     const std::string program = c.program == "hycar maps" ? exe("hycar") + " maps" : exe(c.program);
-    const Result r = box.run(program + " " + quote(trinity().string()) + " -o " +
-                             quote(box.out(c.output).string()));
+    const Result r = box.run(program + " " + shell_quote(trinity().string()) + " -o " +
+                             shell_quote(box.out(c.output).string()));
     report(r);
     CHECK(r.exit_code == 2);
     CHECK(line_count(r.err) == 1);
     CHECK_THAT(r.err, Contains(box.out(c.blocker).string()));
     CHECK_THAT(r.err, !Contains("Success"));
     const fs::path dir = box.out(c.blocker).parent_path();
-    CHECK(entries(dir) == std::set<std::string>{box.out(c.blocker).filename().string()});
+    CHECK(entries_of(dir) == std::set<std::string>{box.out(c.blocker).filename().string()});
   }
 }
 
@@ -367,23 +353,23 @@ TEST_CASE("cli: a config preprocessing error is one line", "[cli]") {
   Sandbox box;
   const fs::path ini = box.in("vars.ini");
   write_text(ini, "[grid]\nresolution = ${UNDEFINED}\n");
-  check_tools(kAllTools, box, trinity(), " --config " + quote(ini.string()), {ini.string()});
+  check_tools(kAllTools, box, trinity(), " --config " + shell_quote(ini.string()), {ini.string()});
 }
 
 TEST_CASE("cli: hycar-dxf2grid converts trinity.dxf", "[cli]") {
   Sandbox box;
-  const Result r = box.run(exe("hycar-dxf2grid") + " " + quote(trinity().string()) + " -o " +
-                           quote(box.out("t").string()));
+  const Result r = box.run(exe("hycar-dxf2grid") + " " + shell_quote(trinity().string()) + " -o " +
+                           shell_quote(box.out("t").string()));
   report(r);
   REQUIRE(r.exit_code == 0);
   CHECK(line_count(r.out) == 1);
   CHECK_THAT(r.out, Contains("extent") && Contains("cells"));
   // The grid tool builds no topology.
   CHECK_THAT(r.out, !Contains("regions"));
-  CHECK(entries(box.out()) == std::set<std::string>{"t.png", "t.gridmap.gz", "t.pgm", "t.yaml",
-                                                    "t.cspace.png", "t.cspace.gridmap.gz"});
-  CHECK(entries(box.cwd()).empty());
-  for (const std::string& f : entries(box.out())) {
+  CHECK(entries_of(box.out()) == std::set<std::string>{"t.png", "t.gridmap.gz", "t.pgm", "t.yaml",
+                                                       "t.cspace.png", "t.cspace.gridmap.gz"});
+  CHECK(entries_of(box.cwd()).empty());
+  for (const std::string& f : entries_of(box.out())) {
     INFO(f);
     CHECK(fs::file_size(box.out(f)) > 0);
   }
@@ -391,23 +377,23 @@ TEST_CASE("cli: hycar-dxf2grid converts trinity.dxf", "[cli]") {
 
 TEST_CASE("cli: hycar-dxf2grid writes no configuration space at robot radius 0", "[cli]") {
   Sandbox box;
-  const Result r = box.run(exe("hycar-dxf2grid") + " " + quote(trinity().string()) + " -o " +
-                           quote(box.out("t").string()) + " --robot-radius 0");
+  const Result r = box.run(exe("hycar-dxf2grid") + " " + shell_quote(trinity().string()) + " -o " +
+                           shell_quote(box.out("t").string()) + " --robot-radius 0");
   report(r);
   REQUIRE(r.exit_code == 0);
-  CHECK(entries(box.out()) == std::set<std::string>{"t.png", "t.gridmap.gz", "t.pgm", "t.yaml"});
+  CHECK(entries_of(box.out()) == std::set<std::string>{"t.png", "t.gridmap.gz", "t.pgm", "t.yaml"});
 }
 
 TEST_CASE("cli: hycar-dxf2topo converts trinity.dxf", "[cli]") {
   Sandbox box;
-  const Result r = box.run(exe("hycar-dxf2topo") + " " + quote(trinity().string()) + " -o " +
-                           quote(box.out("t").string()));
+  const Result r = box.run(exe("hycar-dxf2topo") + " " + shell_quote(trinity().string()) + " -o " +
+                           shell_quote(box.out("t").string()));
   report(r);
   REQUIRE(r.exit_code == 0);
   CHECK(line_count(r.out) == 1);
   CHECK_THAT(r.out, Contains("regions") && Contains("edges") && Contains("portals"));
-  CHECK(entries(box.out()) == std::set<std::string>{"t.topo.json", "t.dot", "t.topo.png"});
-  CHECK(entries(box.cwd()).empty());
+  CHECK(entries_of(box.out()) == std::set<std::string>{"t.topo.json", "t.dot", "t.topo.png"});
+  CHECK(entries_of(box.cwd()).empty());
   CHECK_THAT(hycar::test::read_file(box.out("t.topo.json")),
              Contains("\"format\": \"hycar-topo\"") || Contains("\"format\":\"hycar-topo\""));
 }
@@ -415,8 +401,8 @@ TEST_CASE("cli: hycar-dxf2topo converts trinity.dxf", "[cli]") {
 TEST_CASE("cli: hycar-dxf2topo output is byte-identical from run to run", "[cli]") {
   Sandbox box;
   for (const char* prefix : {"a", "b"}) {
-    const Result r = box.run(exe("hycar-dxf2topo") + " " + quote(trinity().string()) + " -o " +
-                             quote(box.out(prefix).string()));
+    const Result r = box.run(exe("hycar-dxf2topo") + " " + shell_quote(trinity().string()) +
+                             " -o " + shell_quote(box.out(prefix).string()));
     report(r);
     REQUIRE(r.exit_code == 0);
   }
@@ -429,12 +415,13 @@ TEST_CASE("cli: hycar-dxf2topo output is byte-identical from run to run", "[cli]
 TEST_CASE("cli: hycar maps with no DXF converts the shipped arena", "[cli]") {
   Sandbox box;
   // From the source tree, where the default maps/trinity.dxf resolves, but writing elsewhere.
-  const Result r = box.run(exe("hycar") + " maps -o " + quote(box.out("outdir").string()), kSource);
+  const Result r =
+      box.run(exe("hycar") + " maps -o " + shell_quote(box.out("outdir").string()), kSource);
   report(r);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.out, Contains("regions") && Contains("trinity"));
-  CHECK(entries(box.out()) == std::set<std::string>{"outdir"});
-  CHECK(entries(box.out("outdir")) ==
+  CHECK(entries_of(box.out()) == std::set<std::string>{"outdir"});
+  CHECK(entries_of(box.out("outdir")) ==
         std::set<std::string>{"trinity.png", "trinity.gridmap.gz", "trinity.pgm", "trinity.yaml",
                               "trinity.cspace.png", "trinity.cspace.gridmap.gz",
                               "trinity.topo.json", "trinity.dot", "trinity.topo.png",
@@ -478,7 +465,7 @@ TEST_CASE("cli: a converter without its arguments is a usage error", "[cli]") {
     report(r);
     CHECK(r.exit_code == 2);
     CHECK(line_count(r.err) == 1);
-    CHECK(entries(box.cwd()).empty());
+    CHECK(entries_of(box.cwd()).empty());
   }
 }
 
@@ -490,7 +477,7 @@ TEST_CASE("cli: the effective configuration hycar prints loads back", "[cli]") {
   REQUIRE(dump.exit_code == 0);
   const fs::path ini = box.in("effective.ini");
   write_text(ini, dump.out);
-  const Result again = box.run(exe("hycar") + " config --config " + quote(ini.string()));
+  const Result again = box.run(exe("hycar") + " config --config " + shell_quote(ini.string()));
   report(again);
   CHECK(again.exit_code == 0);
   CHECK(again.out == dump.out);
@@ -511,10 +498,10 @@ std::string scenario_text(const std::string& extra) {
 TEST_CASE("cli: hycar run records a run and refuses bad scenarios in one line", "[cli]") {
   Sandbox box;
   write_text(box.in("good.ini"), scenario_text(""));
-  const Result ok = box.run(exe("hycar") + " run " + quote(box.in("good.ini").string()) +
-                            " --seed 4 -o " + quote(box.out("r").string()));
+  const Result ok = box.run(exe("hycar") + " run " + shell_quote(box.in("good.ini").string()) +
+                            " --seed 4 -o " + shell_quote(box.out("r").string()));
   CHECK(ok.exit_code == 0);
-  CHECK(entries(box.out("r")) ==
+  CHECK(entries_of(box.out("r")) ==
         std::set<std::string>{"config.ini", "cycles.csv", "figure.png", "metrics.json", "seed",
                               "timing.json", "trajectory_odom.tum", "trajectory_true.tum"});
   CHECK(hycar::test::read_file(box.out("r") / "seed") == "4\n");
@@ -533,14 +520,14 @@ TEST_CASE("cli: hycar run records a run and refuses bad scenarios in one line", 
   for (const auto& c : cases) {
     INFO(c.name);
     write_text(box.in(c.name), c.text);
-    const Result r = box.run(exe("hycar") + " run " + quote(box.in(c.name).string()) + " -o " +
-                             quote(box.out(std::string("bad-") + c.name).string()));
+    const Result r = box.run(exe("hycar") + " run " + shell_quote(box.in(c.name).string()) +
+                             " -o " + shell_quote(box.out(std::string("bad-") + c.name).string()));
     CHECK(r.exit_code == 2);
     CHECK(line_count(r.err) == 1);
     CHECK_THAT(r.err, Contains(c.needle));
     CHECK_FALSE(fs::exists(box.out(std::string("bad-") + c.name)));
   }
-  const Result missing = box.run(exe("hycar") + " run " + quote(box.in("none.ini").string()));
+  const Result missing = box.run(exe("hycar") + " run " + shell_quote(box.in("none.ini").string()));
   CHECK(missing.exit_code == 2);
   CHECK_THAT(missing.err, Contains("none.ini"));
 }
@@ -548,8 +535,8 @@ TEST_CASE("cli: hycar run records a run and refuses bad scenarios in one line", 
 TEST_CASE("cli: hycar batch summarises and skips finished runs", "[cli]") {
   Sandbox box;
   write_text(box.in("good.ini"), scenario_text(""));
-  const std::string cmd = exe("hycar") + " batch " + quote(box.in("good.ini").string()) +
-                          " --runs 3 --jobs 2 -o " + quote(box.out("b").string());
+  const std::string cmd = exe("hycar") + " batch " + shell_quote(box.in("good.ini").string()) +
+                          " --runs 3 --jobs 2 -o " + shell_quote(box.out("b").string());
   const Result first = box.run(cmd);
   CHECK(first.exit_code == 0);
   CHECK_THAT(first.out, Contains("3 runs done"));
@@ -564,19 +551,19 @@ TEST_CASE("cli: hycar batch summarises and skips finished runs", "[cli]") {
 namespace {
 
 std::string plan_cmd(const std::string& args) {
-  return quote((kTools / "hycar").string()) + " plan " +
-         quote((kSource / "maps/trinity.dxf").string()) + " " + args;
+  return shell_quote((kTools / "hycar").string()) + " plan " +
+         shell_quote((kSource / "maps/trinity.dxf").string()) + " " + args;
 }
 
 }  // namespace
 
 TEST_CASE("cli: hycar plan writes plan.json and plan.png", "[cli][plan]") {
   Sandbox box;
-  const auto r =
-      box.run(plan_cmd("--from 2.23,1.14 --to 'Room 1' --compare -o " + quote(box.out().string())));
+  const auto r = box.run(
+      plan_cmd("--from 2.23,1.14 --to 'Room 1' --compare -o " + shell_quote(box.out().string())));
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  CHECK(entries(box.out()) == std::set<std::string>{"config.ini", "plan.json", "plan.png"});
+  CHECK(entries_of(box.out()) == std::set<std::string>{"config.ini", "plan.json", "plan.png"});
   const auto j = nlohmann::json::parse(hycar::test::read_file(box.out("plan.json")));
   CHECK(j["planner"] == "hierarchical");
   CHECK(j["found"] == true);
@@ -594,7 +581,7 @@ TEST_CASE("cli: hycar plan exits 3 naming the regions cut off", "[cli][plan]") {
   Sandbox box;
   // Room 3's doorway walled up.
   const auto r = box.run(plan_cmd("--from 2.23,1.14 --to 'Room 3' --block 1.15,0.30,1.35,0.95 -o " +
-                                  quote(box.out().string())));
+                                  shell_quote(box.out().string())));
   CHECK(r.exit_code == 3);
   CHECK(line_count(r.err) == 1);
   CHECK_THAT(r.err, Contains("cut off") && Contains("Room 3"));
@@ -613,15 +600,16 @@ TEST_CASE("cli: hycar plan refuses bad places in one line, writing nothing", "[c
   };
   for (const auto& [args, message] : cases) {
     Sandbox box;
-    const auto r = box.run(plan_cmd(args + " -o " + quote(box.out().string())));
+    const auto r = box.run(plan_cmd(args + " -o " + shell_quote(box.out().string())));
     INFO(args << ": " << r.err);
     CHECK(r.exit_code == 2);
     CHECK(line_count(r.err) == 1);
     CHECK_THAT(r.err, Contains(message));
-    CHECK(entries(box.out()).empty());
+    CHECK(entries_of(box.out()).empty());
   }
   Sandbox box;
-  const auto r = box.run(plan_cmd("--from 2.23,1.14 --to 0.0,0.0 -o " + quote(box.out().string())));
+  const auto r =
+      box.run(plan_cmd("--from 2.23,1.14 --to 0.0,0.0 -o " + shell_quote(box.out().string())));
   CHECK_THAT(r.err, Contains("nearest free point"));
 }
 
@@ -630,11 +618,12 @@ TEST_CASE("cli: hycar plan-batch reports every planner on every task", "[cli][pl
   write_text(box.in("tiny.ini"), "[planning]\nmap = " + (kSource / "maps/trinity.dxf").string() +
                                      "\nstart = 2.23 1.14\ngoals = Room 1, 0.12 1.55\n"
                                      "pairs = Room 4 -> Room 3\nrepeat = 2\n");
-  const auto r = box.run(quote((kTools / "hycar").string()) + " plan-batch " +
-                         quote(box.in("tiny.ini").string()) + " -o " + quote(box.out().string()));
+  const auto r =
+      box.run(shell_quote((kTools / "hycar").string()) + " plan-batch " +
+              shell_quote(box.in("tiny.ini").string()) + " -o " + shell_quote(box.out().string()));
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  CHECK(entries(box.out()) ==
+  CHECK(entries_of(box.out()) ==
         std::set<std::string>{"REPORT.md", "config.ini", "summary.csv", "summary.json"});
   const auto j = nlohmann::json::parse(hycar::test::read_file(box.out("summary.json")));
   REQUIRE(j["tasks"].size() == 3);
@@ -648,12 +637,13 @@ TEST_CASE("cli: hycar plan-batch names a bad task's key", "[cli][plan]") {
   Sandbox box;
   write_text(box.in("bad.ini"), "[planning]\nmap = " + (kSource / "maps/trinity.dxf").string() +
                                     "\nstart = 2.23 1.14\ngoals = Room 1, Room 9\n");
-  const auto r = box.run(quote((kTools / "hycar").string()) + " plan-batch " +
-                         quote(box.in("bad.ini").string()) + " -o " + quote(box.out().string()));
+  const auto r =
+      box.run(shell_quote((kTools / "hycar").string()) + " plan-batch " +
+              shell_quote(box.in("bad.ini").string()) + " -o " + shell_quote(box.out().string()));
   CHECK(r.exit_code == 2);
   CHECK(line_count(r.err) == 1);
   CHECK_THAT(r.err, Contains("[planning] goals goal 2") && Contains("Room 9"));
-  CHECK(entries(box.out()).empty());
+  CHECK(entries_of(box.out()).empty());
 }
 
 TEST_CASE("cli: hycar config --sequencer-dot draws the sequencer automaton", "[cli]") {
@@ -676,12 +666,12 @@ std::string refused_tour_run(const std::string& extra) {
   const fs::path ini = box.in("bad.ini");
   write_text(
       ini, "@include " + (kSource / "config/navigation/trinity-tour.ini").string() + "\n" + extra);
-  const Result r = box.run(exe("hycar") + " run " + quote(ini.string()) + " -o " +
-                           quote(box.out("run").string()));
+  const Result r = box.run(exe("hycar") + " run " + shell_quote(ini.string()) + " -o " +
+                           shell_quote(box.out("run").string()));
   report(r);
   CHECK(r.exit_code == 2);
   CHECK(line_count(r.err) == 1);
-  CHECK(entries(box.out()).empty());
+  CHECK(entries_of(box.out()).empty());
   return r.err;
 }
 

@@ -18,6 +18,7 @@
 #include "hycar/experiment/batch.h"
 #include "hycar/experiment/batch_shards.h"
 #include "hycar/experiment/experiment_scenario.h"
+#include "support/dir_entries.h"
 #include "support/read_file.h"
 #include "support/shell.h"
 #include "support/temp_dir.h"
@@ -71,16 +72,6 @@ void check_same_summary(const fs::path& a, const fs::path& b) {
   }
 }
 
-std::set<std::string> names_in(const fs::path& dir) {
-  std::set<std::string> names;
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec))
-    return names;
-  for (const auto& e : fs::directory_iterator(dir))
-    names.insert(e.path().filename().string());
-  return names;
-}
-
 }  // namespace
 
 TEST_CASE("shard K/M takes the run indices i with i mod M == K-1", "[shard]") {
@@ -118,10 +109,10 @@ TEST_CASE("GNU parallel recipe: two shards, merged, give one batch's summary byt
   CHECK_THAT(sharded.output, Contains("shard 1/2: 2 runs done") &&
                                  Contains("shard 2/2: 2 runs done") && Contains("4 of 4 runs"));
   check_same_summary(box / "one", box / "two");
-  CHECK(names_in(box / "two") == std::set<std::string>{"run-000", "run-001", "run-002", "run-003",
-                                                       "shard-1-of-2.json", "shard-2-of-2.json",
-                                                       "summary.json", "summary.csv", "REPORT.md",
-                                                       "localization.png"});
+  CHECK(hycar::test::entries_of(box / "two") ==
+        std::set<std::string>{"run-000", "run-001", "run-002", "run-003", "shard-1-of-2.json",
+                              "shard-2-of-2.json", "summary.json", "summary.csv", "REPORT.md",
+                              "localization.png"});
   // Shard 1 of 2 ran runs 0 and 2, with the batch's seeds.
   const auto record = nlohmann::json::parse(read_file(box / "two/shard-1-of-2.json"));
   CHECK(record["shard_runs"] == nlohmann::json::array({0, 2}));
@@ -171,7 +162,8 @@ TEST_CASE("hycar merge joins shard directories and refuses what is not one batch
   REQUIRE(batch("--shard 1/2 -o a").exit_code == 0);
   REQUIRE(batch("--shard 2/2 -o b").exit_code == 0);
   // A shard writes its runs and its record, no partial summary.
-  CHECK(names_in(box / "a") == std::set<std::string>{"run-000", "run-002", "shard-1-of-2.json"});
+  CHECK(hycar::test::entries_of(box / "a") ==
+        std::set<std::string>{"run-000", "run-002", "shard-1-of-2.json"});
 
   const auto merged = box.run(hycar_exe() + " merge -o m a b");
   REQUIRE(merged.exit_code == 0);
