@@ -17,6 +17,7 @@
 #include "hycar/maps/map_outputs.h"
 #include "localize_command.h"
 #include "plan_command.h"
+#include "reproduce_command.h"
 
 namespace fs = std::filesystem;
 using namespace hycar;
@@ -61,10 +62,9 @@ int run_maps(const std::string& dxf_arg, const std::string& out_arg, const cli::
 // goal N mod the goal count, so that one run of a batch can be repeated alone.
 int run_scenario(const std::string& file, std::optional<std::uint64_t> seed,
                  std::optional<int> run_index, const std::string& out_arg,
-                 const experiment::ExtraOutputs& extra, bool video) {
-  auto experiment_scenario =
+                 const experiment::ExtraOutputs& extra) {
+  const auto experiment_scenario =
       experiment::ExperimentScenario::load(file).for_run(run_index.value_or(0));
-  experiment_scenario.sim.run.video |= video;
   const simrob3d::Scenario& scenario = experiment_scenario.sim;
   const std::uint64_t s = seed.value_or(static_cast<std::uint64_t>(scenario.run.seed)) +
                           static_cast<std::uint64_t>(run_index.value_or(0));
@@ -163,8 +163,7 @@ int main(int argc, char** argv) {
   experiment::ExtraOutputs extra;
   run_cmd->add_flag("--rawlog", extra.rawlog,
                     "also write run.rawlog (MRPT rawlog) and run_groundtruth.txt");
-  bool video = false;
-  run_cmd->add_flag("--video", video, "also write run.mp4 ([run] video = true)");
+  run_cmd->add_flag("--video", extra.video, "also write run.mp4 (as [run] video = true does)");
 
   auto* batch_cmd = app.add_subcommand("batch", "Run a scenario with many seeds in parallel");
   int runs = 10, jobs = 2;
@@ -214,6 +213,8 @@ int main(int argc, char** argv) {
   auto* plan_cmd = cli::add_plan_command(app, plan_args);
   cli::PlanBatchArgs plan_batch_args;
   auto* plan_batch_cmd = cli::add_plan_batch_command(app, plan_batch_args);
+  cli::ReproduceArgs reproduce_args;
+  auto* reproduce_cmd = cli::add_reproduce_command(app, reproduce_args);
 
   return cli::run(argc, argv, app, [&]() -> int {
     if (no_table_cache)
@@ -224,6 +225,8 @@ int main(int argc, char** argv) {
       return cli::run_plan(plan_args);
     if (*plan_batch_cmd)
       return cli::run_plan_batch(plan_batch_args);
+    if (*reproduce_cmd)
+      return cli::run_reproduce(reproduce_args);
     if (*config_cmd) {
       if (reference) {
         cli::all_sections().write_reference(std::cout);
@@ -239,7 +242,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*run_cmd)
-      return run_scenario(scenario_file, seed, run_index, run_out, extra, video);
+      return run_scenario(scenario_file, seed, run_index, run_out, extra);
     if (*batch_cmd)
       return run_batch(scenario_file, seed, runs, jobs, shard, run_out);
     if (*merge_cmd)

@@ -146,7 +146,7 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
 
   RunRecorder recorder(sensors, observers, world, sc.obstacles.size(), telemetry_header);
   std::optional<RunVideo> video;
-  if (sc.run.video)
+  if (sc.run.video || hooks.video)
     video.emplace(sc, env.grid, sensors, observers);
   std::vector<SR3_Reading> readings;
   Motion odom{};

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -73,12 +74,14 @@ namespace {
 BatchOutcome run_runs(const ExperimentScenario& scenario, std::uint64_t base_seed,
                       const std::vector<int>& indices, int jobs, const fs::path& out,
                       std::ostream& log, std::map<int, std::string>& failed,
-                      const std::string& label) {
+                      const std::string& label, const BatchExtras& extras) {
   hycar::ensure_writable_directory(out);
   BatchOutcome outcome;
   std::mutex mutex;
   const int count = static_cast<int>(indices.size());
-  hycar::Progress progress(label, static_cast<std::size_t>(count));
+  std::optional<hycar::Progress> own;
+  hycar::Progress& progress =
+      extras.progress ? *extras.progress : own.emplace(label, static_cast<std::size_t>(count));
   std::atomic<int> next{0};
   auto worker = [&] {
     for (int k = next++; k < count; k = next++) {
@@ -93,7 +96,8 @@ BatchOutcome run_runs(const ExperimentScenario& scenario, std::uint64_t base_see
       }
       std::string error;
       try {
-        run_scenario(scenario.for_run(i), base_seed + static_cast<std::uint64_t>(i), dir);
+        run_scenario(scenario.for_run(i), base_seed + static_cast<std::uint64_t>(i), dir, nullptr,
+                     {.video = extras.video_runs.count(i) > 0});
       } catch (const std::exception& e) {
         error = e.what();
       }
@@ -114,31 +118,37 @@ BatchOutcome run_runs(const ExperimentScenario& scenario, std::uint64_t base_see
     pool.emplace_back(worker);
   for (auto& t : pool)
     t.join();
-  progress.finish();
+  if (own)
+    own->finish();
   return outcome;
 }
 
 }  // namespace
 
-void write_batch_summary(const BatchSummaryInput& batch, const fs::path& out) {
-  // The summary reads every finished run back, in run order, so it does not depend on which
-  // worker, or which shard, finished first.
-  std::map<std::string, std::vector<double>> values;
-  nlohmann::json failed = nlohmann::json::array();
-  int finished = 0;
-  for (int i = 0; i < batch.runs; ++i) {
-    if (const auto f = batch.failed.find(i); f != batch.failed.end()) {
-      failed.push_back({{"run", i}, {"error", f->second}});
+BatchValues read_batch_values(const fs::path& out, int runs,
+                              const std::map<int, std::string>& failed) {
+  BatchValues read;
+  for (int i = 0; i < runs; ++i) {
+    if (failed.count(i))
       continue;
-    }
     std::ifstream in(batch_run_dir(out, i) / "metrics.json");
     if (!in)
       continue;
     const auto j = nlohmann::json::parse(in);
     for (const auto& [key, v] : j.at("metrics").items())
-      values[key].push_back(v.get<double>());
-    ++finished;
+      read.values[key].push_back(v.get<double>());
+    ++read.finished;
   }
+  return read;
+}
+
+void write_batch_summary(const BatchSummaryInput& batch, const fs::path& out) {
+  // The summary reads every finished run back, in run order, so it does not depend on which
+  // worker, or which shard, finished first.
+  const auto [values, finished] = read_batch_values(out, batch.runs, batch.failed);
+  nlohmann::json failed = nlohmann::json::array();
+  for (const auto& [run, error] : batch.failed)
+    failed.push_back({{"run", run}, {"error", error}});
   nlohmann::json summary;
   summary["scenario"] = batch.scenario_file;
   summary["base_seed"] = batch.base_seed;
@@ -180,13 +190,14 @@ void write_batch_summary(const BatchSummaryInput& batch, const fs::path& out) {
 }
 
 BatchOutcome run_batch(const ExperimentScenario& scenario, std::uint64_t base_seed, int runs,
-                       int jobs, const fs::path& out, std::ostream& log) {
+                       int jobs, const fs::path& out, std::ostream& log,
+                       const BatchExtras& extras) {
   std::vector<int> all(static_cast<std::size_t>(runs));
   for (int i = 0; i < runs; ++i)
     all[static_cast<std::size_t>(i)] = i;
   auto batch = BatchSummaryInput::of(scenario, base_seed, runs);
   const auto outcome = run_runs(scenario, base_seed, all, jobs, out, log, batch.failed,
-                                "batch " + scenario.sim.name);
+                                "batch " + scenario.sim.name, extras);
   write_batch_summary(batch, out);
   return outcome;
 }
@@ -203,7 +214,7 @@ BatchOutcome run_batch(const ExperimentScenario& scenario, std::uint64_t base_se
   record.shard = shard;
   record.config = effective_config(scenario);
   const auto outcome = run_runs(scenario, base_seed, mine, jobs, out, log, record.batch.failed,
-                                "batch " + scenario.sim.name + " shard " + shard.name());
+                                "batch " + scenario.sim.name + " shard " + shard.name(), {});
   record.write(out);
   return outcome;
 }

@@ -49,6 +49,7 @@ simrob3d::Simulation::Metrics run_scenario(const ExperimentScenario& sc, std::ui
   hooks.write_config = [&sc](std::ostream& out) { sc.write(out); };
   hooks.builtin_controller = [] { return std::make_unique<BuiltinHycarController>(); };
   hooks.rawlog = extra.rawlog;
+  hooks.video = extra.video;
   return simrob3d::Simulation::run(sc.sim, seed, run_dir, progress, hooks);
 }
 

@@ -46,6 +46,8 @@ struct RunHooks {
   // Record the run as an MRPT rawlog as [run] rawlog = true does, without changing the
   // scenario (so config.ini stays the same): `hycar run --rawlog`, or one run of a batch.
   bool rawlog = false;
+  // Write run.mp4 as [run] video = true does, likewise without changing the scenario.
+  bool video = false;
 };
 
 // Observers draw their generators from module_seed(seed, kFirstObserverModule + k): the ids

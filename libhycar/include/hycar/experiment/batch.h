@@ -4,9 +4,14 @@
 #include <filesystem>
 #include <map>
 #include <ostream>
+#include <set>
 #include <string>
 
 #include "hycar/experiment/experiment_scenario.h"
+
+namespace hycar {
+class Progress;
+}
 
 namespace hycar::experiment {
 
@@ -14,6 +19,12 @@ struct BatchOutcome {
   int completed = 0;  // run now, successfully
   int skipped = 0;    // finished by an earlier batch
   int failed = 0;
+};
+
+// What a batch does beyond its runs' usual records.
+struct BatchExtras {
+  hycar::Progress* progress = nullptr;  // advanced per run, instead of a bar of the batch's own
+  std::set<int> video_runs;             // these runs also write run.mp4 (config.ini unchanged)
 };
 
 // One process's share of a batch's runs: shard K of M takes the run indices i with
@@ -44,6 +55,15 @@ struct BatchSummaryInput {
 // out/run-NNN: run i of a batch.
 std::filesystem::path batch_run_dir(const std::filesystem::path& out, int run);
 
+// Every metric of a batch's finished runs, one value per run in run order, leaving out the runs
+// listed as failed.
+struct BatchValues {
+  std::map<std::string, std::vector<double>> values;
+  int finished = 0;
+};
+BatchValues read_batch_values(const std::filesystem::path& out, int runs,
+                              const std::map<int, std::string>& failed = {});
+
 // The summary of a batch whose runs are out/run-000 .. run-(runs-1): summary.json and
 // summary.csv (mean, sd, min, max and count of every metric over the finished runs, read back in
 // run order), and for a navigation batch REPORT.md, the paper's §4, for a localization batch
@@ -57,7 +77,8 @@ void write_batch_summary(const BatchSummaryInput& batch, const std::filesystem::
 // out/run-NNN/. A run whose directory already holds metrics.json is not run again; a failing
 // run is reported on `log` and the others go on. Ends with write_batch_summary.
 BatchOutcome run_batch(const ExperimentScenario& scenario, std::uint64_t base_seed, int runs,
-                       int jobs, const std::filesystem::path& out, std::ostream& log);
+                       int jobs, const std::filesystem::path& out, std::ostream& log,
+                       const BatchExtras& extras = {});
 
 // The same batch's share `shard`: only its runs, numbered as in the whole batch, and instead of
 // the summary, which would cover only part of the batch, its shard record

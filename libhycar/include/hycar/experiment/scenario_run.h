@@ -12,6 +12,7 @@ namespace hycar::experiment {
 // config.ini and every other file stay the same.
 struct ExtraOutputs {
   bool rawlog = false;  // run.rawlog and run_groundtruth.txt, as [run] rawlog = true
+  bool video = false;   // run.mp4, as [run] video = true
 };
 
 // One run of a scenario as `hycar run` makes it: the simulation, with the localizer riding along
