@@ -95,11 +95,15 @@ RobotModel robot_of(const experiment::ExperimentScenario& sc) {
 
 TEST_CASE("HyCAR controller: time per cycle over the Trinity tour, lock-step",
           "[bench][controller]") {
-  const auto sc = experiment::ExperimentScenario::load(kScenario);
+  auto sc = experiment::ExperimentScenario::load(kScenario);
+  // The run goes on past the mission's end, the robot standing still, so that a replay whose
+  // frames are read back rounded from cycles.csv, and which may finish a few cycles later than
+  // the run did, still has frames to finish on.
+  sc.sim.run.stop_when_finished = false;
+  sc.sim.run.cycles = 2400;
   const fs::path out = fs::temp_directory_path() / "hycar-bench" / "controller-tour";
   experiment::run_scenario(sc, kSeed, out);
   const auto frames = frames_of(out / "cycles.csv");
-  // The run ends at the cycle the mission does ([run] stop_when_finished).
   REQUIRE(!frames.empty());
   REQUIRE(frames.size() <= static_cast<std::size_t>(sc.sim.run.cycles));
   const RobotModel robot = robot_of(sc);
