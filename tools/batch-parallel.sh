@@ -34,6 +34,8 @@ fail() {
   echo "$me: $*" >&2
   exit 2
 }
+# shellcheck source=batch-common.sh
+source "$here/batch-common.sh"
 
 scenario='' runs='' shards='' out='' seed='' jobs=1 at_once=''
 while (($#)); do
@@ -64,21 +66,10 @@ while (($#)); do
   esac
 done
 [[ -n $scenario && -n $runs && -n $shards ]] || usage
-for v in "runs=$runs" "shards=$shards" "jobs=$jobs" ${at_once:+"at-once=$at_once"}; do
-  [[ ${v#*=} =~ ^[1-9][0-9]*$ ]] || fail "--${v%%=*} must be a whole number >= 1, got '${v#*=}'"
-done
+check_counts "runs=$runs" "shards=$shards" "jobs=$jobs" ${at_once:+"at-once=$at_once"}
 [[ -n $out ]] || out=results/$(basename "${scenario%.*}")
 
-hycar=${HYCAR:-}
-if [[ -z $hycar ]]; then
-  if command -v hycar >/dev/null; then
-    hycar=$(command -v hycar)
-  elif [[ -x $here/../build/bin/hycar ]]; then
-    hycar=$here/../build/bin/hycar
-  else
-    fail "no hycar executable: build it (build/bin/hycar) or set HYCAR"
-  fi
-fi
+hycar=$(find_hycar)
 # moreutils ships another `parallel`, with other options.
 parallel --version 2>/dev/null | grep -q '^GNU parallel' ||
   fail "GNU parallel is not installed (tools/install-deps.sh installs Debian's 'parallel')"

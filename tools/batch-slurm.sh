@@ -30,6 +30,8 @@ fail() {
   echo "$me: $*" >&2
   exit 2
 }
+# shellcheck source=batch-common.sh
+source "$here/batch-common.sh"
 
 scenario='' runs='' shards='' out='' seed='' jobs=1 wait=0 sbatch_opts=()
 while (($#)); do
@@ -69,21 +71,11 @@ while (($#)); do
 done
 [[ -n $scenario && -n $runs && -n $shards ]] ||
   fail "usage: $0 SCENARIO --runs N --shards M [-o OUT] [--seed S] [--jobs J] [--wait] [-- SBATCH_OPTION...]"
-for v in "runs=$runs" "shards=$shards" "jobs=$jobs"; do
-  [[ ${v#*=} =~ ^[1-9][0-9]*$ ]] || fail "--${v%%=*} must be a whole number >= 1, got '${v#*=}'"
-done
+check_counts "runs=$runs" "shards=$shards" "jobs=$jobs"
 [[ -n $out ]] || out=results/$(basename "${scenario%.*}")
 command -v sbatch >/dev/null || fail "no sbatch: this needs a Slurm cluster's client tools"
 
-if [[ -z ${HYCAR:-} ]]; then
-  if command -v hycar >/dev/null; then
-    HYCAR=$(command -v hycar)
-  elif [[ -x $here/../build/bin/hycar ]]; then
-    HYCAR=$here/../build/bin/hycar
-  else
-    fail "no hycar executable: build it (build/bin/hycar) or set HYCAR"
-  fi
-fi
+HYCAR=$(find_hycar)
 export HYCAR
 
 batch_args=("$scenario" --runs "$runs" --shards "$shards" -o "$out" --jobs "$jobs")
