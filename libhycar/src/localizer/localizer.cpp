@@ -300,8 +300,8 @@ void Localizer::refresh_state(bool scored) {
     // What the filter left out is a reading the map does not explain here, but also what an
     // unmapped obstacle in view looks like (LocalizerOptions::filtered_in_match).
     const int filtered = static_cast<int>(state_.filtered.size());
-    const bool count_filtered =
-        options_.filtered_in_match == FilteredInMatch::Always || filtered > kept;
+    const bool count_filtered = options_.filtered_in_match == FilteredInMatch::Always ||
+                                filtered > options_.filtered_match_share * (kept + filtered);
     const int scored_readings = count_filtered ? kept + filtered : kept;
     if (scored_readings > 0) {
       state_.match = static_cast<double>(matching) / scored_readings;

@@ -216,6 +216,9 @@ const config::SectionSchema<LocalizerOptions>& LocalizerOptions::schema() {
            "(quickest to see a kidnap); when_most: only when it left out more than it kept, so "
            "that a large unmapped obstacle is not taken for a wrong pose",
            {"always", "when_most"}},
+          {"filtered_match_share", &O::filtered_match_share, "", Range::between(0, 1),
+           "with filtered_in_match = when_most: the share of a scan's readings the filter must "
+           "leave out before they count against the pose (0.5: more left out than kept)"},
           {"table_headings", &O::table_headings, "", Range::between(4, 3600),
            "headings of the expected-range tables"},
           {"table_max_memory_mib", &O::table_max_memory_mib, "MiB", Range::above(0),

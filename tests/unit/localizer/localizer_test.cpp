@@ -259,9 +259,10 @@ TEST_CASE("localizer: a wall the map lacks is no wrong pose unless the filter co
   with_wall.add_box(0.85, 0.0, 0.88, 0.5);
   const auto clear = r.sim.read(truth);
   const auto blocked = with_wall.read(truth);
-  const auto run = [&](hycar::localizer::FilteredInMatch mode) {
+  const auto run = [&](hycar::localizer::FilteredInMatch mode, double share) {
     LocalizerOptions o = local_options(truth);
     o.filtered_in_match = mode;
+    o.filtered_match_share = share;
     Localizer loc(o, SonarModelOptions{}, r.grid, hycar::test::sonar_ring(), 4);
     for (int i = 0; i < 20 && !loc.state().localized; ++i)
       loc.update({}, clear);
@@ -275,9 +276,11 @@ TEST_CASE("localizer: a wall the map lacks is no wrong pose unless the filter co
   };
   // Counted against the pose, the wall's readings drop the match below localized_match and
   // global localization restarts, from a pose that was right.
-  CHECK(run(hycar::localizer::FilteredInMatch::Always).first > 0);
+  CHECK(run(hycar::localizer::FilteredInMatch::Always, 0.5).first > 0);
+  // So they are when any share of the scan left out is enough.
+  CHECK(run(hycar::localizer::FilteredInMatch::WhenMost, 0.0).first > 0);
   // Judged by the readings it kept, the localizer keeps the pose.
-  const auto [restarts, state] = run(hycar::localizer::FilteredInMatch::WhenMost);
+  const auto [restarts, state] = run(hycar::localizer::FilteredInMatch::WhenMost, 0.5);
   CHECK(restarts == 0);
   CHECK(state.localized);
   CHECK(correct(state, truth, 0.03, 5 * kDeg));

@@ -74,6 +74,7 @@ struct LocalizerOptions {
   double match_smoothing = 0.3;
   int relocalize_after = 10;
   FilteredInMatch filtered_in_match = FilteredInMatch::WhenMost;
+  double filtered_match_share = 0.5;  // with when_most
 
   // Expected-range tables.
   int table_headings = 72;
