@@ -1,5 +1,7 @@
 #include "hycar/controller/functional_module.h"
 
+#include <utility>
+
 #include "hycar/deliberative/planning_map.h"
 
 namespace hycar::controller {
@@ -29,6 +31,13 @@ void FunctionalModule::update_overlay(const blackboard::Snapshot<LocalizerSlot>&
     return;
   overlay_from_ = localizer.version;
   const auto& state = localizer->state;
+  // The overlay was drawn from the pose the localizer has now given up: where that pose was
+  // wrong, its "obstacles" are the map's own walls seen from elsewhere, held across a doorway
+  // the robot then never got through (lost.ini).
+  relocalized_ = state.relocalizations != relocalizations_;
+  relocalizations_ = state.relocalizations;
+  if (relocalized_)
+    updater_.forget();
   // The localizer numbers its mounts as the robot's; a filtered reading names its mount.
   std::vector<bool> unmapped(robot_.mounts.size(), false);
   for (const auto& f : state.filtered) {
@@ -92,6 +101,7 @@ void FunctionalModule::step(const SensorFrame& frame) {
   functional::SequencerInputs in;
   in.time = frame.time;
   in.localized = localizer && localizer->state.localized;
+  in.relocalized = std::exchange(relocalized_, false);
   in.plan_ready = adopt_plan(plan ? plan.value.get() : nullptr, frame.time, in.plan_found);
   functional::PlanReport report;
   if (sequencer_.outputs().state == SequencerState::Following || in.plan_ready) {
@@ -100,8 +110,10 @@ void FunctionalModule::step(const SensorFrame& frame) {
     in.path_blocked = report.blocked;
     in.stalled = report.stalled;
     in.remaining_m = report.remaining_m;
-    // What blocked the way is what the re-plan goes round: remembered longer than the rest.
-    if (report.blocked)
+    // What blocked the way, or what the robot stalled in front of, is what the re-plan goes
+    // round: remembered longer than the rest. Not holding at a stall, the robot forgot a shut
+    // doorway on its detour and came back to it (modified.ini).
+    if (report.blocked || report.stalled)
       updater_.hold_obstacles();
   }
   const functional::SequencerOutputs& out = sequencer_.step(in);

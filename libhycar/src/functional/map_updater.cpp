@@ -181,6 +181,13 @@ void MapUpdater::hold_obstacles() {
   }
 }
 
+void MapUpdater::forget() {
+  std::fill(cells_.begin(), cells_.end(), Cell{});
+  overlay_.clear();
+  obstacles_.clear();
+  touched_.clear();
+}
+
 void MapUpdater::set_obstacle(std::size_t index, bool obstacle) {
   if (!obstacle)
     cells_[index].held = false;

@@ -56,6 +56,10 @@ const SequencerOutputs& Sequencer::step(const SequencerInputs& in) {
   localized_streak_ = in.localized ? localized_streak_ + 1 : 0;
   lost_streak_ = in.localized ? 0 : lost_streak_ + 1;
   const bool lost = lost_streak_ >= options_.lost_cycles;
+  // Re-plans from a wrong pose were tried against walls that are elsewhere: the count starts
+  // again (lost.ini: goals given up after the fix was found, for re-plans made before it).
+  if (in.relocalized)
+    goal_replans_ = 0;
   const bool goal_active = out_.state != SequencerState::Finished &&
                            out_.state != SequencerState::GoalReached &&
                            out_.state != SequencerState::GoalFailed;

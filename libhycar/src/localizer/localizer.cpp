@@ -162,6 +162,7 @@ void Localizer::draw_global() {
   trusted_ = false;
   bad_streak_ = 0;
   w_slow_ = w_fast_ = 0;
+  probation_left_ = options_.probation_m;
 }
 
 void Localizer::draw_local(const LocalizerOptions::Pose& pose) {
@@ -189,6 +190,7 @@ void Localizer::draw_local(const LocalizerOptions::Pose& pose) {
   trusted_ = true;
   bad_streak_ = 0;
   w_slow_ = w_fast_ = 0;
+  probation_left_ = 0;
 }
 
 void Localizer::renew(int count) {
@@ -239,6 +241,8 @@ const LocalizerState& Localizer::update(const Odometry& odometry,
   // The state describes the cloud the observation shaped; particles renewed after it only
   // enter the next update, where the readings weigh them like any other.
   refresh_state(scored);
+  if (state_.localized)
+    probation_left_ -= std::hypot(odometry.dx, odometry.dy);
   state_.renewed = 0;
   if (scored && options_.renewal == Renewal::Augmented) {
     const double w = report.mean_likelihood;
@@ -300,7 +304,9 @@ void Localizer::refresh_state(bool scored) {
     // What the filter left out is a reading the map does not explain here, but also what an
     // unmapped obstacle in view looks like (LocalizerOptions::filtered_in_match).
     const int filtered = static_cast<int>(state_.filtered.size());
+    state_.on_probation = probation_left_ > 0;
     const bool count_filtered = options_.filtered_in_match == FilteredInMatch::Always ||
+                                state_.on_probation ||
                                 filtered > options_.filtered_match_share * (kept + filtered);
     const int scored_readings = count_filtered ? kept + filtered : kept;
     if (scored_readings > 0) {

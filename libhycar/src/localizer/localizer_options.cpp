@@ -219,6 +219,11 @@ const config::SectionSchema<LocalizerOptions>& LocalizerOptions::schema() {
           {"filtered_match_share", &O::filtered_match_share, "", Range::between(0, 1),
            "with filtered_in_match = when_most: the share of a scan's readings the filter must "
            "leave out before they count against the pose (0.5: more left out than kept)"},
+          {"probation_m", &O::probation_m, "m", Range::at_least(0),
+           "a fix found from a global draw stays on probation until the robot has travelled "
+           "this far localized: until then every reading the filter leaves out counts against "
+           "the pose, as with filtered_in_match = always, because a wrong fix in a place like "
+           "another (a parallel corridor) passes for an unmapped obstacle in view (0: none)"},
           {"table_headings", &O::table_headings, "", Range::between(4, 3600),
            "headings of the expected-range tables"},
           {"table_max_memory_mib", &O::table_max_memory_mib, "MiB", Range::above(0),

@@ -150,6 +150,27 @@ TEST_CASE("map updater: once the box is gone, readings through where it stood cl
   CHECK(updates <= 5);
 }
 
+TEST_CASE("map updater: forgetting empties the overlay and every cell's evidence", "[functional]") {
+  MapUpdater updater(room_grid(), {});
+  double time = drive_past(updater);
+  updater.hold_obstacles();
+  REQUIRE(updater.overlay().obstacle_cell_count() > 0);
+  const auto version = updater.overlay().version();
+  updater.forget();
+  CHECK(updater.overlay().obstacle_cell_count() == 0);
+  CHECK(updater.overlay().version() > version);
+  CHECK_FALSE(updater.overlay().blocks(cell_at(0.865, 1.0)));
+  CHECK(updater.log_odds(room_grid().cell_x(0.905), room_grid().cell_y(1.0)) == 0);
+  // Nothing of the held cells lingers: the box seen again is found afresh, no sooner than a
+  // new one would be (three consistent cycles to `enter`).
+  const TPose2D facing{0.60, 1.0, 0};
+  updater.update(observe(facing, {kBox}, time += kCycle));
+  updater.update(observe(facing, {kBox}, time += kCycle));
+  CHECK_FALSE(updater.overlay().is_obstacle(cell_at(0.905, 1.0)));
+  updater.update(observe(facing, {kBox}, time += kCycle));
+  CHECK(updater.overlay().is_obstacle(cell_at(0.905, 1.0)));
+}
+
 TEST_CASE("map updater: a box moving away leaves no trail", "[functional]") {
   MapUpdater updater(room_grid(), {});
   double time = 0;

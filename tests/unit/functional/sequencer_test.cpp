@@ -157,6 +157,38 @@ TEST_CASE("sequencer: more re-plans than allowed give the goal up", "[functional
   CHECK(s.outputs().reached == 0);
 }
 
+TEST_CASE("sequencer: re-plans from before a relocalization do not count", "[functional]") {
+  const auto blocked_twice = [](Sequencer& s, double time) {
+    for (int i = 0; i < 2; ++i) {
+      auto blocked = at(time + i);
+      blocked.path_blocked = true;
+      REQUIRE(s.step(blocked).state == SequencerState::Planning);
+      auto found = at(time + i + 0.5);
+      found.plan_ready = found.plan_found = true;
+      REQUIRE(s.step(found).state == SequencerState::Following);
+    }
+  };
+  const auto third_block = [](Sequencer& s, double time, bool relocalized) {
+    auto again = at(time);
+    again.relocalized = relocalized;
+    REQUIRE(s.step(again).state == SequencerState::Following);
+    auto blocked = at(time + 0.5);
+    blocked.path_blocked = true;
+    return s.step(blocked).state;
+  };
+  // Two re-plans (max_replans) made from a wrong pose, then the localizer starts over: the
+  // third is the first from the new fix.
+  Sequencer relocalized(options(), 1, true);
+  into_following(relocalized);
+  blocked_twice(relocalized, 1);
+  CHECK(third_block(relocalized, 4, true) == SequencerState::Planning);
+  // The same without the relocalization is one re-plan too many.
+  Sequencer same_fix(options(), 1, true);
+  into_following(same_fix);
+  blocked_twice(same_fix, 1);
+  CHECK(third_block(same_fix, 4, false) == SequencerState::GoalFailed);
+}
+
 TEST_CASE("sequencer: progress along a plan clears the re-plan count", "[functional]") {
   Sequencer s(options(), 1, true);
   into_following(s);

@@ -286,6 +286,68 @@ TEST_CASE("localizer: a wall the map lacks is no wrong pose unless the filter co
   CHECK(correct(state, truth, 0.03, 5 * kDeg));
 }
 
+TEST_CASE("localizer: a fix from a global draw is on probation for probation_m travelled",
+          "[localizer]") {
+  const Rig& r = rig();
+  LocalizerOptions o = global_options(1000);
+  o.probation_m = 0.5;
+  Localizer loc(o, SonarModelOptions{}, r.grid, hycar::test::sonar_ring(), 1);
+  TPose2D truth = kStartA;
+  double travelled = 0;  // while localized
+  int updates = 0, ended = -1;
+  for (const Odometry& step : odometry_of(kPathA)) {
+    truth = compose(truth, step);
+    const LocalizerState& s = loc.update(step, r.sim.read(truth));
+    REQUIRE_FALSE(s.relocalizing);
+    ++updates;
+    INFO("update " << updates << ", travelled localized " << travelled << " m");
+    // The flag is the one the update scored with: it ends on the update after the distance.
+    if (travelled < o.probation_m)
+      CHECK(s.on_probation);
+    else if (ended < 0)
+      ended = updates;
+    if (ended > 0)
+      CHECK_FALSE(s.on_probation);
+    if (s.localized)
+      travelled += std::hypot(step.dx, step.dy);
+  }
+  CHECK(ended > 0);
+  // Told its pose, the localizer puts nothing on probation.
+  Localizer told(local_options(kStartA), SonarModelOptions{}, r.grid, hycar::test::sonar_ring(), 1);
+  CHECK_FALSE(told.update({}, r.sim.read(kStartA)).on_probation);
+}
+
+TEST_CASE("localizer: on probation, a wall the map lacks counts against the fix", "[localizer]") {
+  const Rig& r = rig();
+  const auto restarts_with = [&](double probation_m) {
+    LocalizerOptions o = global_options(1000);
+    o.probation_m = probation_m;
+    Localizer loc(o, SonarModelOptions{}, r.grid, hycar::test::sonar_ring(), 2);
+    TPose2D truth = kStartA;
+    for (const Odometry& step : odometry_of(kPathA)) {
+      truth = compose(truth, step);
+      loc.update(step, r.sim.read(truth));
+    }
+    REQUIRE(loc.state().localized);
+    REQUIRE(correct(loc.state(), truth));
+    REQUIRE(loc.state().on_probation == (probation_m > 0));
+    // Path A ends in the upper arm heading west: 15 cm ahead and 15 cm behind, across the whole
+    // arm, walls the map lacks. The filter leaves out 6 of the 16 readings, fewer than half.
+    RangeSimulator with_wall = r.sim;
+    with_wall.add_box(truth.x - 0.18, 0.5, truth.x - 0.15, 1.0);
+    with_wall.add_box(truth.x + 0.15, 0.5, truth.x + 0.18, 1.0);
+    const auto blocked = with_wall.read(truth);
+    int restarts = 0;
+    for (int i = 0; i < 3 * o.relocalize_after; ++i)
+      restarts += loc.update({}, blocked).relocalizing ? 1 : 0;
+    return restarts;
+  };
+  // A fix not yet proven by travel is given up as a wrong one would be...
+  CHECK(restarts_with(10.0) > 0);
+  // ...while past probation the same wall is taken for an unmapped obstacle (filtered_match_share).
+  CHECK(restarts_with(0.0) == 0);
+}
+
 TEST_CASE("localizer: global localization converges in the L-shaped room", "[localizer]") {
   const Rig& r = rig();
   // First update both localized and within 5 cm / 10 deg, 1000 particles, seeds 1, 2, 3:

@@ -51,6 +51,8 @@ class FunctionalModule final : public Module {
   blackboard::Slot<OverlaySlot>::Writer overlay_out_;
   std::uint64_t overlay_from_ = 0;  // the localizer update the overlay has taken in
   std::uint64_t overlay_version_ = 0;
+  int relocalizations_ = 0;      // the localizer's count as of the last update taken in
+  bool relocalized_ = false;     // that update started global localization over
   std::uint64_t requested_ = 0;  // id of the last plan request
   std::uint64_t adopted_ = 0;    // id of the plan being followed
   bool want_plan_ = false;       // the sequencer asked for a plan not yet requested

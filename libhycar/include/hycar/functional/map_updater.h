@@ -91,6 +91,9 @@ class MapUpdater {
   // Holds every cell now in the overlay: each fades at held_decay_per_second until it leaves
   // the overlay. For when the path was found blocked and the robot is sent round.
   void hold_obstacles();
+  // Forgets every cell's evidence and empties the overlay: for when the pose the readings were
+  // placed from turns out wrong.
+  void forget();
 
   // The overlay as of the last update, immutable, for the planners. Re-made (a copy of the
   // overlay's layers, about 3 bytes a cell) only when the overlay changed since the last call,

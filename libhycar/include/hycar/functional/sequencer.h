@@ -41,6 +41,9 @@ struct SequencerOptions {
 struct SequencerInputs {
   double time = 0;  // s
   bool localized = false;
+  // The localizer started global localization over since the last step: what was tried from
+  // the pose it had then says nothing about the way.
+  bool relocalized = false;
   bool plan_ready = false;    // the plan asked for last has arrived
   bool plan_found = false;    // ... and joins the robot to the goal
   bool goal_reached = false;  // the plan monitor's verdicts on the plan being followed

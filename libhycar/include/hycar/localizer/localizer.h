@@ -43,6 +43,7 @@ struct LocalizerState {
   int particles = 0;
   int renewed = 0;                        // particles redrawn uniformly in this update
   bool relocalizing = false;              // this update restarted global localization
+  bool on_probation = false;              // LocalizerOptions::probation_m
   int relocalizations = 0;                // so far
   std::vector<FilteredReading> filtered;  // this update's
 };
@@ -95,7 +96,8 @@ class Localizer {
   LocalizerState state_;
   bool trusted_ = false;  // localized once since the last (re)initialisation, or told the pose
   int bad_streak_ = 0;
-  bool match_fresh_ = true;  // no reading scored since the last (re)initialisation
+  bool match_fresh_ = true;    // no reading scored since the last (re)initialisation
+  double probation_left_ = 0;  // m still to travel localized after a global draw
   double w_slow_ = 0, w_fast_ = 0;
 };
 

@@ -75,6 +75,7 @@ struct LocalizerOptions {
   int relocalize_after = 10;
   FilteredInMatch filtered_in_match = FilteredInMatch::WhenMost;
   double filtered_match_share = 0.5;  // with when_most
+  double probation_m = 2.0;
 
   // Expected-range tables.
   int table_headings = 72;
