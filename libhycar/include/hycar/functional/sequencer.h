@@ -31,8 +31,11 @@ struct SequencerOptions {
   // Re-plans in a row without progress before the goal is given up. A plan followed for
   // `replan_progress_m` nearer the goal clears the count, so that a long detour round obstacles
   // found one after the other is not given up as if it were stuck; goal_timeout_s still bounds
-  // it.
-  int max_replans = 20;
+  // it. A re-plan for a path blocked ahead can come every second while the sonars are still
+  // drawing an obstacle beside a narrow way, so the count is generous: at 20, goals of
+  // modified.ini were given up with two thirds of their time left (100 runs: 96 reached at 20,
+  // 98 at 50; the two left ran out of time).
+  int max_replans = 50;
   double replan_progress_m = 0.25;
   double goal_timeout_s = 300;  // per goal
 };
