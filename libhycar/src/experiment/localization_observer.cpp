@@ -1,6 +1,5 @@
 #include "hycar/experiment/localization_observer.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -8,6 +7,8 @@
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/input_error.h"
 #include "hycar/experiment/experiment_scenario.h"
+#include "hycar/experiment/particle_layer.h"
+#include "hycar/localizer/particle_subsample.h"
 #include "simrob3d/tum_line.h"
 
 namespace hycar::experiment {
@@ -70,26 +71,15 @@ void LocalizationObserver::observe(const CycleRecord& c, std::string& cells) {
 }
 
 void LocalizationObserver::draw_frame(simrob3d::FrameDrawing& frame) const {
-  // Every n-th particle, so that a frame shows the cloud's shape without a thousand dots.
-  constexpr std::size_t kShown = 250;
-  const auto& pdf = localizer_->particles();
-  const std::size_t count = pdf.particlesCount();
-  simrob3d::FigureLayer particles, estimate;
-  for (std::size_t i = 0; i < count; i += std::max<std::size_t>(1, count / kShown)) {
-    const auto p = pdf.getParticlePose(i);
-    particles.cells.push_back({p.x, p.y});
-  }
-  particles.cell_size = 0.01;
-  particles.bgr[0] = 230;
-  particles.bgr[1] = 130;
-  particles.bgr[2] = 230;
+  simrob3d::FigureLayer estimate;
   const auto& state = localizer_->state();
   const auto& e = state.estimate.pose;
   estimate.markers.push_back({e.x, e.y});
   estimate.lines.push_back(
       {{e.x, e.y}, {e.x + 0.1 * std::cos(e.phi), e.y + 0.1 * std::sin(e.phi)}});
   estimate.bgr[0] = estimate.bgr[2] = 180;
-  frame.layers.push_back(std::move(particles));
+  frame.layers.push_back(particle_layer(hycar::localizer::particle_subsample(
+      localizer_->particles(), hycar::localizer::kDrawnParticles)));
   frame.layers.push_back(std::move(estimate));
   for (const auto& f : state.filtered)
     frame.left_out.push_back(reading_of_.at(static_cast<std::size_t>(f.sensor_id)));
