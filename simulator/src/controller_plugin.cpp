@@ -121,6 +121,10 @@ std::unique_ptr<ControllerPlugin> ControllerPlugin::load(const std::filesystem::
     if (void* fn = lookup(loaded, "sr3_controller_finished"))
       plugin->finished_ = as_function<FinishedFn>(fn);
   }
+  if (theirs >= 5) {
+    if (void* fn = lookup(loaded, "sr3_controller_drawing"))
+      plugin->drawing_ = as_function<ReportFn>(fn);
+  }
   return plugin;
 }
 
@@ -158,7 +162,8 @@ ControllerPlugin::ControllerPlugin(ControllerPlugin&& other) noexcept
       header_(other.header_),
       telemetry_(other.telemetry_),
       trace_(other.trace_),
-      finished_(other.finished_) {}
+      finished_(other.finished_),
+      drawing_(other.drawing_) {}
 
 ControllerPlugin& ControllerPlugin::operator=(ControllerPlugin&& other) noexcept {
   if (this != &other) {
@@ -175,6 +180,7 @@ ControllerPlugin& ControllerPlugin::operator=(ControllerPlugin&& other) noexcept
     telemetry_ = other.telemetry_;
     trace_ = other.trace_;
     finished_ = other.finished_;
+    drawing_ = other.drawing_;
   }
   return *this;
 }

@@ -85,7 +85,7 @@ RunVideo::~RunVideo() {
 }
 
 void RunVideo::add(const CycleRecord& c, const World& world) {
-  if (c.cycle % period_ != 0)
+  if (!draws(c.cycle))
     return;
   FrameDrawing drawing;
   for (const CycleObserver* o : observers_)

@@ -37,6 +37,8 @@ class RunVideo {
   RunVideo(const RunVideo&) = delete;
   RunVideo& operator=(const RunVideo&) = delete;
 
+  // Whether `cycle` gets a frame.
+  bool draws(int cycle) const { return cycle % period_ == 0; }
   // The frame of `cycle`, when it is one: the world before it steps, once the observers have
   // seen the cycle.
   void add(const CycleRecord& cycle, const World& world);

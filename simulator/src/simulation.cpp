@@ -85,10 +85,10 @@ std::unique_ptr<Controller> make_controller(const Scenario& sc, const World& wor
   throw std::logic_error("simulation: unhandled controller type");
 }
 
-// What the controller is told of the robot; `infos` and `config` must outlive the call to
-// start().
+// What the controller is told of the robot and of the run (`filmed`: a video is recorded);
+// `infos` and `config` must outlive the call to start().
 SR3_RobotInfo robot_info(const Scenario& sc, const std::vector<SR3_SensorInfo>& infos,
-                         const std::string& config, std::uint64_t seed) {
+                         const std::string& config, std::uint64_t seed, bool filmed) {
   SR3_RobotInfo robot{};
   robot.api_version = SR3_CONTROLLER_API_VERSION;
   robot.kinematics =
@@ -105,6 +105,7 @@ SR3_RobotInfo robot_info(const Scenario& sc, const std::vector<SR3_SensorInfo>& 
   robot.parameters = sc.controller.parameters.c_str();
   robot.config = config.c_str();
   robot.config_file = sc.file.c_str();
+  robot.drawn = filmed ? 1 : 0;
   return robot;
 }
 
@@ -127,8 +128,9 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
       hooks.write_config ? hooks.write_config : [&sc](std::ostream& o) { sc.write(o); };
   std::ostringstream config;
   write(config);
+  const bool filmed = sc.run.video || hooks.video;
   const std::unique_ptr<Controller> controller = make_controller(sc, world, hooks);
-  controller->start(robot_info(sc, infos, config.str(), seed));
+  controller->start(robot_info(sc, infos, config.str(), seed, filmed));
   const std::string telemetry_header = controller->telemetry_header();
 
   std::mt19937_64 actuators(module_seed(seed, kActuators));
@@ -146,7 +148,7 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
 
   RunRecorder recorder(sensors, observers, world, sc.obstacles.size(), telemetry_header);
   std::optional<RunVideo> video;
-  if (sc.run.video || hooks.video)
+  if (filmed)
     video.emplace(sc, env.grid, sensors, observers);
   std::vector<SR3_Reading> readings;
   Motion odom{};
@@ -181,7 +183,9 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
     const SR3_Command command = controller->step(frame);
     const std::string telemetry = controller->telemetry();
     const std::string trace = controller->trace();
-    const CycleRecord record{cycle, pose, &frame, command, telemetry, trace};
+    // Only for the frames drawn: the drawing is large, and no file records it.
+    const std::string drawing = video && video->draws(cycle) ? controller->drawing() : "";
+    const CycleRecord record{cycle, pose, &frame, command, telemetry, trace, drawing};
     cells.clear();
     for (CycleObserver* o : observers)
       o->observe(record, cells);

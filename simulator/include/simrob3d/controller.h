@@ -31,6 +31,10 @@ class Controller {
   // Whether the controller's task is over (ABI version 4), after the last step; a controller
   // that does not say is never finished and runs its scenario's cycles.
   virtual bool finished() const { return false; }
+  // What the controller would show of itself in a picture of the last step (ABI version 5), for
+  // the run's video only: asked after the steps the video draws, of a controller started with
+  // SR3_RobotInfo.drawn set. Empty for a controller that shows nothing.
+  virtual std::string drawing() const { return {}; }
 };
 
 // A controller that fails while the run goes on. This is not bad user input: the scenario was

@@ -1,4 +1,4 @@
-/* SimRob3D controller ABI, version 4: the only contract between the simulator (or a real robot)
+/* SimRob3D controller ABI, version 5: the only contract between the simulator (or a real robot)
  * and a controller (paper §3, Get_Sensors / Send_Command).
  *
  * A controller is a shared library exporting the four functions below with C linkage. Each
@@ -17,12 +17,14 @@
 extern "C" {
 #endif
 
-#define SR3_CONTROLLER_API_VERSION 4u
+#define SR3_CONTROLLER_API_VERSION 5u
 /* The oldest version a host still loads. Version 2 added SR3_RobotInfo.config at the end of the
  * struct (a version 1 controller never reads it) and sr3_controller_create_v2, through which a
  * controller says why it refuses to start. Version 3 added SR3_RobotInfo.config_file and the
  * optional telemetry entry points, through which a controller reports what it believes. Version 4
- * added the optional sr3_controller_finished, through which it says that its task is over. */
+ * added the optional sr3_controller_finished, through which it says that its task is over.
+ * Version 5 added SR3_RobotInfo.drawn and the optional sr3_controller_drawing, through which it
+ * shows what it holds inside (its particles, say) to a host that draws the run. */
 #define SR3_CONTROLLER_API_MIN_VERSION 1u
 
 typedef enum SR3_SensorKind { SR3_SONAR = 1, SR3_INFRARED = 2, SR3_LASER = 3 } SR3_SensorKind;
@@ -57,6 +59,9 @@ typedef struct SR3_RobotInfo {
   /* Version 3: the file `config` was read from ("" if none); relative paths in `config` are
    * resolved beside it. */
   const char* config_file;
+  /* Version 5: nonzero when the host will ask for sr3_controller_drawing (it records a video),
+   * so that a controller prepares what that shows only then. */
+  int32_t drawn;
 } SR3_RobotInfo;
 
 typedef struct SR3_Reading {
@@ -107,6 +112,14 @@ const char* sr3_controller_trace(void* controller);
  * given up), after the step that finished it. A host may then end the run; one that goes on
  * stepping gets the controller's idea of standing still. */
 int32_t sr3_controller_finished(void* controller);
+
+/* Optional, version 5: what the controller would show of itself in a picture of the last step
+ * (what it believes beyond its telemetry, such as its particles), in lines of its own making like
+ * the trace's. A separate channel because it is large and only for the eye: a host asks for it
+ * only after the steps it draws, of a controller created with SR3_RobotInfo.drawn set, and
+ * records it in no file. A NUL-terminated string the controller owns, valid until its next
+ * call. */
+const char* sr3_controller_drawing(void* controller);
 
 #ifdef __cplusplus
 }

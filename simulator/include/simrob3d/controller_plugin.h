@@ -39,6 +39,7 @@ class ControllerPlugin final : public Controller {
   bool finished() const override {
     return finished_ != nullptr && instance_ != nullptr && finished_(instance_) != 0;
   }
+  std::string drawing() const override { return report(drawing_); }
 
   // The ABI version the library speaks.
   uint32_t api_version() const { return version_; }
@@ -72,6 +73,7 @@ class ControllerPlugin final : public Controller {
   ReportFn telemetry_ = nullptr;
   ReportFn trace_ = nullptr;
   FinishedFn finished_ = nullptr;  // version 4, optional
+  ReportFn drawing_ = nullptr;     // version 5, optional
 };
 
 }  // namespace simrob3d

@@ -24,6 +24,9 @@ struct CycleRecord {
   // order of its telemetry header; empty when it reports nothing. Valid during the call.
   std::string_view telemetry;
   std::string_view trace;  // the controller's trace lines of this cycle, likewise
+  // What the controller would show of itself in a picture of this cycle (ABI version 5): only on
+  // the cycles the run's video draws, empty on every other. Valid during the call.
+  std::string_view drawing;
 };
 
 // Something an observer adds to the run's figure: lines, markers and filled squares in world

@@ -321,6 +321,22 @@ TEST_CASE("A controller built for ABI version 1 still loads and runs", "[simulat
   CHECK(command.turn == 0.0);
 }
 
+TEST_CASE("A controller without the drawing entry point, or older than version 5, draws nothing",
+          "[simulator][plugin]") {
+  PaperRobot robot;
+  SR3_RobotInfo info = robot.describe();
+  info.drawn = 1;
+  // The wall follower speaks version 5 but shows nothing of itself; the stopper is version 1.
+  for (const char* name : {"wall_follower", "test_v1_stop"}) {
+    INFO(name);
+    auto controller = ControllerPlugin::load(plugin(name));
+    controller->start(info);
+    Scene scene(robot, {right_wall(0.10)});
+    controller->step(scene.frame);
+    CHECK(controller->drawing().empty());
+  }
+}
+
 TEST_CASE("A version 2 controller receives the configuration and says why it refuses",
           "[simulator][plugin]") {
   PaperRobot robot;
