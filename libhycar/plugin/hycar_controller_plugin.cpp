@@ -72,4 +72,13 @@ __attribute__((visibility("default"))) int32_t sr3_controller_finished(void* con
   return self(controller)->finished() ? 1 : 0;
 }
 
+// Only for the eye: a drawing that cannot be made is no reason to stop the run, it shows nothing.
+__attribute__((visibility("default"))) const char* sr3_controller_drawing(void* controller) {
+  try {
+    return self(controller)->drawing().c_str();
+  } catch (...) {
+    return "";
+  }
+}
+
 }  // extern "C"

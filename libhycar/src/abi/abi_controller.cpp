@@ -17,17 +17,27 @@ controller::HycarConfig config_from_abi(const SR3_RobotInfo& robot) {
   return controller::HycarConfig::load(config, std::filesystem::path(file).parent_path());
 }
 
+// A host older than version 5 has no `drawn` field in its struct, and never asks for a drawing.
+bool drawn_by(const SR3_RobotInfo& robot) {
+  return robot.api_version >= 5 && robot.drawn != 0;
+}
+
 }  // namespace
 
 AbiController::AbiController(const SR3_RobotInfo& robot)
-    : brain_(std::make_unique<controller::HycarController>(robot_from_abi(robot),
-                                                           config_from_abi(robot), robot.seed)),
+    : brain_(std::make_unique<controller::HycarController>(
+          robot_from_abi(robot), config_from_abi(robot), robot.seed, drawn_by(robot))),
       header_(controller::HycarController::telemetry_header()) {}
 
 SR3_Command AbiController::step(const SR3_SensorFrame& frame) {
   const Command command = brain_->step(frame_from_abi(frame));
   telemetry_ = brain_->telemetry();
   return command_to_abi(command);
+}
+
+const std::string& AbiController::drawing() {
+  drawing_ = brain_->drawing().text();
+  return drawing_;
 }
 
 }  // namespace hycar::abi

@@ -38,8 +38,11 @@ std::string winner_name(const CommandSlot& c) {
 
 }  // namespace
 
-HycarController::HycarController(const RobotModel& robot, HycarConfig config, std::uint64_t seed)
-    : config_(std::move(config)), board_(Scheduler::visibility(config_.hycar.timing)) {
+HycarController::HycarController(const RobotModel& robot, HycarConfig config, std::uint64_t seed,
+                                 bool drawn)
+    : config_(std::move(config)),
+      mounts_(robot.mounts),
+      board_(Scheduler::visibility(config_.hycar.timing)) {
   env_ = std::make_shared<const maps::Environment>(
       maps::Environment::build(config_.map, config_.maps, true));
   map_ = std::make_shared<const deliberative::PlanningMap>(env_);
@@ -48,7 +51,7 @@ HycarController::HycarController(const RobotModel& robot, HycarConfig config, st
   try {
     localizer_ =
         std::make_unique<LocalizerModule>(config_.localizer, config_.sonar_model, env_->grid, robot,
-                                          module_seed(seed, kLocalizerStream), board_);
+                                          module_seed(seed, kLocalizerStream), drawn, board_);
   } catch (const InputError& e) {
     throw e.in_file(config_.name);
   }
@@ -66,6 +69,7 @@ HycarController::~HycarController() = default;
 
 Command HycarController::step(const SensorFrame& frame) {
   scheduler_->run_cycle(frame);
+  last_cycle_ = frame.cycle;
   record_trace(frame.cycle);
   const auto command = board_.command.read();
   return command ? command->command : Command{};
@@ -74,6 +78,23 @@ Command HycarController::step(const SensorFrame& frame) {
 bool HycarController::finished() const {
   const auto seq = board_.sequencer.read();
   return seq && seq->sequencer.state == functional::SequencerState::Finished;
+}
+
+ControllerDrawing HycarController::drawing() const {
+  ControllerDrawing drawing;
+  const auto loc = board_.localizer.read();
+  if (!loc)
+    return drawing;
+  drawing.particles = loc->particles;
+  // In real time the localizer may not have taken the last frame yet: its decisions are then
+  // about readings the picture of this frame does not show.
+  if (loc.cycle != last_cycle_)
+    return drawing;
+  for (const auto& f : loc->state.filtered) {
+    const SensorMount& m = mounts_.at(static_cast<std::size_t>(f.sensor_id));
+    drawing.left_out.emplace_back(m.sensor, m.beam);
+  }
+  return drawing;
 }
 
 std::vector<std::pair<std::string, double>> HycarController::module_seconds() const {

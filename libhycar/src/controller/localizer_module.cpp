@@ -1,14 +1,15 @@
 #include "hycar/controller/localizer_module.h"
 
 #include "hycar/core/odometry.h"
+#include "hycar/localizer/particle_subsample.h"
 
 namespace hycar::controller {
 
 LocalizerModule::LocalizerModule(const localizer::LocalizerOptions& options,
                                  const localizer::SonarModelOptions& sonar_model,
                                  const maps::GridMap& grid, const RobotModel& robot,
-                                 std::uint64_t seed, Board& board)
-    : out_(board.localizer.claim_writer()) {
+                                 std::uint64_t seed, bool drawn, Board& board)
+    : out_(board.localizer.claim_writer()), drawn_(drawn) {
   for (std::size_t i = 0; i < robot.mounts.size(); ++i)
     mount_of_[{robot.mounts[i].sensor, robot.mounts[i].beam}] = static_cast<int>(i);
   localizer_ = std::make_unique<localizer::Localizer>(options, sonar_model, grid,
@@ -27,6 +28,9 @@ void LocalizerModule::step(const SensorFrame& frame) {
   slot.readings = frame.readings;
   odometry_ = compose(odometry_, frame.odometry);
   slot.odometry = odometry_;
+  if (drawn_)
+    slot.particles =
+        localizer::particle_subsample(localizer_->particles(), localizer::kDrawnParticles);
   out_.publish(std::move(slot), frame.cycle);
 }
 

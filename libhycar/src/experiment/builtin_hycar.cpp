@@ -23,5 +23,8 @@ std::string BuiltinHycarController::telemetry() const {
 std::string BuiltinHycarController::trace() const {
   return impl_ ? impl_->trace() : std::string();
 }
+std::string BuiltinHycarController::drawing() const {
+  return impl_ ? impl_->drawing() : std::string();
+}
 
 }  // namespace hycar::experiment

@@ -13,7 +13,8 @@ namespace hycar::abi {
 class AbiController {
  public:
   // Reads the configuration the host hands over (ABI version 2's config text, version 3's file
-  // for relative paths). Throws InputError for a configuration it cannot run.
+  // for relative paths) and whether it will be drawn (version 5). Throws InputError for a
+  // configuration it cannot run.
   explicit AbiController(const SR3_RobotInfo& robot);
 
   SR3_Command step(const SR3_SensorFrame& frame);
@@ -21,11 +22,14 @@ class AbiController {
   const std::string& telemetry() const { return telemetry_; }
   const std::string& trace() const { return brain_->trace(); }
   bool finished() const { return brain_->finished(); }
+  // The last step's drawing as text (ABI version 5), made when asked; valid until the next call.
+  const std::string& drawing();
 
  private:
   std::unique_ptr<controller::HycarController> brain_;
   std::string header_;
   std::string telemetry_;
+  std::string drawing_;
 };
 
 }  // namespace hycar::abi

@@ -22,11 +22,14 @@ namespace hycar::controller {
 // The localizer's slot: its state after the cycle's update, and the readings it was given, so
 // that the map updater pairs each reading with the pose it was filtered at; and the odometry from
 // the first frame to this update's, so that a module that has seen other frames can tell how far
-// the robot has moved since the estimate.
+// the robot has moved since the estimate. When the controller is drawn (a video), a subsample of
+// the particles too, for the drawing: through the slot because in real time the particle filter
+// is busy in the localizer's thread while the host asks.
 struct LocalizerSlot {
   localizer::LocalizerState state;
   std::vector<RangeReading> readings;
   Odometry odometry;
+  std::vector<mrpt::math::TPoint2D> particles;  // empty unless drawn
 };
 
 // The sequencer's slot: its state, the behaviours it lets the arbitrator hear and their

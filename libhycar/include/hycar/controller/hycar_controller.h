@@ -8,6 +8,7 @@
 
 #include "hycar/controller/board.h"
 #include "hycar/controller/controller_config.h"
+#include "hycar/controller/controller_drawing.h"
 #include "hycar/core/command.h"
 #include "hycar/core/robot_model.h"
 #include "hycar/core/sensor_frame.h"
@@ -38,8 +39,10 @@ class HycarController {
  public:
   // Builds the map's views, the localizer's tables, the planner and the layers, and resolves the
   // mission's goals. Throws InputError for what the map refutes (a goal in a wall, an unknown
-  // room), naming [mission] goals.
-  HycarController(const RobotModel& robot, HycarConfig config, std::uint64_t seed);
+  // room), naming [mission] goals. `drawn`: the host will ask for drawing(); otherwise the
+  // localizer publishes no particles, which would cost a subsample every cycle for nothing.
+  HycarController(const RobotModel& robot, HycarConfig config, std::uint64_t seed,
+                  bool drawn = false);
   ~HycarController();
   HycarController(const HycarController&) = delete;
   HycarController& operator=(const HycarController&) = delete;
@@ -56,6 +59,10 @@ class HycarController {
   const std::string& trace() const { return trace_; }
   // Whether the mission is over: every goal reached or given up, as the sequencer last published.
   bool finished() const;
+  // What it shows of itself in a picture of the last step: the localizer's particle subsample
+  // (when built `drawn`), and the readings of the last step's frame that its distance filter left
+  // out, as the frame numbers them.
+  ControllerDrawing drawing() const;
 
   // Wall time spent in each module's steps so far (localizer, vital, functional, deliberative),
   // s: for profiling, never part of a run's outputs.
@@ -65,6 +72,8 @@ class HycarController {
   void record_trace(std::uint64_t cycle);
 
   HycarConfig config_;
+  std::vector<SensorMount> mounts_;  // a filtered reading's sensor id indexes these
+  std::uint64_t last_cycle_ = 0;     // the last step's frame
   std::shared_ptr<const maps::Environment> env_;
   std::shared_ptr<const deliberative::PlanningMap> map_;
   Board board_;

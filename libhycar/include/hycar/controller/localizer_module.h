@@ -16,9 +16,10 @@ namespace hycar::controller {
 // that a filtered reading's sensor id indexes the robot's mounts.
 class LocalizerModule final : public Module {
  public:
+  // `drawn`: publish a subsample of the particles with every state, for the controller's drawing.
   LocalizerModule(const localizer::LocalizerOptions& options,
                   const localizer::SonarModelOptions& sonar_model, const maps::GridMap& grid,
-                  const RobotModel& robot, std::uint64_t seed, Board& board);
+                  const RobotModel& robot, std::uint64_t seed, bool drawn, Board& board);
   const char* name() const override { return "localizer"; }
   void step(const SensorFrame& frame) override;
 
@@ -28,6 +29,7 @@ class LocalizerModule final : public Module {
   blackboard::Slot<LocalizerSlot>::Writer out_;
   std::vector<localizer::RangeReading> readings_;
   Odometry odometry_;  // since the first frame
+  bool drawn_;
 };
 
 }  // namespace hycar::controller

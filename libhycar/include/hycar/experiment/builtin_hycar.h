@@ -19,6 +19,7 @@ class BuiltinHycarController final : public simrob3d::Controller {
   std::string telemetry() const override;
   std::string trace() const override;
   bool finished() const override { return impl_ && impl_->finished(); }
+  std::string drawing() const override;
 
  private:
   std::unique_ptr<abi::AbiController> impl_;
