@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "hycar/core/atomic_file.h"
+#include "hycar/experiment/particle_layer.h"
 #include "simrob3d/tum_line.h"
 
 namespace hycar::experiment {
@@ -170,8 +171,11 @@ void NavigationObserver::draw_frame(simrob3d::FrameDrawing& frame) const {
   estimate.lines.push_back(dispersion);
   estimate.markers.push_back({e.x, e.y});
   estimate.bgr[0] = estimate.bgr[2] = 180;
-  for (auto* layer : {&standing, &earlier, &current, &goal, &estimate})
+  frame.layers.push_back(std::move(standing));
+  frame.layers.push_back(particle_layer(drawing_.particles));
+  for (auto* layer : {&earlier, &current, &goal, &estimate})
     frame.layers.push_back(std::move(*layer));
+  frame.left_out.insert(frame.left_out.end(), drawing_.left_out.begin(), drawing_.left_out.end());
   char line[256];
   std::snprintf(line, sizeof line, "sequencer %s, goal %d of %d, %d reached, %g re-plans",
                 state_.c_str(), std::min(current_goal_ + 1, goals_), goals_, reached_, replans_);
@@ -180,11 +184,16 @@ void NavigationObserver::draw_frame(simrob3d::FrameDrawing& frame) const {
   std::snprintf(line, sizeof line, "estimate: error %.3f m, certainty %.2f, dispersion %.3f m, %s",
                 score_.last_error_xy(), estimate_.certainty, estimate_.dispersion_xy,
                 localized_ ? "localized" : "not localized");
-  frame.captions.push_back(line);
+  std::string estimate_line = line;
+  // Only for a controller that draws itself: another one's silence says nothing of its filter.
+  if (!drawing_.particles.empty())
+    estimate_line += ", " + std::to_string(drawing_.left_out.size()) + " readings left out";
+  frame.captions.push_back(estimate_line);
 }
 
 void NavigationObserver::observe(const simrob3d::CycleRecord& c, std::string& cells) {
   read_trace(c.trace);
+  drawing_ = controller::ControllerDrawing::read(c.drawing);
   fields_ = split(c.telemetry);
   const auto col = [&](const char* name) { return number(columns_.at(name)); };
   localizer::LocalizerState state;

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hycar/controller/controller_drawing.h"
 #include "hycar/controller/overlay_trace.h"
 #include "hycar/experiment/localization_score.h"
 #include "hycar/vital/steering_oscillation.h"
@@ -33,7 +34,9 @@ class NavigationObserver final : public simrob3d::CycleObserver {
   // the obstacle overlay held at some cycle and those it holds at the end.
   std::vector<simrob3d::FigureLayer> figure_layers() const override;
   // The video frame's: the overlay's cells now, the plans to the current goal, the estimate with
-  // its dispersion (the particles do not cross the ABI), and the sequencer's state as text.
+  // its dispersion, the controller's drawing (ABI version 5: a subsample of its particles, and
+  // the readings its distance filter left out, which the video marks), and the sequencer's state
+  // as text. A controller that does not draw itself leaves the particles and marks out.
   void draw_frame(simrob3d::FrameDrawing& frame) const override;
 
  private:
@@ -64,6 +67,7 @@ class NavigationObserver final : public simrob3d::CycleObserver {
   mrpt::math::TPoint2D target_;
   localizer::PoseEstimate estimate_;
   bool localized_ = false;
+  controller::ControllerDrawing drawing_;  // the last cycle's, empty but on the video's frames
   double last_turn_ = 0;
   // From the trace: each plan request's goal, and the plans in order with whether each is the
   // first for its goal.
