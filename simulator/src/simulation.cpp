@@ -19,6 +19,7 @@
 #include "simrob3d/model_import.h"
 #include "simrob3d/range_sensor.h"
 #include "simrob3d/rawlog_recorder.h"
+#include "simrob3d/robot_info.h"
 #include "simrob3d/trajectory_driver.h"
 #include "simrob3d/world.h"
 
@@ -85,30 +86,6 @@ std::unique_ptr<Controller> make_controller(const Scenario& sc, const World& wor
   throw std::logic_error("simulation: unhandled controller type");
 }
 
-// What the controller is told of the robot and of the run (`filmed`: a video is recorded);
-// `infos` and `config` must outlive the call to start().
-SR3_RobotInfo robot_info(const Scenario& sc, const std::vector<SR3_SensorInfo>& infos,
-                         const std::string& config, std::uint64_t seed, bool filmed) {
-  SR3_RobotInfo robot{};
-  robot.api_version = SR3_CONTROLLER_API_VERSION;
-  robot.kinematics =
-      sc.robot.kinematics == KinematicsModel::Ackermann ? SR3_ACKERMANN : SR3_DIFFERENTIAL;
-  robot.length = sc.robot.length;
-  robot.width = sc.robot.width;
-  robot.wheelbase = sc.robot.wheelbase;
-  robot.max_speed = sc.robot.max_speed;
-  robot.max_turn = sc.robot.max_turn_deg * M_PI / 180;
-  robot.cycle_time = sc.run.cycle_time;
-  robot.seed = module_seed(seed, kController);
-  robot.sensor_count = static_cast<int32_t>(infos.size());
-  robot.sensors = infos.data();
-  robot.parameters = sc.controller.parameters.c_str();
-  robot.config = config.c_str();
-  robot.config_file = sc.file.c_str();
-  robot.drawn = filmed ? 1 : 0;
-  return robot;
-}
-
 }  // namespace
 
 Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, const fs::path& run_dir,
@@ -130,7 +107,7 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
   write(config);
   const bool filmed = sc.run.video || hooks.video;
   const std::unique_ptr<Controller> controller = make_controller(sc, world, hooks);
-  controller->start(robot_info(sc, infos, config.str(), seed, filmed));
+  controller->start(robot_info(sc, infos, config.str(), module_seed(seed, kController), filmed));
   const std::string telemetry_header = controller->telemetry_header();
 
   std::mt19937_64 actuators(module_seed(seed, kActuators));

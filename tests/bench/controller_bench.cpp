@@ -22,6 +22,7 @@
 #include "hycar/core/module_seed.h"
 #include "hycar/experiment/experiment_scenario.h"
 #include "hycar/experiment/scenario_run.h"
+#include "simrob3d/robot_info.h"
 
 namespace fs = std::filesystem;
 using namespace hycar;
@@ -78,16 +79,7 @@ RobotModel robot_of(const experiment::ExperimentScenario& sc) {
   std::vector<SR3_SensorInfo> infos;
   for (const auto& s : sc.sim.sensors())
     infos.push_back(s.info());
-  SR3_RobotInfo info{};
-  info.kinematics = SR3_ACKERMANN;
-  info.length = sc.sim.robot.length;
-  info.width = sc.sim.robot.width;
-  info.wheelbase = sc.sim.robot.wheelbase;
-  info.max_speed = sc.sim.robot.max_speed;
-  info.max_turn = sc.sim.robot.max_turn_deg * M_PI / 180;
-  info.cycle_time = sc.sim.run.cycle_time;
-  info.sensor_count = static_cast<int32_t>(infos.size());
-  info.sensors = infos.data();
+  const SR3_RobotInfo info = simrob3d::robot_info(sc.sim, infos, "", 0, false);
   return abi::robot_from_abi(info);
 }
 

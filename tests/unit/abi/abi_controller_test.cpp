@@ -10,6 +10,7 @@
 #include "hycar/abi/abi_controller.h"
 #include "hycar/controller/controller_drawing.h"
 #include "hycar/experiment/experiment_scenario.h"
+#include "simrob3d/robot_info.h"
 
 using hycar::controller::ControllerDrawing;
 
@@ -28,21 +29,8 @@ ControllerDrawing first_drawing(uint32_t version, int32_t drawn) {
   std::ostringstream config;
   sc.write(config);
   const std::string text = config.str();
-  SR3_RobotInfo robot{};
+  SR3_RobotInfo robot = simrob3d::robot_info(sc.sim, sensors, text, 7, drawn != 0);
   robot.api_version = version;
-  robot.kinematics = SR3_ACKERMANN;
-  robot.length = sc.sim.robot.length;
-  robot.width = sc.sim.robot.width;
-  robot.wheelbase = sc.sim.robot.wheelbase;
-  robot.max_speed = sc.sim.robot.max_speed;
-  robot.max_turn = sc.sim.robot.max_turn_deg * M_PI / 180;
-  robot.cycle_time = sc.sim.run.cycle_time;
-  robot.seed = 7;
-  robot.sensor_count = static_cast<int32_t>(sensors.size());
-  robot.sensors = sensors.data();
-  robot.parameters = "";
-  robot.config = text.c_str();
-  robot.config_file = sc.sim.file.c_str();
   robot.drawn = drawn;
   hycar::abi::AbiController controller(robot);
   std::vector<SR3_Reading> readings;
