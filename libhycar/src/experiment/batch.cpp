@@ -3,16 +3,15 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
 #include <fstream>
 #include <mutex>
 #include <optional>
-#include <thread>
 #include <vector>
 
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/input_error.h"
+#include "hycar/core/parallel_for.h"
 #include "hycar/core/progress.h"
 #include "hycar/experiment/batch_shards.h"
 #include "hycar/experiment/localization_plot.h"
@@ -82,42 +81,35 @@ BatchOutcome run_runs(const ExperimentScenario& scenario, std::uint64_t base_see
   std::optional<hycar::Progress> own;
   hycar::Progress& progress =
       extras.progress ? *extras.progress : own.emplace(label, static_cast<std::size_t>(count));
-  std::atomic<int> next{0};
-  auto worker = [&] {
-    for (int k = next++; k < count; k = next++) {
-      const int i = indices[static_cast<std::size_t>(k)];
-      const fs::path dir = batch_run_dir(out, i);
-      std::error_code ec;
-      if (fs::exists(dir / "metrics.json", ec)) {
-        std::lock_guard lock(mutex);
-        ++outcome.skipped;
-        progress.advance();
-        continue;
-      }
-      std::string error;
-      try {
-        run_scenario(scenario.for_run(i), base_seed + static_cast<std::uint64_t>(i), dir, nullptr,
-                     {.video = extras.video_runs.count(i) > 0});
-      } catch (const std::exception& e) {
-        error = e.what();
-      }
+  // Each run catches its own failure: one run's exception must not stop the batch.
+  hycar::parallel_for(count, jobs, [&](int k) {
+    const int i = indices[static_cast<std::size_t>(k)];
+    const fs::path dir = batch_run_dir(out, i);
+    std::error_code ec;
+    if (fs::exists(dir / "metrics.json", ec)) {
       std::lock_guard lock(mutex);
-      if (error.empty()) {
-        ++outcome.completed;
-      } else {
-        ++outcome.failed;
-        failed[i] = error;
-        log << "run " << i << " (seed " << base_seed + static_cast<std::uint64_t>(i)
-            << ") failed: " << error << "\n";
-      }
+      ++outcome.skipped;
       progress.advance();
+      return;
     }
-  };
-  std::vector<std::thread> pool;
-  for (int j = 0; j < std::max(1, std::min(jobs, count)); ++j)
-    pool.emplace_back(worker);
-  for (auto& t : pool)
-    t.join();
+    std::string error;
+    try {
+      run_scenario(scenario.for_run(i), base_seed + static_cast<std::uint64_t>(i), dir, nullptr,
+                   {.video = extras.video_runs.count(i) > 0});
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    std::lock_guard lock(mutex);
+    if (error.empty()) {
+      ++outcome.completed;
+    } else {
+      ++outcome.failed;
+      failed[i] = error;
+      log << "run " << i << " (seed " << base_seed + static_cast<std::uint64_t>(i)
+          << ") failed: " << error << "\n";
+    }
+    progress.advance();
+  });
   if (own)
     own->finish();
   return outcome;

@@ -3,18 +3,14 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
 #include <fstream>
-#include <functional>
 #include <map>
-#include <mutex>
 #include <optional>
-#include <thread>
 
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/data_path.h"
 #include "hycar/core/input_error.h"
+#include "hycar/core/parallel_for.h"
 #include "hycar/core/progress.h"
 #include "hycar/deliberative/planning_map.h"
 #include "hycar/experiment/batch.h"
@@ -67,31 +63,6 @@ ExperimentScenario load_for(const ReproductionBatch& b, bool quick) {
   if (quick)
     sc.sim.run.cycles = std::min(sc.sim.run.cycles, kQuickCycles);
   return sc;
-}
-
-// Runs fn(0) .. fn(count - 1), `jobs` at a time.
-void in_parallel(int count, int jobs, const std::function<void(int)>& fn) {
-  std::atomic<int> next{0};
-  std::vector<std::thread> pool;
-  std::mutex mutex;
-  std::exception_ptr error;
-  for (int j = 0; j < std::max(1, std::min(jobs, count)); ++j) {
-    pool.emplace_back([&] {
-      for (int i = next++; i < count; i = next++) {
-        try {
-          fn(i);
-        } catch (...) {
-          std::lock_guard lock(mutex);
-          if (!error)
-            error = std::current_exception();
-        }
-      }
-    });
-  }
-  for (auto& t : pool)
-    t.join();
-  if (error)
-    std::rethrow_exception(error);
 }
 
 // A reproduction directory is either quick or full: their runs must not be mixed.
@@ -302,7 +273,7 @@ class Reproduction {
     }
     if (options_.videos) {
       std::vector<fs::path> videos(batches.size());
-      in_parallel(static_cast<int>(batches.size()), options_.jobs, [&](int i) {
+      hycar::parallel_for(static_cast<int>(batches.size()), options_.jobs, [&](int i) {
         const auto k = static_cast<std::size_t>(i);
         videos[k] = video_of_first_run(scenarios[k], batches[k].dir);
       });
