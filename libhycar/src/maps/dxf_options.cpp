@@ -1,7 +1,5 @@
 #include "hycar/maps/dxf_options.h"
 
-#include <stdexcept>
-
 namespace hycar::maps {
 
 using config::Range;
@@ -12,17 +10,18 @@ const config::SectionSchema<DxfOptions>& DxfOptions::schema() {
       "How a DXF blueprint is read: units, layer roles, tolerances",
       {
           {"units",
-           &DxfOptions::units,
+           config::enum_member<&DxfOptions::units>(),
            "",
            {},
-           "drawing units; auto reads $INSUNITS",
-           {"auto", "mm", "cm", "m", "inch", "foot"}},
+           "drawing units; auto reads $INSUNITS, else takes unitless_as",
+           drawing_unit_choices()},
           {"unitless_as",
-           &DxfOptions::unitless_as,
+           config::enum_member<&DxfOptions::unitless_as>(),
            "",
            {},
-           "units assumed when the file declares none ($INSUNITS absent or 0)",
-           {"mm", "cm", "m", "inch", "foot"}},
+           "units of a file that declares none ($INSUNITS absent or 0); auto guesses them from "
+           "the drawing's size (a building 3-300 m across) and door widths, with a warning",
+           drawing_unit_choices()},
           {"wall_layers",
            &DxfOptions::wall_layers,
            "",
@@ -84,20 +83,6 @@ const config::SectionSchema<DxfOptions>& DxfOptions::schema() {
            "deepest nesting of block INSERTs followed"},
       }};
   return s;
-}
-
-double DxfOptions::metres_per(const std::string& unit) {
-  if (unit == "mm")
-    return 0.001;
-  if (unit == "cm")
-    return 0.01;
-  if (unit == "m")
-    return 1.0;
-  if (unit == "inch")
-    return 0.0254;
-  if (unit == "foot")
-    return 0.3048;
-  throw std::invalid_argument("unknown unit " + unit);
 }
 
 }  // namespace hycar::maps

@@ -9,11 +9,14 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <unordered_map>
 #include <variant>
 
 #include "hycar/core/input_error.h"
+#include "hycar/maps/drawing_text.h"
 #include "hycar/maps/dxf_drawing.h"
 #include "hycar/maps/dxf_options.h"
+#include "hycar/maps/units_guess.h"
 
 namespace hycar::maps {
 namespace {
@@ -104,6 +107,7 @@ class Collector final : public DL_CreationAdapter {
   std::vector<RawEntity> model;
   std::map<std::string, Block> blocks;
   std::optional<int> insunits;
+  std::string codepage;  // $DWGCODEPAGE
   std::map<std::string, int> counts;
   long pairs = 0;
 
@@ -112,11 +116,15 @@ class Collector final : public DL_CreationAdapter {
     if (key == "$INSUNITS")
       insunits = value;
   }
+  void setVariableString(const std::string& key, const std::string& value, int) override {
+    if (key == "$DWGCODEPAGE")
+      codepage = value;
+  }
 
   void addBlock(const DL_BlockData& d) override {
     close_polyline();
-    current_block_ = d.name;
-    blocks[d.name].base = {d.bpx, d.bpy};
+    current_block_ = printable(d.name);
+    blocks[*current_block_].base = {d.bpx, d.bpy};
   }
   void endBlock() override {
     close_polyline();
@@ -156,16 +164,16 @@ class Collector final : public DL_CreationAdapter {
 
   void addText(const DL_TextData& d) override {
     const bool aligned = d.hJustification != 0 || d.vJustification != 0;
-    add("TEXT", RawText{aligned ? xy(d.apx, d.apy) : xy(d.ipx, d.ipy), d.text});
+    add("TEXT", RawText{aligned ? xy(d.apx, d.apy) : xy(d.ipx, d.ipy), printable(d.text)});
   }
   void addMTextChunk(const std::string& text) override { mtext_chunks_ += text; }
   void addMText(const DL_MTextData& d) override {
-    add("MTEXT", RawText{xy(d.ipx, d.ipy), plain_mtext(mtext_chunks_ + d.text)});
+    add("MTEXT", RawText{xy(d.ipx, d.ipy), printable(plain_mtext(mtext_chunks_ + d.text))});
     mtext_chunks_.clear();
   }
   void addInsert(const DL_InsertData& d) override {
-    add("INSERT", RawInsert{d.name, xy(d.ipx, d.ipy), d.sx, d.sy, d.angle, std::max(1, d.cols),
-                            std::max(1, d.rows), d.colSp, d.rowSp});
+    add("INSERT", RawInsert{printable(d.name), xy(d.ipx, d.ipy), d.sx, d.sy, d.angle,
+                            std::max(1, d.cols), std::max(1, d.rows), d.colSp, d.rowSp});
   }
   void addHatch(const DL_HatchData&) override {
     add("HATCH", RawHatch{});
@@ -200,7 +208,17 @@ class Collector final : public DL_CreationAdapter {
     return e != nullptr && e->getDirection()[2] < 0;
   }
   TPoint2D xy(double x, double y) { return {mirrored() ? -x : x, y}; }
-  std::string layer() { return getAttributes().getLayer(); }
+  std::string layer() { return printable(getAttributes().getLayer()); }
+  // Names repeat on every entity: each is decoded once. The header, and with it the code page,
+  // comes before any entity in a DXF file.
+  const std::string& printable(const std::string& raw) {
+    if (!text_)
+      text_.emplace(codepage);
+    auto it = printable_.find(raw);
+    if (it == printable_.end())
+      it = printable_.emplace(raw, text_->printable(raw)).first;
+    return it->second;
+  }
   int line() const { return static_cast<int>(pairs * 2); }
   std::vector<RawEntity>& target() {
     return current_block_ ? blocks[*current_block_].entities : model;
@@ -223,6 +241,8 @@ class Collector final : public DL_CreationAdapter {
   bool polyline_mirrored_ = false;
   RawHatch* hatch_ = nullptr;
   std::string mtext_chunks_;
+  std::optional<DrawingText> text_;
+  std::unordered_map<std::string, std::string> printable_;
 };
 
 // Checks the framing every ASCII DXF has, so that an empty, foreign, binary or cut-off file is
@@ -509,10 +529,12 @@ class Expander {
       a1 += 2 * kPi;
     const double span = a1 - a0;
     const double r_m = a.r * t.scale();
-    const bool door_sized = r_m >= o_.door_min_width && r_m <= o_.door_max_width &&
-                            std::abs(span - kPi / 2) < deg2rad(15.0);
-    if ((role == Role::Door || (role == Role::Wall && o_.arcs_are_doors)) && door_sized &&
-        t.conformal()) {
+    const bool quarter = std::abs(span - kPi / 2) < deg2rad(15.0);
+    const bool swing_layer = role == Role::Door || (role == Role::Wall && o_.arcs_are_doors);
+    if (swing_layer && quarter && t.conformal())
+      quarter_arc_radii_.push_back(r_m);
+    const bool door_sized = r_m >= o_.door_min_width && r_m <= o_.door_max_width;
+    if (swing_layer && quarter && door_sized && t.conformal()) {
       swings_.push_back({t.apply(a.c),
                          t.apply({a.c.x + a.r * std::cos(a0), a.c.y + a.r * std::sin(a0)}),
                          t.apply({a.c.x + a.r * std::cos(a1), a.c.y + a.r * std::sin(a1)})});
@@ -541,6 +563,9 @@ class Expander {
     TPoint2D hinge, end0, end1;
   };
   std::vector<Swing> swings_;
+  // Radii of the quarter arcs where swings may be, door-sized or not, in the root transform's
+  // units: the door widths a drawing without units offers to the guess of its unit.
+  std::vector<double> quarter_arc_radii_;
 
  private:
   const Collector& c_;
@@ -596,21 +621,72 @@ void resolve_swings(const std::vector<Expander::Swing>& swings, DxfDrawing& d, d
   }
 }
 
-std::string unit_for_code(int code) {
-  switch (code) {
-    case 1:
-      return "inch";
-    case 2:
-      return "foot";
-    case 4:
-      return "mm";
-    case 5:
-      return "cm";
-    case 6:
-      return "m";
-    default:
-      return {};
+InputError no_wall_geometry(const DxfDrawing& d) {
+  std::string layers;
+  for (const auto& [name, n] : d.entities_by_layer) {
+    layers += (layers.empty() ? "" : ", ") + name + " (" + std::to_string(n) + ")";
   }
+  return InputError({.file = d.file},
+                    "no usable wall geometry on layers matching [dxf] wall_layers or "
+                    "centerline_layers; layers in the file: " +
+                        (layers.empty() ? std::string("none") : layers));
+}
+
+// The drawing's size and door-like openings in its own units, from a first expansion at scale
+// 1. It costs a second expansion, only for files that declare no units; arcs are then cut to
+// arc_tolerance in drawing units, finer than needed in mm, which is cheap beside the polygons.
+UnitsEvidence units_evidence(const Collector& c, const DxfOptions& o, const std::string& file) {
+  DxfDrawing raw;
+  raw.file = file;
+  Expander expander(c, o, raw, 1.0);
+  expander.run();
+  if (raw.walls.empty() && raw.centerline_walls.empty())
+    throw no_wall_geometry(raw);
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  for (const auto* paths : {&raw.walls, &raw.centerline_walls}) {
+    for (const Path& p : *paths) {
+      for (const TPoint2D& q : p.points) {
+        x0 = std::min(x0, q.x);
+        x1 = std::max(x1, q.x);
+        y0 = std::min(y0, q.y);
+        y1 = std::max(y1, q.y);
+      }
+    }
+  }
+  UnitsEvidence e{.width = x1 - x0, .height = y1 - y0, .openings = expander.quarter_arc_radii_};
+  for (const Door& door : raw.doors)
+    e.openings.push_back(door.opening.length());
+  return e;
+}
+
+// [dxf] units, else $INSUNITS, else [dxf] unitless_as, else a guess; the last two are warned.
+DrawingUnit drawing_unit(const Collector& c, const DxfOptions& o, DxfDrawing& d) {
+  if (o.units != DrawingUnit::Auto)
+    return o.units;
+  if (c.insunits && *c.insunits != 0) {
+    if (const auto unit = unit_for_insunits(*c.insunits))
+      return *unit;
+    throw InputError({.file = d.file, .entity = "$INSUNITS"},
+                     "unsupported drawing units code " + std::to_string(*c.insunits) +
+                         " (supported: 1 inch, 2 foot, 4 mm, 5 cm, 6 m); set [dxf] units");
+  }
+  if (o.unitless_as != DrawingUnit::Auto) {
+    d.warnings.push_back("the drawing declares no units ($INSUNITS); read as " +
+                         name_of(o.unitless_as) + " ([dxf] unitless_as)");
+    return o.unitless_as;
+  }
+  const UnitsEvidence evidence = units_evidence(c, o, d.file);
+  const auto guess = guess_units(evidence);
+  if (!guess) {
+    std::ostringstream extent;
+    extent << evidence.width << " x " << evidence.height;
+    throw InputError({.file = d.file, .entity = "$INSUNITS"},
+                     "the drawing declares no units, and its walls span " + extent.str() +
+                         " units: no building 3-300 m across in mm, cm, m, inch or foot; set "
+                         "[dxf] units");
+  }
+  d.warnings.push_back("no $INSUNITS; " + guess->reason + "; set [dxf] units if wrong");
+  return guess->unit;
 }
 
 }  // namespace
@@ -635,36 +711,15 @@ DxfDrawing read_dxf(const std::filesystem::path& path, const DxfOptions& options
   DxfDrawing d;
   d.file = file;
   d.entities_read = collector.counts;
-  if (options.units != "auto") {
-    d.units = options.units;
-  } else if (!collector.insunits || *collector.insunits == 0) {
-    d.units = options.unitless_as;
-    d.warnings.push_back("the drawing declares no units ($INSUNITS); read as " + d.units +
-                         " ([dxf] unitless_as)");
-  } else {
-    d.units = unit_for_code(*collector.insunits);
-    if (d.units.empty()) {
-      throw InputError({.file = file, .entity = "$INSUNITS"},
-                       "unsupported drawing units code " + std::to_string(*collector.insunits) +
-                           " (supported: 1 inch, 2 foot, 4 mm, 5 cm, 6 m); set [dxf] units");
-    }
-  }
-  d.metres_per_unit = DxfOptions::metres_per(d.units);
+  d.units = drawing_unit(collector, options, d);
+  d.metres_per_unit = metres_per(d.units);
 
   Expander expander(collector, options, d, d.metres_per_unit);
   expander.run();
   resolve_swings(expander.swings_, d, std::max(options.snap_tolerance, 1e-6));
 
-  if (d.walls.empty() && d.centerline_walls.empty()) {
-    std::string layers;
-    for (const auto& [name, n] : d.entities_by_layer) {
-      layers += (layers.empty() ? "" : ", ") + name + " (" + std::to_string(n) + ")";
-    }
-    throw InputError({.file = file},
-                     "no usable wall geometry on layers matching [dxf] wall_layers or "
-                     "centerline_layers; layers in the file: " +
-                         (layers.empty() ? std::string("none") : layers));
-  }
+  if (d.walls.empty() && d.centerline_walls.empty())
+    throw no_wall_geometry(d);
   return d;
 }
 

@@ -21,6 +21,7 @@ using hycar::config::KeySpec;
 using hycar::config::SchemaRegistry;
 using hycar::config::SectionSchemaBase;
 using hycar::config::ValueType;
+using hycar::maps::DrawingUnit;
 using hycar::maps::DxfOptions;
 using hycar::maps::GridOptions;
 using hycar::maps::MapsConfig;
@@ -108,8 +109,8 @@ void check_same(const TopoOptions& a, const TopoOptions& b) {
 
 DxfOptions unusual_dxf() {
   DxfOptions o;
-  o.units = "mm";
-  o.unitless_as = "inch";
+  o.units = DrawingUnit::Mm;
+  o.unitless_as = DrawingUnit::Inch;
   o.wall_layers = {"W1", "W2*"};
   o.centerline_layers = {"C?"};
   o.wall_thickness = 0.15;

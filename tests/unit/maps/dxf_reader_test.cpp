@@ -38,20 +38,20 @@ double free_area_of(const std::filesystem::path& p, const DxfOptions& o = {}) {
 TEST_CASE("every supported unit converts to metres", "[maps][dxf]") {
   test::TempDir dir;
   struct Case {
-    const char* name;
+    DrawingUnit unit;
     int code;
     double per_m;
   };
-  const Case cases[] = {{"mm", 4, 1000.0},
-                        {"cm", 5, 100.0},
-                        {"m", 6, 1.0},
-                        {"inch", 1, 1.0 / 0.0254},
-                        {"foot", 2, 1.0 / 0.3048}};
+  const Case cases[] = {{DrawingUnit::Mm, 4, 1000.0},
+                        {DrawingUnit::Cm, 5, 100.0},
+                        {DrawingUnit::M, 6, 1.0},
+                        {DrawingUnit::Inch, 1, 1.0 / 0.0254},
+                        {DrawingUnit::Foot, 2, 1.0 / 0.3048}};
   for (const auto& c : cases) {
-    const auto path = dir.file(std::string(c.name) + ".dxf");
+    const auto path = dir.file(name_of(c.unit) + ".dxf");
     test::write_two_rooms(path, {.units_per_m = c.per_m, .insunits = c.code});
     const DxfDrawing d = read_dxf(path, {});
-    CHECK(d.units == c.name);
+    CHECK(d.units == c.unit);
     CHECK(free_area_of(path) == Approx(test::kTwoRoomsFreeArea).epsilon(1e-6));
   }
 }
@@ -62,9 +62,9 @@ TEST_CASE("units come from the config when the file declares none or is overridd
   const auto path = dir.file("cm_undeclared.dxf");
   test::write_two_rooms(path, {.units_per_m = 100.0, .insunits = -1});
   DxfOptions o;
-  o.unitless_as = "cm";
+  o.unitless_as = DrawingUnit::Cm;
   const DxfDrawing d = read_dxf(path, o);
-  CHECK(d.units == "cm");
+  CHECK(d.units == DrawingUnit::Cm);
   REQUIRE(!d.warnings.empty());
   CHECK_THAT(d.warnings.front(), Contains("$INSUNITS"));
   CHECK(free_area_of(path, o) == Approx(test::kTwoRoomsFreeArea).epsilon(1e-6));
@@ -72,7 +72,7 @@ TEST_CASE("units come from the config when the file declares none or is overridd
   const auto mm = dir.file("mm.dxf");
   test::write_two_rooms(mm, {.units_per_m = 100.0, .insunits = 4});
   DxfOptions forced;
-  forced.units = "cm";
+  forced.units = DrawingUnit::Cm;
   CHECK(free_area_of(mm, forced) == Approx(test::kTwoRoomsFreeArea).epsilon(1e-6));
 }
 
@@ -226,4 +226,117 @@ TEST_CASE("broken files are named for what is wrong with them", "[maps][dxf][bad
       CHECK_THAT(e.what(), Contains("open.dxf") && Contains("enclose no free space"));
     }
   }
+}
+
+namespace {
+
+// Extent of the map read from a house drawing, in metres.
+std::pair<double, double> extent_of(const std::filesystem::path& p, const DxfOptions& o = {}) {
+  const PolygonMap map = PolygonMap::from_drawing(read_dxf(p, o), o);
+  return {map.max_corner().x - map.min_corner().x, map.max_corner().y - map.min_corner().y};
+}
+
+// The file's text with a $DWGCODEPAGE header variable added, as CAD programs write it.
+void declare_codepage(const std::filesystem::path& p, const std::string& codepage) {
+  std::ifstream in(p, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  const auto at = text.find("$ACADVER");
+  REQUIRE(at != std::string::npos);
+  text.insert(text.rfind("  9\n", at), "  9\n$DWGCODEPAGE\n  3\n" + codepage + "\n");
+  write_text(p, text);
+}
+
+}  // namespace
+
+TEST_CASE("a plan without $INSUNITS is read in the unit its size and doors say", "[maps][dxf]") {
+  test::TempDir dir;
+  struct Case {
+    DrawingUnit unit;
+    double per_m;
+    int insunits;
+    const char* said;
+  };
+  const Case cases[] = {{DrawingUnit::Mm, 1000.0, -1, "12000 x 9000 units, read as millimetres"},
+                        {DrawingUnit::Mm, 1000.0, 0, "read as millimetres (12 x 9 m)"},
+                        {DrawingUnit::M, 1.0, -1, "read as metres"},
+                        {DrawingUnit::Cm, 100.0, -1, "read as centimetres"},
+                        {DrawingUnit::Inch, 1 / 0.0254, -1, "1 of 1 door openings"},
+                        {DrawingUnit::Foot, 1 / 0.3048, 0, "read as feet"}};
+  for (const auto& c : cases) {
+    INFO(name_of(c.unit) << ", $INSUNITS " << c.insunits);
+    const auto path = dir.file("house.dxf");
+    test::write_house(path, {.units_per_m = c.per_m, .insunits = c.insunits});
+    const DxfDrawing d = read_dxf(path, {});
+    CHECK(d.units == c.unit);
+    REQUIRE(d.warnings.size() == 1);
+    CHECK_THAT(d.warnings.front(), Contains("no $INSUNITS") && Contains(c.said));
+    const auto [w, h] = extent_of(path);
+    CHECK(w == Approx(test::kHouseWidth).epsilon(1e-9));
+    CHECK(h == Approx(test::kHouseHeight).epsilon(1e-9));
+    CHECK(free_area_of(path) == Approx(test::kHouseFreeArea).epsilon(1e-9));
+  }
+}
+
+TEST_CASE("explicit units win over $INSUNITS and the guess", "[maps][dxf]") {
+  test::TempDir dir;
+  const auto path = dir.file("house_cm.dxf");
+  test::write_house(path, {.units_per_m = 100.0, .insunits = -1});
+  DxfOptions o;
+  o.units = DrawingUnit::Mm;  // wrong on purpose: the drawing is 1.2 m across in mm
+  const DxfDrawing d = read_dxf(path, o);
+  CHECK(d.units == DrawingUnit::Mm);
+  CHECK(d.warnings.empty());
+  CHECK(extent_of(path, o).first == Approx(1.2));
+}
+
+TEST_CASE("a plan no unit makes a building of is refused by name", "[maps][dxf][bad-input]") {
+  test::TempDir dir;
+  const auto path = dir.file("tiny.dxf");
+  DxfWriter w(-1);
+  using V = DxfWriter::Vertex;
+  w.polyline("WALLS", {V{0, 0}, V{1, 0}, V{1, 0.5}, V{0, 0.5}}, true);
+  w.polyline("WALLS", {V{0.1, 0.1}, V{0.9, 0.1}, V{0.9, 0.4}, V{0.1, 0.4}}, true);
+  w.save(path);
+  CHECK_THAT(error_of(path),
+             Contains("tiny.dxf") && Contains("1 x 0.5 units") && Contains("[dxf] units"));
+  DxfOptions o;
+  o.units = DrawingUnit::M;
+  CHECK_NOTHROW(read_dxf(path, o));
+}
+
+TEST_CASE("layer names in a code page are decoded or escaped, never crash", "[maps][dxf][text]") {
+  test::TempDir dir;
+  const auto path = dir.file("wand.dxf");
+  struct Case {
+    const char* raw;
+    const char* codepage;  // "" writes none
+    const char* shown;
+  };
+  const Case cases[] = {{"T\xFCr", "", "T\\xFCr"},
+                        {"T\xFCr", "ANSI_1252", "T\xC3\xBCr"},
+                        {"\x95\xC7", "", "\\x95\\xC7"},
+                        {"\x95\xC7", "ANSI_932", "\xE5\xA3\x81"}};
+  for (const auto& c : cases) {
+    INFO(c.shown << " " << c.codepage);
+    test::write_house(path, {.wall_layer = c.raw});
+    if (*c.codepage)
+      declare_codepage(path, c.codepage);
+    CHECK_THAT(error_of(path),
+               Contains("no usable wall geometry") && Contains(std::string(c.shown) + " (4)"));
+    DxfOptions o;
+    o.wall_layers = {"*"};
+    const DxfDrawing d = read_dxf(path, o);
+    CHECK(d.walls.size() == 4);
+    CHECK(d.entities_by_layer.count(c.shown) == 1);
+  }
+  // Patterns match the name as shown: a glob through the escape, or the decoded word.
+  test::write_house(path, {.wall_layer = "T\xFCr"});
+  DxfOptions glob;
+  glob.wall_layers = {"T*r"};
+  CHECK(read_dxf(path, glob).walls.size() == 4);
+  declare_codepage(path, "ANSI_1252");
+  DxfOptions word;
+  word.wall_layers = {"t\xC3\xBCr"};
+  CHECK(read_dxf(path, word).walls.size() == 4);
 }

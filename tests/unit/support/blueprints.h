@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 #include "hycar/maps/dxf_writer.h"
 
@@ -51,6 +52,37 @@ inline void write_two_rooms(const std::filesystem::path& path, const TwoRooms& s
     w.text("LABELS", 1.0 * k, 0.8 * k, 0.1 * k, "Room A");
     w.mtext("LABELS", 3.2 * k, 1.2 * k, 0.1 * k, "{\\fArial|b1;Room} B");
   }
+  w.save(path);
+}
+
+// A 12 x 9 m house inside 0.2 m walls, cut by a partition (x 6.0 .. 6.2) into two rooms of
+// 5.8 x 8.6 m and 5.6 x 8.6 m joined by a 0.9 m doorway (y 3.5 .. 4.4), spanned by a door line.
+inline constexpr double kHouseWidth = 12.0, kHouseHeight = 9.0;
+inline constexpr double kHouseFreeArea = (5.8 + 5.6) * 8.6 + 0.2 * 0.9;
+
+struct House {
+  double units_per_m = 1.0;  // drawing coordinates = (metres + offset) * units_per_m
+  int insunits = 6;          // $INSUNITS written; -1 writes none
+  double offset_m = 0.0;     // added to x and y: where the house stands in the drawing
+  std::string wall_layer = "WALLS";
+};
+
+inline void write_house(const std::filesystem::path& path, const House& spec) {
+  const double k = spec.units_per_m, o = spec.offset_m;
+  maps::DxfWriter w(spec.insunits);
+  using V = maps::DxfWriter::Vertex;
+  auto at = [&](double m) { return (m + o) * k; };
+  auto rect = [&](double x0, double y0, double x1, double y1) {
+    w.polyline(spec.wall_layer,
+               {V{at(x0), at(y0)}, V{at(x1), at(y0)}, V{at(x1), at(y1)}, V{at(x0), at(y1)}}, true);
+  };
+  rect(0.0, 0.0, kHouseWidth, kHouseHeight);
+  rect(0.2, 0.2, 11.8, 8.8);
+  rect(6.0, 0.2, 6.2, 3.5);
+  rect(6.0, 4.4, 6.2, 8.8);
+  w.line("DOORS", at(6.1), at(3.5), at(6.1), at(4.4));
+  w.text("LABELS", at(2.0), at(4.0), 0.2 * k, "Kitchen");
+  w.text("LABELS", at(8.0), at(4.0), 0.2 * k, "Living");
   w.save(path);
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hycar/maps/door.h"
+#include "hycar/maps/drawing_unit.h"
 #include "hycar/maps/map_label.h"
 
 namespace hycar::maps {
@@ -22,10 +23,11 @@ struct Path {
 };
 
 // What a blueprint holds once blocks are expanded, units converted and every entity sorted by
-// the role of its layer. Geometry only: free space is computed from it by PolygonMap.
+// the role of its layer. Geometry only: free space is computed from it by PolygonMap. Layer
+// names and texts are printable UTF-8 (see DrawingText).
 struct DxfDrawing {
   std::string file;
-  std::string units;  // the unit the drawing was read in
+  DrawingUnit units = DrawingUnit::Auto;  // the unit the drawing was read in
   double metres_per_unit = 1.0;
 
   std::vector<Path> walls;             // wall faces (outline style)
@@ -41,8 +43,8 @@ struct DxfDrawing {
 };
 
 // Reads an ASCII DXF with dxflib. Throws InputError (naming the file, and the entity or line
-// where known) for a missing, empty, truncated or non-DXF file, unsupported units, recursive
-// blocks, or a drawing with no wall geometry.
+// where known) for a missing, empty, truncated or non-DXF file, unsupported units, undeclared
+// units no guess can make a building of, recursive blocks, or a drawing with no wall geometry.
 DxfDrawing read_dxf(const std::filesystem::path& path, const DxfOptions& options);
 
 }  // namespace hycar::maps

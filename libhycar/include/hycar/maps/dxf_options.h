@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "hycar/config/section_schema.h"
+#include "hycar/maps/drawing_unit.h"
 
 namespace hycar::maps {
 
@@ -11,8 +12,8 @@ namespace hycar::maps {
 // regard to case; an entity takes the role of the first list its layer matches, in the order
 // ignore, door, obstacle, label, region, centre-line wall, wall.
 struct DxfOptions {
-  std::string units = "auto";
-  std::string unitless_as = "m";
+  DrawingUnit units = DrawingUnit::Auto;
+  DrawingUnit unitless_as = DrawingUnit::Auto;
   std::vector<std::string> wall_layers = {"WALL*", "A-WALL*"};
   std::vector<std::string> centerline_layers = {};
   double wall_thickness = 0.02;
@@ -31,8 +32,6 @@ struct DxfOptions {
   int max_block_depth = 16;
 
   static const config::SectionSchema<DxfOptions>& schema();
-  // Metres per drawing unit for a unit name ("mm", "cm", "m", "inch", "foot").
-  static double metres_per(const std::string& unit);
 };
 
 }  // namespace hycar::maps
