@@ -50,9 +50,14 @@ void PlanMonitor::project(const TPoint2D& p) {
   double best_along = along_;
   const std::size_t last = std::min(waypoints_.size() - 1, segment_ + 4);
   for (std::size_t s = segment_; s < last; ++s) {
-    const auto [along, d] = project_on(waypoints_[s], waypoints_[s + 1], p);
-    if (s == segment_ && along < along_)
-      continue;  // behind where it already was on this segment
+    auto [along, d] = project_on(waypoints_[s], waypoints_[s + 1], p);
+    if (s == segment_ && along < along_) {
+      // Behind where it already was on this segment (the estimate jitters back): it stays
+      // there, and is as far from the plan as from that point. Skipping the segment instead
+      // would send it on to the next one, however far ahead that begins.
+      along = along_;
+      d = distance(point_ahead(0), p);
+    }
     if (d < best) {
       best = d;
       best_segment = s;

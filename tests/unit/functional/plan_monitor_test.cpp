@@ -64,6 +64,22 @@ TEST_CASE("plan monitor: progress never goes back along the plan", "[functional]
   CHECK(r.remaining_m <= 1.23);
 }
 
+TEST_CASE("plan monitor: an estimate a millimetre back along the leg keeps the robot on it",
+          "[functional]") {
+  PlanMonitorOptions o;
+  o.lookahead = 0.10;
+  PlanMonitor m(o, trinity());
+  m.follow(kPath, 0);
+  m.update({2.23, 1.1405, 1.57}, nullptr, 1);
+  // Behind its last projection: not on to the second leg, 1.09 m ahead.
+  const auto r = m.update({2.23, 1.1395, 1.57}, nullptr, 2);
+  CHECK(r.waypoint == 1);
+  REQUIRE(r.target);
+  CHECK(r.target->x == Approx(2.23));
+  CHECK(r.target->y == Approx(1.2405));
+  CHECK(r.remaining_m == Approx(1.09 - 0.0005 + 1.23));
+}
+
 TEST_CASE("plan monitor: the goal within tolerance is reached", "[functional]") {
   PlanMonitorOptions o;
   o.goal_tolerance = 0.05;
