@@ -26,7 +26,7 @@ VitalModule::VitalModule(const vital::VitalOptions& options, const RobotModel& r
       proposals_out_(board.proposals.claim_writer()),
       command_out_(board.command.claim_writer()) {
   for (const vital::BehaviourKind k : kinds_)
-    behaviours_.push_back(vital::make_behaviour(k, options, seed));
+    behaviours_.push_back(vital::make_behaviour(k, options, robot, seed));
 }
 
 bool VitalModule::active(vital::BehaviourKind kind, const SequencerSlot* sequencer) const {

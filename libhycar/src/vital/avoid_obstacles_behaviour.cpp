@@ -33,10 +33,24 @@ double outside_band(double heading, double band) {
   return std::copysign(std::max(std::abs(heading) - band, 0.0), heading);
 }
 
+// The grid's options, with enough cells that none within `radius` of the centre falls out of
+// reach (CertaintyGrid keeps half its side less one either side of the centre's cell).
+CertaintyGrid::Options holding(CertaintyGrid::Options grid, double radius) {
+  const int reach = static_cast<int>(std::ceil(radius / grid.cell_size));
+  grid.cells = std::max(grid.cells, 2 * (reach + 1));
+  return grid;
+}
+
 }  // namespace
 
-AvoidObstaclesBehaviour::AvoidObstaclesBehaviour(const Options& options)
-    : options_(options), grid_(options.grid) {}
+AvoidObstaclesBehaviour::AvoidObstaclesBehaviour(const Options& options, const RobotModel& robot)
+    : options_(options),
+      window_radius_(window_radius(options, robot)),
+      grid_(holding(options.grid, window_radius_)) {}
+
+double AvoidObstaclesBehaviour::window_radius(const Options& options, const RobotModel& robot) {
+  return std::hypot(robot.length / 2, robot.width / 2) + options.release_distance;
+}
 
 void AvoidObstaclesBehaviour::integrate(const Odometry& odometry) {
   const TPoint2D step = rotated({odometry.dx, odometry.dy}, odometry_pose_.phi);
@@ -85,7 +99,7 @@ AvoidObstaclesBehaviour::Field AvoidObstaclesBehaviour::field(const RobotModel& 
   // floor keeps the push finite.
   const double floor = options_.grid.cell_size;
   TPoint2D push{0, 0};
-  grid_.for_each_within(centre, options_.window_radius, [&](const TPoint2D& cell, double c) {
+  grid_.for_each_within(centre, window_radius_, [&](const TPoint2D& cell, double c) {
     const TPoint2D away = centre - cell;
     const TPoint2D local = rotated(cell - centre, -odometry_pose_.phi);
     const double d = std::max(std::hypot(away.x, away.y), floor);

@@ -133,7 +133,7 @@ const config::SectionSchema<VitalOptions>& VitalOptions::schema() {
 }
 
 std::unique_ptr<Behaviour> make_behaviour(BehaviourKind kind, const VitalOptions& o,
-                                          std::uint64_t seed) {
+                                          const RobotModel& robot, std::uint64_t seed) {
   switch (kind) {
     case BehaviourKind::Stop:
       return std::make_unique<StopBehaviour>(
@@ -153,7 +153,7 @@ std::unique_ptr<Behaviour> make_behaviour(BehaviourKind kind, const VitalOptions
       a.repulsion_scale = o.avoid_repulsion_scale;
       a.direction_time_constant = o.avoid_time_constant;
       a.dead_band = o.avoid_dead_band;
-      return std::make_unique<AvoidObstaclesBehaviour>(a);
+      return std::make_unique<AvoidObstaclesBehaviour>(a, robot);
     }
     case BehaviourKind::MoveToTarget: {
       MoveToTargetBehaviour::Options m;

@@ -63,7 +63,7 @@ Run drive(const ToyWorld& world, const RobotModel& robot, const TPose2D& start,
           bool with_stop, int max_cycles) {
   ToyRobot bot(world, robot, start);
   vital::StopBehaviour stop({});
-  AvoidObstaclesBehaviour avoid(options);
+  AvoidObstaclesBehaviour avoid(options, robot);
   vital::MoveToTargetBehaviour move({});
   const auto arbitrator = vital::Arbitrator::create(vital::FusionRule::Priority);
   vital::SteeringOscillation oscillation({});
@@ -136,26 +136,58 @@ SensorFrame all_open(const RobotModel& robot) {
 
 TEST_CASE("avoid obstacles: nothing near, nothing to say; a wall close by engages it", "[vital]") {
   const RobotModel robot = car();
-  AvoidObstaclesBehaviour avoid({});
+  AvoidObstaclesBehaviour avoid({}, robot);
   const vital::VitalContext context{robot, {0.1, 0}, TPose2D{0, 0, 0}, TPoint2D{1, 0}};
   for (int c = 0; c < 20; ++c)
     CHECK_FALSE(avoid.propose(all_open(robot), context).engaged);
   // A wall 60 cm ahead is seen but is no reason to take over from the move-to-target behaviour.
   ToyWorld far;
   far.add_wall({0.6, -1}, {0.6, 1});
-  AvoidObstaclesBehaviour far_avoid({});
+  AvoidObstaclesBehaviour far_avoid({}, robot);
   SensorFrame frame;
   frame.readings = hycar::test::sonar_readings(far, robot, {0, 0, 0});
   for (int c = 0; c < 20; ++c)
     CHECK_FALSE(far_avoid.propose(frame, context).engaged);
   ToyWorld near;
   near.add_wall({0.12, -1}, {0.12, 1});  // 8 cm from the front: inside slow_gap
-  AvoidObstaclesBehaviour near_avoid({});
+  AvoidObstaclesBehaviour near_avoid({}, robot);
   frame.readings = hycar::test::sonar_readings(near, robot, {0, 0, 0});
   const auto p = near_avoid.propose(frame, context);
   REQUIRE(p.engaged);
   CHECK_FALSE(p.veto);
   CHECK(p.command.speed < 0.1);  // it slows for the wall
+}
+
+TEST_CASE("avoid obstacles: a person-sized robot feels a wall within its engage distance",
+          "[vital]") {
+  // 45 x 38 cm, differential, 16 sonars of 30 degrees on a 19 cm ring reading 0.1-3 m.
+  RobotModel robot = differential();
+  robot.length = 0.45;
+  robot.width = 0.38;
+  robot.wheelbase = 0.33;
+  for (auto& m : robot.mounts) {
+    m.x = 0.19 * std::cos(m.theta);
+    m.y = 0.19 * std::sin(m.theta);
+    m.min_range = 0.1;
+    m.max_range = 3.0;
+  }
+  // The car's window, 25 cm round its centre, held nothing beyond the front of this footprint.
+  CHECK(AvoidObstaclesBehaviour::window_radius({}, car()) == Approx(0.25));
+  CHECK(AvoidObstaclesBehaviour::window_radius({}, robot) == Approx(0.295 + 0.20).margin(1e-3));
+  const vital::VitalContext context{robot, {0.1, 0}, TPose2D{0, 0, 0}, TPoint2D{3, 0}};
+  const auto engaged_by = [&](double wall_x) {
+    ToyWorld w;
+    w.add_wall({wall_x, -2}, {wall_x, 2});
+    SensorFrame frame;
+    frame.readings = hycar::test::sonar_readings(w, robot, {0, 0, 0});
+    AvoidObstaclesBehaviour avoid({}, robot);
+    bool engaged = false;
+    for (int c = 0; c < 5; ++c)
+      engaged = avoid.propose(frame, context).engaged;
+    return engaged;
+  };
+  CHECK(engaged_by(0.225 + 0.10));        // 10 cm from the front: inside engage_distance
+  CHECK_FALSE(engaged_by(0.225 + 0.60));  // seen, but no reason to take over
 }
 
 TEST_CASE("avoid obstacles: the same frames give the same commands", "[vital]") {
@@ -241,7 +273,7 @@ TEST_CASE("avoid obstacles: without a target or an estimate it follows the free 
   const RobotModel robot = car();
   ToyWorld w = corridor();
   ToyRobot bot(w, robot, {0, 0.03, 0.15});
-  AvoidObstaclesBehaviour avoid({});
+  AvoidObstaclesBehaviour avoid({}, robot);
   Command last;
   for (int c = 0; c < 100; ++c) {
     const auto p = avoid.propose(bot.sense(), {robot, last, std::nullopt, std::nullopt});

@@ -37,10 +37,6 @@ class AvoidObstaclesBehaviour final : public Behaviour {
     // fades: at a cycle of 0.1 s a full cell unconfirmed is gone after 15 s (1.5 m of driving
     // at cruise), long after it has left the active window. 0: no ageing.
     int age_cycles = 10;
-    // m around the centre: the cells that push. About 3 robot lengths: the car (8.8 cm turning
-    // radius) must feel a box some 15-20 cm before it to get round it; a 20 cm window let it
-    // meet a box 5 mm off its line, while farther cells mostly add walls it will never reach.
-    double window_radius = 0.25;
     // The push of one fully certain cell 1 m from the centre, in units of the pull: such a cell
     // 10 cm away pushes as hard as the target pulls. At 0.005 the car met boxes 5-10 mm off its
     // line, felt too late; at 0.014 the stiffer corridor walls made the weave a third worse.
@@ -62,6 +58,13 @@ class AvoidObstaclesBehaviour final : public Behaviour {
     // release lies beyond, so that it and the move-to-target behaviour do not take turns every
     // cycle at the edge; the cost is that in anything narrower than about 40 cm VFF, not
     // move-to-target, is driving.
+    //
+    // The cells that push lie within release_distance of the circle round the footprint
+    // (window_radius below): every cell that can hold the behaviour engaged pushes, whatever
+    // the robot's size. For the car that is 25 cm around the centre, about 3 robot lengths: it
+    // (8.8 cm turning radius) must feel a box some 15-20 cm before it to get round it; a 20 cm
+    // window let it meet a box 5 mm off its line, while farther cells mostly add walls it will
+    // never reach.
     double engage_distance = 0.15;
     double release_distance = 0.20;
     double cruise_speed = 0.1;  // m/s, capped at the robot's max_speed
@@ -90,7 +93,10 @@ class AvoidObstaclesBehaviour final : public Behaviour {
     double heading_slowdown = 1.0;
   };
 
-  explicit AvoidObstaclesBehaviour(const Options& options);
+  // The certainty grid keeps at least the window round `robot`'s footprint.
+  AvoidObstaclesBehaviour(const Options& options, const RobotModel& robot);
+  // m around the centre: the cells that push and that engage the behaviour.
+  static double window_radius(const Options& options, const RobotModel& robot);
   BehaviourKind kind() const override { return BehaviourKind::AvoidObstacles; }
   Proposal propose(const SensorFrame& frame, const VitalContext& context) override;
 
@@ -112,6 +118,7 @@ class AvoidObstaclesBehaviour final : public Behaviour {
   Command command(double heading, const Field& field, const RobotModel& robot) const;
 
   Options options_;
+  double window_radius_;
   CertaintyGrid grid_;
   mrpt::math::TPose2D odometry_pose_{0, 0, 0};  // the robot in the odometry frame
   int cycles_to_age_ = 0;

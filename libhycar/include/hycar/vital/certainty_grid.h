@@ -26,7 +26,8 @@ class CertaintyGrid {
   // up.
   struct Options {
     double cell_size = 0.02;  // m: the paper's robot (6 x 8 cm) covers 3 x 4 cells
-    int cells = 64;           // per side of the window kept: 62 cm either side, 49 kB
+    int cells = 64;           // per side of the window kept: 62 cm either side, 49 kB (the avoid
+                              // obstacles behaviour asks for more when its window is larger)
     int increment = 3;        // per echo
     int decrement = 3;        // per reading passing through
     int max_certainty = 15;

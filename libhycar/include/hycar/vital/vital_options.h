@@ -50,9 +50,9 @@ struct VitalOptions {
 
 const char* to_string(BehaviourKind kind);
 
-// The behaviour of one kind, with its options from [vital]. The wander behaviour draws from
-// `seed`; the others have no randomness.
+// The behaviour of one kind for `robot`, with its options from [vital]. The wander behaviour
+// draws from `seed`; the others have no randomness.
 std::unique_ptr<Behaviour> make_behaviour(BehaviourKind kind, const VitalOptions& options,
-                                          std::uint64_t seed);
+                                          const RobotModel& robot, std::uint64_t seed);
 
 }  // namespace hycar::vital
