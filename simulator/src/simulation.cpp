@@ -19,6 +19,7 @@
 #include "simrob3d/model_import.h"
 #include "simrob3d/range_sensor.h"
 #include "simrob3d/rawlog_recorder.h"
+#include "simrob3d/robot_info.h"
 #include "simrob3d/trajectory_driver.h"
 #include "simrob3d/world.h"
 
@@ -85,29 +86,6 @@ std::unique_ptr<Controller> make_controller(const Scenario& sc, const World& wor
   throw std::logic_error("simulation: unhandled controller type");
 }
 
-// What the controller is told of the robot; `infos` and `config` must outlive the call to
-// start().
-SR3_RobotInfo robot_info(const Scenario& sc, const std::vector<SR3_SensorInfo>& infos,
-                         const std::string& config, std::uint64_t seed) {
-  SR3_RobotInfo robot{};
-  robot.api_version = SR3_CONTROLLER_API_VERSION;
-  robot.kinematics =
-      sc.robot.kinematics == KinematicsModel::Ackermann ? SR3_ACKERMANN : SR3_DIFFERENTIAL;
-  robot.length = sc.robot.length;
-  robot.width = sc.robot.width;
-  robot.wheelbase = sc.robot.wheelbase;
-  robot.max_speed = sc.robot.max_speed;
-  robot.max_turn = sc.robot.max_turn_deg * M_PI / 180;
-  robot.cycle_time = sc.run.cycle_time;
-  robot.seed = module_seed(seed, kController);
-  robot.sensor_count = static_cast<int32_t>(infos.size());
-  robot.sensors = infos.data();
-  robot.parameters = sc.controller.parameters.c_str();
-  robot.config = config.c_str();
-  robot.config_file = sc.file.c_str();
-  return robot;
-}
-
 }  // namespace
 
 Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, const fs::path& run_dir,
@@ -127,8 +105,9 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
       hooks.write_config ? hooks.write_config : [&sc](std::ostream& o) { sc.write(o); };
   std::ostringstream config;
   write(config);
+  const bool filmed = sc.run.video || hooks.video;
   const std::unique_ptr<Controller> controller = make_controller(sc, world, hooks);
-  controller->start(robot_info(sc, infos, config.str(), seed));
+  controller->start(robot_info(sc, infos, config.str(), module_seed(seed, kController), filmed));
   const std::string telemetry_header = controller->telemetry_header();
 
   std::mt19937_64 actuators(module_seed(seed, kActuators));
@@ -146,7 +125,7 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
 
   RunRecorder recorder(sensors, observers, world, sc.obstacles.size(), telemetry_header);
   std::optional<RunVideo> video;
-  if (sc.run.video || hooks.video)
+  if (filmed)
     video.emplace(sc, env.grid, sensors, observers);
   std::vector<SR3_Reading> readings;
   Motion odom{};
@@ -181,7 +160,9 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
     const SR3_Command command = controller->step(frame);
     const std::string telemetry = controller->telemetry();
     const std::string trace = controller->trace();
-    const CycleRecord record{cycle, pose, &frame, command, telemetry, trace};
+    // Only for the frames drawn: the drawing is large, and no file records it.
+    const std::string drawing = video && video->draws(cycle) ? controller->drawing() : "";
+    const CycleRecord record{cycle, pose, &frame, command, telemetry, trace, drawing};
     cells.clear();
     for (CycleObserver* o : observers)
       o->observe(record, cells);
