@@ -53,7 +53,7 @@ constexpr int kQuickRepeat = 1;
 const char* const kLocalization[] = {"local",          "global",          "relocalization",
                                      "local-modified", "global-modified", "relocalization-modified",
                                      "global-moving",  "global-1000"};
-const char* const kNavigation[] = {"static", "modified", "moving", "lost"};
+const char* const kNavigation[] = {"static", "modified", "moving", "lost", "office"};
 const char* const kPlanning[] = {"trinity", "office"};
 
 ReproductionBatch batch_of(ExperimentKind kind, const std::string& folder, const std::string& name,
@@ -157,19 +157,31 @@ void add_table1_rows(ReportSection& s, const std::string& name,
   s.rows.push_back({name, "position error", "cm", std::nullopt, mean_of(v, "loc_error_xy_cm"), {}});
 }
 
+// Runs per navigation batch: the arena's ten destinations with ten seeds each; an office run
+// is a whole tour of four rooms, and ten seeds of it are the batch.
+int navigation_runs(const std::string& name) {
+  return name == "office" ? 10 : 100;
+}
+
 // The paper's §4: every run reached its destination, without a collision; 2.16 cm, 98 %,
-// 0.73 cm and 91 % over the navigation runs. The targets are issue 12's.
+// 0.73 cm and 91 % over the navigation runs. The targets are issue 12's: with moving
+// obstacles (moving, and the office's person) no collision caused by the robot, and `moving`
+// 99 % success. The office is not in the paper, so its rows have no paper figures; its robot is
+// 5.6 times the arena's and its grid 5 times coarser, and its position error may be a grid
+// cell (5 cm) where the arena's is 1.5 cm.
 void add_navigation_rows(ReportSection& s, const std::string& name,
                          const std::map<std::string, std::vector<double>>& v) {
   if (!v.count("nav_success"))
     return;
   const NavigationSummary n = summarize_navigation(v);
   const double runs = std::max(1, n.runs);
-  const bool moving = name == "moving";
-  s.rows.push_back(
-      {name, "success rate", "%", 1.0, n.successes / runs, Target::at_least(moving ? 0.99 : 1.0)});
+  const bool office = name == "office";
+  const bool moving = name == "moving" || office;
+  const auto paper = [&](double figure) { return office ? std::nullopt : std::optional(figure); };
+  s.rows.push_back({name, "success rate", "%", paper(1.0), n.successes / runs,
+                    Target::at_least(name == "moving" ? 0.99 : 1.0)});
   if (moving) {
-    s.rows.push_back({name, "collisions caused by the robot", "", 0.0,
+    s.rows.push_back({name, "collisions caused by the robot", "", paper(0.0),
                       static_cast<double>(n.collisions_by_robot), Target::at_most(0)});
     s.rows.push_back(
         {name, "collisions, all", "", std::nullopt, static_cast<double>(n.collisions), {}});
@@ -177,10 +189,11 @@ void add_navigation_rows(ReportSection& s, const std::string& name,
     s.rows.push_back(
         {name, "collisions", "", 0.0, static_cast<double>(n.collisions), Target::at_most(0)});
   }
-  s.rows.push_back({name, "position error", "cm", 2.16, n.error_cm, Target::at_most(1.5)});
-  s.rows.push_back({name, "certainty", "%", 0.98, n.certainty, Target::at_least(0.98)});
-  s.rows.push_back({name, "dispersion", "cm", 0.73, n.dispersion_cm, {}});
-  s.rows.push_back({name, "grouped", "%", 0.91, n.grouped, Target::at_least(0.91)});
+  s.rows.push_back(
+      {name, "position error", "cm", paper(2.16), n.error_cm, Target::at_most(office ? 5 : 1.5)});
+  s.rows.push_back({name, "certainty", "%", paper(0.98), n.certainty, Target::at_least(0.98)});
+  s.rows.push_back({name, "dispersion", "cm", paper(0.73), n.dispersion_cm, {}});
+  s.rows.push_back({name, "grouped", "%", paper(0.91), n.grouped, Target::at_least(0.91)});
   s.rows.push_back({name, "time to goal", "s", std::nullopt, n.goal_time_s, {}});
   s.rows.push_back({name, "path / first plan", "", std::nullopt, n.path_ratio, {}});
   s.rows.push_back({name, "re-plans per run", "", std::nullopt, n.replans, {}});
@@ -230,7 +243,10 @@ class Reproduction {
          {}},
         {"navigation",
          "Navigation (§4, Fig. 3)",
-         "From the paper's start pose to each of the ten destinations, ten seeds each. Position "
+         "From the paper's start pose to each of the ten destinations, ten seeds each; office: "
+         "a person-sized robot's tour of four rooms across maps/office.dxf, with unmapped boxes "
+         "and a person walking, ten seeds (not in the paper; certainty and grouped within "
+         "10 cm, two of its grid cells, and a position error target of one, 5 cm). Position "
          "error, certainty, dispersion (weighted RMS distance of the particles to the estimate) "
          "and grouped are means over all cycles of all runs.",
          {},
@@ -360,7 +376,8 @@ std::vector<ReproductionBatch> reproduction_plan(bool quick) {
   for (const char* s : kLocalization)
     plan.push_back(batch_of(ExperimentKind::Table1, "localization", s, quick ? kQuickRuns : 10));
   for (const char* s : kNavigation)
-    plan.push_back(batch_of(ExperimentKind::Navigation, "navigation", s, quick ? kQuickRuns : 100));
+    plan.push_back(batch_of(ExperimentKind::Navigation, "navigation", s,
+                            quick ? kQuickRuns : navigation_runs(s)));
   for (const char* s : kPlanning) {
     auto b = batch_of(ExperimentKind::Planning, "planning", s, 0);
     b.runs = quick ? kQuickRepeat

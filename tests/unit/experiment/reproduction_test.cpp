@@ -34,11 +34,11 @@ TEST_CASE("reproduce: the plan holds every experiment, and its jobs are hycar co
     CHECK(b.runs > 0);
   }
   CHECK(batches[ExperimentKind::Table1] == 8);
-  CHECK(batches[ExperimentKind::Navigation] == 4);
+  CHECK(batches[ExperimentKind::Navigation] == 5);
   CHECK(batches[ExperimentKind::Planning] == 2);
   for (const auto& b : plan) {
     if (b.experiment == ExperimentKind::Navigation)
-      CHECK(b.runs == 100);
+      CHECK(b.runs == (b.name() == "office" ? 10 : 100));
     if (b.experiment == ExperimentKind::Table1)
       CHECK(b.runs == 10);
   }
@@ -60,7 +60,7 @@ TEST_CASE(
   const ReproductionOptions quick{.quick = true, .jobs = 2, .videos = true};
   const auto first = reproduce(quick, dir.path(), log);
   CHECK(first.failed_runs == 0);
-  CHECK(first.batches == 14);
+  CHECK(first.batches == 15);
   CHECK(first.rows > 0);
   CHECK(first.passed + first.failed == first.rows);
   for (const char* f : {"REPORT.md", "report.html", "report.json"})
@@ -90,6 +90,19 @@ TEST_CASE(
       with_paper.insert(row.at("scenario").get<std::string>());
   }
   CHECK(with_paper == std::set<std::string>{"global", "local", "relocalization"});
+  // The office is not in the paper: no paper figures, its own position-error target, and the
+  // person walking makes its collisions those the robot caused.
+  std::set<std::string> office;
+  for (const auto& row : j.at("navigation").at("rows")) {
+    if (row.at("scenario") != "office")
+      continue;
+    office.insert(row.at("figure").get<std::string>());
+    CHECK(row.at("paper").is_null());
+    if (row.at("figure") == "position error")
+      CHECK(row.at("target").at("at_most").get<double>() == Approx(5));
+  }
+  CHECK(office.count("collisions caused by the robot"));
+  CHECK(office.count("certainty"));
   // The page carries its figures; the report links the runs and one video per scenario.
   const std::string html = read(dir.file("report.html"));
   CHECK(html.find("src=\"data:image/png;base64,iVBORw0KGgo") != std::string::npos);
