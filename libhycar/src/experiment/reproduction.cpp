@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <stdexcept>
 
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/data_path.h"
@@ -49,7 +50,35 @@ constexpr int kQuickRepeat = 1;
 const char* const kLocalization[] = {"local",          "global",          "relocalization",
                                      "local-modified", "global-modified", "relocalization-modified",
                                      "global-moving",  "global-1000"};
-const char* const kNavigation[] = {"static", "modified", "moving", "lost", "office"};
+// The navigation scenarios and what sets their rows apart. The paper's §4: every run reached
+// its destination, without a collision; 2.16 cm, 98 %, 0.73 cm and 91 % over the navigation
+// runs. The targets are issue 12's: with moving obstacles (moving, and the office's person) no
+// collision caused by the robot, and `moving` 99 % success. The arena's batches are its ten
+// destinations with ten seeds each; an office run is a whole tour of four rooms, and ten seeds
+// of it are the batch. The office is not in the paper, so its rows have no paper figures; its
+// robot is 5.6 times the arena's and its grid 5 times coarser, and its position error may be a
+// grid cell (5 cm) where the arena's is 1.5 cm.
+struct NavigationExperiment {
+  const char* name;
+  int runs;
+  bool in_paper;
+  bool moving_obstacles;
+  double min_success;
+  double max_error_cm;
+};
+constexpr NavigationExperiment kNavigation[] = {
+    {"static", 100, true, false, 1.0, 1.5}, {"modified", 100, true, false, 1.0, 1.5},
+    {"moving", 100, true, true, 0.99, 1.5}, {"lost", 100, true, false, 1.0, 1.5},
+    {"office", 10, false, true, 1.0, 5.0},
+};
+
+const NavigationExperiment& navigation_experiment(const std::string& name) {
+  for (const auto& e : kNavigation) {
+    if (name == e.name)
+      return e;
+  }
+  throw std::logic_error("reproduction: no navigation experiment " + name);
+}
 const char* const kPlanning[] = {"trinity", "office"};
 
 ReproductionBatch batch_of(ExperimentKind kind, const std::string& folder, const std::string& name,
@@ -128,40 +157,29 @@ void add_table1_rows(ReportSection& s, const std::string& name,
   s.rows.push_back({name, "position error", "cm", std::nullopt, mean_of(v, "loc_error_xy_cm"), {}});
 }
 
-// Runs per navigation batch: the arena's ten destinations with ten seeds each; an office run
-// is a whole tour of four rooms, and ten seeds of it are the batch.
-int navigation_runs(const std::string& name) {
-  return name == "office" ? 10 : 100;
-}
-
-// The paper's §4: every run reached its destination, without a collision; 2.16 cm, 98 %,
-// 0.73 cm and 91 % over the navigation runs. The targets are issue 12's: with moving
-// obstacles (moving, and the office's person) no collision caused by the robot, and `moving`
-// 99 % success. The office is not in the paper, so its rows have no paper figures; its robot is
-// 5.6 times the arena's and its grid 5 times coarser, and its position error may be a grid
-// cell (5 cm) where the arena's is 1.5 cm.
 void add_navigation_rows(ReportSection& s, const std::string& name,
                          const std::map<std::string, std::vector<double>>& v) {
   if (!v.count("nav_success"))
     return;
   const NavigationSummary n = summarize_navigation(v);
   const double runs = std::max(1, n.runs);
-  const bool office = name == "office";
-  const bool moving = name == "moving" || office;
-  const auto paper = [&](double figure) { return office ? std::nullopt : std::optional(figure); };
-  s.rows.push_back({name, "success rate", "%", paper(1.0), n.successes / runs,
-                    Target::at_least(name == "moving" ? 0.99 : 1.0)});
-  if (moving) {
+  const NavigationExperiment& e = navigation_experiment(name);
+  const auto paper = [&](double figure) {
+    return e.in_paper ? std::optional(figure) : std::nullopt;
+  };
+  s.rows.push_back(
+      {name, "success rate", "%", paper(1.0), n.successes / runs, Target::at_least(e.min_success)});
+  if (e.moving_obstacles) {
     s.rows.push_back({name, "collisions caused by the robot", "", paper(0.0),
                       static_cast<double>(n.collisions_by_robot), Target::at_most(0)});
     s.rows.push_back(
         {name, "collisions, all", "", std::nullopt, static_cast<double>(n.collisions), {}});
   } else {
-    s.rows.push_back(
-        {name, "collisions", "", 0.0, static_cast<double>(n.collisions), Target::at_most(0)});
+    s.rows.push_back({name, "collisions", "", paper(0.0), static_cast<double>(n.collisions),
+                      Target::at_most(0)});
   }
   s.rows.push_back(
-      {name, "position error", "cm", paper(2.16), n.error_cm, Target::at_most(office ? 5 : 1.5)});
+      {name, "position error", "cm", paper(2.16), n.error_cm, Target::at_most(e.max_error_cm)});
   s.rows.push_back({name, "certainty", "%", paper(0.98), n.certainty, Target::at_least(0.98)});
   s.rows.push_back({name, "dispersion", "cm", paper(0.73), n.dispersion_cm, {}});
   s.rows.push_back({name, "grouped", "%", paper(0.91), n.grouped, Target::at_least(0.91)});
@@ -346,9 +364,9 @@ std::vector<ReproductionBatch> reproduction_plan(bool quick) {
   std::vector<ReproductionBatch> plan;
   for (const char* s : kLocalization)
     plan.push_back(batch_of(ExperimentKind::Table1, "localization", s, quick ? kQuickRuns : 10));
-  for (const char* s : kNavigation)
-    plan.push_back(batch_of(ExperimentKind::Navigation, "navigation", s,
-                            quick ? kQuickRuns : navigation_runs(s)));
+  for (const NavigationExperiment& e : kNavigation)
+    plan.push_back(
+        batch_of(ExperimentKind::Navigation, "navigation", e.name, quick ? kQuickRuns : e.runs));
   for (const char* s : kPlanning) {
     auto b = batch_of(ExperimentKind::Planning, "planning", s, 0);
     b.runs = quick ? kQuickRepeat
