@@ -46,7 +46,8 @@ CertaintyGrid::Options holding(CertaintyGrid::Options grid, double radius) {
 AvoidObstaclesBehaviour::AvoidObstaclesBehaviour(const Options& options, const RobotModel& robot)
     : options_(options),
       window_radius_(window_radius(options, robot)),
-      grid_(holding(options.grid, window_radius_)) {}
+      grid_(holding(options.grid, window_radius_)),
+      shunt_(options.shunt_leg) {}
 
 double AvoidObstaclesBehaviour::window_radius(const Options& options, const RobotModel& robot) {
   return std::hypot(robot.length / 2, robot.width / 2) + options.release_distance;
@@ -182,11 +183,17 @@ Proposal AvoidObstaclesBehaviour::propose(const SensorFrame& frame, const VitalC
   const Field f = field(robot);
   engaged_ = f.nearest < (engaged_ ? options_.release_distance : options_.engage_distance);
   const double heading = filtered_heading(resultant(pull(context), f.repulsion), robot);
-  if (!engaged_)
+  if (!engaged_) {
+    shunt_.reset();
     return {};
+  }
   Proposal p;
   p.engaged = true;
   p.command = command(heading, f, robot);
+  if (robot.drive == Drive::Ackermann && shunt_.needed(heading))
+    p.command = shunt_.command(heading, std::abs(p.command.speed), robot, frame.odometry);
+  else
+    shunt_.reset();
   return p;
 }
 

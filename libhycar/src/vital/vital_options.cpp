@@ -128,6 +128,9 @@ const config::SectionSchema<VitalOptions>& VitalOptions::schema() {
            "corridor oscillation VFF is known for; 0: no filter)"},
           {"avoid_dead_band", &O::avoid_dead_band, "rad", Range::at_least(0),
            "avoid obstacles: heading errors smaller than this steer straight"},
+          {"shunt_leg", &O::shunt_leg, "m", Range::at_least(0),
+           "Ackermann: a way behind the robot is turned to where it stands, in legs forward and "
+           "in reverse of this length at full lock (0: it circles at full lock)"},
       }};
   return s;
 }
@@ -153,12 +156,14 @@ std::unique_ptr<Behaviour> make_behaviour(BehaviourKind kind, const VitalOptions
       a.repulsion_scale = o.avoid_repulsion_scale;
       a.direction_time_constant = o.avoid_time_constant;
       a.dead_band = o.avoid_dead_band;
+      a.shunt_leg = o.shunt_leg;
       return std::make_unique<AvoidObstaclesBehaviour>(a, robot);
     }
     case BehaviourKind::MoveToTarget: {
       MoveToTargetBehaviour::Options m;
       m.cruise_speed = o.target_speed;
       m.slow_distance = o.target_slow_distance;
+      m.shunt_leg = o.shunt_leg;
       return std::make_unique<MoveToTargetBehaviour>(m);
     }
     case BehaviourKind::GoBack: {

@@ -60,11 +60,12 @@ struct Run {
 // avoid obstacles, move to target. The localizer is perfect, or absent without a target.
 Run drive(const ToyWorld& world, const RobotModel& robot, const TPose2D& start,
           std::optional<TPoint2D> target, const AvoidObstaclesBehaviour::Options& options,
-          bool with_stop, int max_cycles) {
+          bool with_stop, int max_cycles,
+          const vital::MoveToTargetBehaviour::Options& to_target = {}) {
   ToyRobot bot(world, robot, start);
   vital::StopBehaviour stop({});
   AvoidObstaclesBehaviour avoid(options, robot);
-  vital::MoveToTargetBehaviour move({});
+  vital::MoveToTargetBehaviour move(to_target);
   const auto arbitrator = vital::Arbitrator::create(vital::FusionRule::Priority);
   vital::SteeringOscillation oscillation({});
   Run run;
@@ -232,6 +233,24 @@ TEST_CASE("avoid obstacles: a differential robot goes round the box too", "[vita
   CHECK(run.min_clearance > 0.01);
   CHECK(run.max_offset > 0.08);
   CHECK(run.max_turn <= robot.max_turn);
+}
+
+TEST_CASE("avoid obstacles: a car turns round in a 20 cm corridor where circling hits the walls",
+          "[vital]") {
+  // The target behind, the corridor 20 cm wide: circling at full lock sweeps 18 cm plus the
+  // car's width; shunting forward and back turns it round within the walls.
+  const RobotModel robot = car();
+  const TPoint2D behind{-0.6, 0};
+  const Run shunted = drive(corridor(0.10), robot, {0, 0, 0}, behind, {}, true, 1500);
+  CHECK(shunted.reached);
+  CHECK_FALSE(shunted.touched);
+  AvoidObstaclesBehaviour::Options circling;
+  circling.shunt_leg = 0;
+  vital::MoveToTargetBehaviour::Options circling_to_target;
+  circling_to_target.shunt_leg = 0;
+  const Run circled =
+      drive(corridor(0.10), robot, {0, 0, 0}, behind, circling, true, 1500, circling_to_target);
+  CHECK((circled.touched || !circled.reached));
 }
 
 // The bound: under 5 sign changes per metre is at most one swing of the steering every 20 cm

@@ -35,6 +35,44 @@ TPose2D drive(const RobotModel& r, const TPose2D& p, const Command& c, double dt
           std::remainder(p.phi + rate * dt, 2 * std::numbers::pi)};
 }
 
+// The encoders' report of a move from `from` to `to`: the displacement in the frame of `from`.
+SensorFrame moved(const TPose2D& from, const TPose2D& to) {
+  const double dx = to.x - from.x, dy = to.y - from.y;
+  SensorFrame f;
+  f.odometry = {std::cos(from.phi) * dx + std::sin(from.phi) * dy,
+                -std::sin(from.phi) * dx + std::cos(from.phi) * dy,
+                std::remainder(to.phi - from.phi, 2 * std::numbers::pi)};
+  return f;
+}
+
+struct Trip {
+  TPose2D pose{0, 0, 0};
+  Command last{};
+  int cycles = 0;
+  double farthest = 0;  // from the start, while the target was more than 60 degrees off
+};
+
+// Drives `move` from the origin, heading along x, until it lets go or `limit` cycles pass.
+Trip drive_to(MoveToTargetBehaviour& move, const RobotModel& robot, const TPoint2D& target,
+              int limit) {
+  Trip d;
+  SensorFrame frame;
+  for (; d.cycles < limit; ++d.cycles) {
+    const auto p = move.propose(frame, {robot, d.last, d.pose, target});
+    if (!p.engaged)
+      break;
+    const double bearing = std::remainder(
+        std::atan2(target.y - d.pose.y, target.x - d.pose.x) - d.pose.phi, 2 * std::numbers::pi);
+    if (std::abs(bearing) > std::numbers::pi / 3)
+      d.farthest = std::max(d.farthest, std::hypot(d.pose.x, d.pose.y));
+    d.last = p.command;
+    const TPose2D next = drive(robot, d.pose, p.command, robot.cycle_time);
+    frame = moved(d.pose, next);
+    d.pose = next;
+  }
+  return d;
+}
+
 }  // namespace
 
 TEST_CASE("move to target: nothing to do without an estimate or a target, or once there",
@@ -69,9 +107,37 @@ TEST_CASE("move to target: a target behind turns a differential robot on the spo
   CHECK(p.command.speed == 0.0);
   CHECK(p.command.turn == Approx(robot.max_turn));
   const RobotModel car = robot_with(Drive::Ackermann);
-  const auto q = move.propose({}, {car, {}, TPose2D{0, 0, 0}, TPoint2D{-1, -0.1}});
+  MoveToTargetBehaviour::Options circling;
+  circling.shunt_leg = 0;
+  MoveToTargetBehaviour circle(circling);
+  const auto q = circle.propose({}, {car, {}, TPose2D{0, 0, 0}, TPoint2D{-1, -0.1}});
   CHECK(q.command.turn == Approx(-car.max_turn));
   CHECK(q.command.speed > 0);
+}
+
+TEST_CASE("move to target: a car turns round to a target behind it where it stands", "[vital]") {
+  const RobotModel car = robot_with(Drive::Ackermann);
+  MoveToTargetBehaviour shunting({});
+  // The first leg reverses, with the wheels turned away from the side the target is on.
+  const auto first = shunting.propose({}, {car, {}, TPose2D{0, 0, 0}, TPoint2D{-0.3, -0.05}});
+  CHECK(first.command.speed < 0);
+  CHECK(first.command.turn == Approx(car.max_turn));
+
+  for (const TPoint2D target : {TPoint2D{-0.3, 0.05}, TPoint2D{-0.3, -0.05}, TPoint2D{-0.1, 0.2}}) {
+    INFO("target " << target.x << ", " << target.y);
+    MoveToTargetBehaviour shunt({});
+    const Trip shunted = drive_to(shunt, car, target, 2000);
+    MoveToTargetBehaviour::Options circling;
+    circling.shunt_leg = 0;
+    MoveToTargetBehaviour circle(circling);
+    const Trip circled = drive_to(circle, car, target, 2000);
+    CHECK(shunted.cycles < 2000);
+    CHECK(std::hypot(shunted.pose.x - target.x, shunted.pose.y - target.y) <= 0.021);
+    // Turning round, the car keeps within about a leg and a half of where it started; circling
+    // at full lock (turning radius 8.8 cm) it swings out across the circle's diameter.
+    CHECK(shunted.farthest < 0.07);
+    CHECK(circled.farthest > 0.12);
+  }
 }
 
 TEST_CASE("move to target: both drives reach targets all around, slowing at the end", "[vital]") {
@@ -80,20 +146,11 @@ TEST_CASE("move to target: both drives reach targets all around, slowing at the 
     MoveToTargetBehaviour move({});
     for (const TPoint2D target : {TPoint2D{1.0, 0.0}, TPoint2D{0.6, 0.8}, TPoint2D{-0.5, 0.7},
                                   TPoint2D{-0.8, -0.6}, TPoint2D{0.2, -1.0}}) {
-      TPose2D pose{0, 0, 0};
-      Command last{};
-      int cycles = 0;
-      for (; cycles < 600; ++cycles) {
-        const auto p = move.propose({}, {robot, last, pose, target});
-        if (!p.engaged)
-          break;
-        last = p.command;
-        pose = drive(robot, pose, p.command, robot.cycle_time);
-      }
+      const Trip done = drive_to(move, robot, target, 600);
       INFO("drive " << static_cast<int>(d) << ", target " << target.x << ", " << target.y);
-      CHECK(cycles < 600);
-      CHECK(std::hypot(pose.x - target.x, pose.y - target.y) <= 0.021);
-      CHECK(last.speed < 0.1);  // it slowed down on the way in
+      CHECK(done.cycles < 600);
+      CHECK(std::hypot(done.pose.x - target.x, done.pose.y - target.y) <= 0.021);
+      CHECK(std::abs(done.last.speed) < 0.1);  // it slowed down on the way in
     }
   }
 }

@@ -5,6 +5,7 @@
 
 #include "hycar/vital/behaviour.h"
 #include "hycar/vital/certainty_grid.h"
+#include "hycar/vital/shunt_turn.h"
 
 namespace hycar::vital {
 
@@ -91,6 +92,9 @@ class AvoidObstaclesBehaviour final : public Behaviour {
     // Speed scales by 1 - heading_slowdown * (1 - cos heading error): half speed at 60 degrees
     // for 1, so that big swings of the resultant are ridden slowly.
     double heading_slowdown = 1.0;
+    // Ackermann: with the resultant behind, legs of this length turn the robot round where it
+    // stands (ShuntTurn) instead of circling at full lock; 0: circle.
+    double shunt_leg = 0.04;  // m
   };
 
   // The certainty grid keeps at least the window round `robot`'s footprint.
@@ -125,6 +129,7 @@ class AvoidObstaclesBehaviour final : public Behaviour {
   bool engaged_ = false;
   bool has_direction_ = false;
   double direction_ = 0;  // filtered resultant direction, odometry frame, rad
+  ShuntTurn shunt_;
 };
 
 }  // namespace hycar::vital

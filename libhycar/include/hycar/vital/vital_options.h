@@ -38,6 +38,7 @@ struct VitalOptions {
   double avoid_repulsion_scale = AvoidObstaclesBehaviour::Options{}.repulsion_scale;
   double avoid_time_constant = AvoidObstaclesBehaviour::Options{}.direction_time_constant;
   double avoid_dead_band = AvoidObstaclesBehaviour::Options{}.dead_band;
+  double shunt_leg = MoveToTargetBehaviour::Options{}.shunt_leg;
 
   // The behaviours the layer runs, highest priority first; one the list leaves out never acts.
   std::vector<BehaviourKind> priority;
