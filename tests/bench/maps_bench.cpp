@@ -4,8 +4,12 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <vector>
 
+#include "hycar/core/input_error.h"
 #include "hycar/maps/environment.h"
+#include "hycar/maps/grid_map.h"
+#include "hycar/maps/polygon_map.h"
 
 using namespace hycar::maps;
 
@@ -53,5 +57,24 @@ TEST_CASE("office.dxf to grid and topology at 1 cm", "[bench][maps]") {
   report_stages("office 1 cm", Environment::build(shipped("office.dxf"), config, true));
   BENCHMARK("office.dxf -> grid -> topology, 1 cm") {
     return Environment::build(shipped("office.dxf"), config, true).topology->regions().size();
+  };
+}
+
+// The size check comes before any allocation: refusing a grid of 10^12 cells costs what
+// computing its size does (issue 14 moved this from a timing in grid_map_test).
+TEST_CASE("a grid over max_memory_mib is refused before allocating", "[bench][maps]") {
+  const PolygonMap huge({{mrpt::math::TPolygon2D(std::vector<mrpt::math::TPoint2D>{
+                              {0, 0}, {1000, 0}, {1000, 1000}, {0, 1000}}),
+                          {}}});
+  GridOptions o;
+  o.resolution = 0.001;
+  o.max_memory_mib = 64;
+  BENCHMARK("refusing a 1000100 x 1000100 grid") {
+    try {
+      (void)GridMap::rasterize(huge, o);
+      return false;
+    } catch (const hycar::InputError&) {
+      return true;
+    }
   };
 }

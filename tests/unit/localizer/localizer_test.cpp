@@ -523,22 +523,24 @@ TEST_CASE(
   CHECK(recovered[recovered.size() / 2] <= 25);
 }
 
-TEST_CASE("localizer: KLD sampling with the default resampling works or is rejected up front",
+TEST_CASE("localizer: KLD sampling with the default resampling is rejected up front",
           "[localizer]") {
+  // MRPT's KLD sampling draws multinomially: with the default (systematic) resampling the
+  // combination would silently resample otherwise than configured, so the options refuse it.
   const Rig& r = rig();
   LocalizerOptions o = global_options(500);
   o.kld = true;  // resampling left at its default
-  std::unique_ptr<Localizer> loc;
+  REQUIRE(o.resampling != hycar::localizer::Resampling::Multinomial);
   try {
-    loc = std::make_unique<Localizer>(o, SonarModelOptions{}, r.grid, hycar::test::sonar_ring(), 1);
+    Localizer loc(o, SonarModelOptions{}, r.grid, hycar::test::sonar_ring(), 1);
+    FAIL("kld = true with systematic resampling was accepted");
   } catch (const InputError& e) {
-    // Refusing the combination is fine, as long as it is the options that say so.
     CHECK(e.where().section == "localizer");
-    CHECK((e.where().key == "resampling" || e.where().key == "kld"));
-    return;
+    CHECK(e.where().key == "resampling");
+    CHECK_THAT(std::string(e.what()), Catch::Contains("multinomial"));
   }
-  const TPose2D truth = compose(kStartA, odometry_of(kPathA)[0]);
-  CHECK_NOTHROW(loc->update(odometry_of(kPathA)[0], r.sim.read(truth)));
+  o.resampling = hycar::localizer::Resampling::Multinomial;
+  CHECK_NOTHROW(Localizer(o, SonarModelOptions{}, r.grid, hycar::test::sonar_ring(), 1));
 }
 
 TEST_CASE("localizer: KLD sampling shrinks the cloud once localized", "[localizer]") {

@@ -2,10 +2,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -174,7 +176,15 @@ TEST_CASE("table cache: a cache that cannot be written costs a warning, not the 
   const ExpectedRangeTable built =
       ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap);
   const TableCache cache("/proc/hycar-no-such-cache");
+  std::ostringstream said;
+  std::streambuf* const stderr_buffer = std::cerr.rdbuf(said.rdbuf());
   CHECK_NOTHROW(cache.store(built, g));
+  std::cerr.rdbuf(stderr_buffer);
+  // One line, naming the directory.
+  const std::string warning = said.str();
+  CHECK_THAT(warning, Catch::StartsWith("warning: expected-range table cache "
+                                        "/proc/hycar-no-such-cache"));
+  CHECK(std::count(warning.begin(), warning.end(), '\n') == 1);
   CHECK(cache.load(g, kAperture, kRange, kHeadings, kNoCap) == nullptr);
 }
 

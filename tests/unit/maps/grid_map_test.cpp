@@ -3,7 +3,6 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -264,7 +263,6 @@ TEST_CASE("GridMap: refuses to exceed max_memory_mib before allocating", "[maps]
   const PolygonMap huge({{ccw_rect(0, 0, 1000, 1000), {}}});
   GridOptions o = options(0.001);
   o.max_memory_mib = 64;
-  const auto start = std::chrono::steady_clock::now();
   try {
     (void)GridMap::rasterize(huge, o);
     FAIL("no InputError");
@@ -280,7 +278,6 @@ TEST_CASE("GridMap: refuses to exceed max_memory_mib before allocating", "[maps]
         what, Catch::Contains("at 0.001 m and need " + std::to_string(std::llround(mib)) + " MiB"));
     CHECK_THAT(what, Catch::Contains("coarser resolution"));
   }
-  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(1));
 
   SECTION("a side too long for int is refused too") {
     const PolygonMap endless({{ccw_rect(0, 0, 1e7, 1), {}}});

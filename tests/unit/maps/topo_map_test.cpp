@@ -148,6 +148,13 @@ TEST_CASE("convexity tolerance keeps a doorway notch inside its room", "[maps][t
   // With no tolerance, small parts folded back make the rooms whole again.
   const Built folded = build(dir.file("rooms.dxf"), "convex", 0.05, {}, 0.0, 0.05);
   CHECK(folded.topo.regions().size() == 2);
+  // And with nothing folded back, the tolerance alone does: the notch is shallower than it.
+  const Built tolerated = build(dir.file("rooms.dxf"), "convex", 0.05, {}, 0.05, 0.0);
+  CHECK(tolerated.topo.regions().size() == 2);
+  CHECK(connected(tolerated.topo));
+  // A tolerance below the notch's depth leaves the cut.
+  const Built too_small = build(dir.file("rooms.dxf"), "convex", 0.05, {}, 0.001, 0.0);
+  CHECK(too_small.topo.regions().size() > 2);
 }
 
 TEST_CASE("an L-shaped room is cut at its reflex corner in convex mode", "[maps][topo]") {

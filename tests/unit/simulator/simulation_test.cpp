@@ -1,8 +1,12 @@
 #include <catch2/catch.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
+#include <numbers>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "hycar/core/input_error.h"
 #include "hycar/experiment/batch.h"
@@ -48,6 +52,32 @@ std::string error_of(const fs::path& scenario) {
     return e.what();
   }
   return "no error";
+}
+
+// The numbers of each line of a CSV or space-separated file, from line `skip` on.
+std::vector<std::vector<double>> rows_of(const fs::path& p, char separator, int skip) {
+  std::ifstream in(p);
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  for (int i = 0; std::getline(in, line); ++i) {
+    if (i < skip)
+      continue;
+    std::vector<double> row;
+    std::istringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, separator))
+      row.push_back(field.empty() ? std::nan("") : std::stod(field));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+double yaw_of(const std::vector<double>& tum) {
+  return 2 * std::atan2(tum[6], tum[7]);  // qz, qw of a rotation about z
+}
+
+double angle_between(double a, double b) {
+  return std::abs(std::remainder(a - b, 2 * std::numbers::pi));
 }
 
 }  // namespace
@@ -97,6 +127,52 @@ TEST_CASE("a run writes its directory, and the same seed gives the same bytes",
   CHECK(std::count(csv.begin(), csv.end(), '\n') == 301);
   const std::string header = csv.substr(0, csv.find('\n'));
   CHECK(std::count(header.begin(), header.end(), ',') == 11 + 16 - 1);
+}
+
+TEST_CASE("a run's TUM trajectories are cycles.csv's poses: same stamps, frame and turn sign",
+          "[simulator][run]") {
+  hycar::test::TempDir dir;
+  const Scenario s = Scenario::load(scenario_file(dir, kLoop));
+  Simulation::run(s, 7, dir.file("run"));
+  // cycle, time, true_x, true_y, true_theta, odom_dx, odom_dy, odom_dtheta, ...
+  const auto cycles = rows_of(dir.file("run") / "cycles.csv", ',', 1);
+  const auto truth = rows_of(dir.file("run") / "trajectory_true.tum", ' ', 0);
+  const auto odom = rows_of(dir.file("run") / "trajectory_odom.tum", ' ', 0);
+  REQUIRE(cycles.size() == 300);
+  REQUIRE(truth.size() == cycles.size());
+  REQUIRE(odom.size() == cycles.size());
+  bool turned_left = false;
+  // The odometry trajectory starts at the true start and integrates the frames' increments.
+  double ox = cycles[0][2], oy = cycles[0][3], ophi = cycles[0][4];
+  for (std::size_t i = 0; i < cycles.size(); ++i) {
+    const auto& c = cycles[i];
+    INFO("cycle " << i);
+    REQUIRE(truth[i].size() == 8);
+    CHECK(truth[i][0] == Approx(c[1]).margin(1e-6));
+    CHECK(odom[i][0] == Approx(c[1]).margin(1e-6));
+    CHECK(truth[i][1] == Approx(c[2]).margin(1e-6));
+    CHECK(truth[i][2] == Approx(c[3]).margin(1e-6));
+    // A planar pose: z = 0 and a unit quaternion about +z whose yaw is the heading, counter-
+    // clockwise positive.
+    CHECK(truth[i][3] == 0);
+    CHECK(truth[i][4] == 0);
+    CHECK(truth[i][5] == 0);
+    CHECK(truth[i][6] * truth[i][6] + truth[i][7] * truth[i][7] == Approx(1).margin(1e-8));
+    CHECK(angle_between(yaw_of(truth[i]), c[4]) < 1e-6);
+    if (i > 0 && c[4] > cycles[i - 1][4] + 1e-3 && truth[i][6] > truth[i - 1][6])
+      turned_left = true;
+    if (i > 0) {
+      const double dx = c[5], dy = c[6], dphi = c[7];
+      ox += std::cos(ophi) * dx - std::sin(ophi) * dy;
+      oy += std::sin(ophi) * dx + std::cos(ophi) * dy;
+      ophi += dphi;
+    }
+    CHECK(odom[i][1] == Approx(ox).margin(1e-4));
+    CHECK(odom[i][2] == Approx(oy).margin(1e-4));
+    CHECK(angle_between(yaw_of(odom[i]), ophi) < 1e-4);
+  }
+  // The loop's corners are left turns: the heading and qz grow together.
+  CHECK(turned_left);
 }
 
 TEST_CASE("a paced run keeps to the wall clock and writes the same bytes", "[simulator][run]") {
