@@ -57,8 +57,8 @@ RawlogJob job_in(const TempDir& dir) {
 void write_inputs(const TempDir& dir) {
   const auto world = hycar::test::synthetic_room();
   hycar::test::write_gridmap(dir.file("room.gridmap.gz"), world);
-  hycar::test::write_actions_rawlog(dir.file("run.rawlog"), world, hycar::test::synthetic_path(),
-                                    true);
+  hycar::test::write_actions_rawlog(dir.file("run.rawlog"), hycar::test::synthetic_room_polygons(),
+                                    hycar::test::synthetic_path(), true);
 }
 
 std::string quote(const std::string& s) {
@@ -157,7 +157,7 @@ TEST_CASE("localize_rawlog warns once and goes on when nothing matches the map",
 TEST_CASE("localize_rawlog writes nothing for a rawlog cut short", "[localizer][rawlog]") {
   TempDir dir;
   write_inputs(dir);
-  hycar::test::write_actions_rawlog(dir.file("run.rawlog"), hycar::test::synthetic_room(),
+  hycar::test::write_actions_rawlog(dir.file("run.rawlog"), hycar::test::synthetic_room_polygons(),
                                     hycar::test::synthetic_path(), false);
   hycar::test::cut_file(dir.file("run.rawlog"), 0.7);
   const RawlogJob job = job_in(dir);

@@ -53,7 +53,9 @@ TEST_CASE("load_rawlog_map reads an MRPT grid at its own geometry", "[localizer]
 TEST_CASE("load_rawlog_map builds a grid from a simple map's scans", "[localizer][rawlog]") {
   TempDir dir;
   const auto world = hycar::test::synthetic_room();
-  hycar::test::write_simplemap(dir.file("room.simplemap.gz"), world, hycar::test::synthetic_path());
+  hycar::test::write_simplemap(dir.file("room.simplemap.gz"),
+                               hycar::test::synthetic_room_polygons(),
+                               hycar::test::synthetic_path());
   const auto map = load_rawlog_map(dir.file("room.simplemap.gz"), config(0.05, 0), {});
   CHECK(map.format == "simplemap");
   CHECK(map.grid.resolution() == Approx(0.05));

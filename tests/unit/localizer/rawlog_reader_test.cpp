@@ -49,9 +49,9 @@ void check_odometry(const RecordedRun& run, const std::vector<mrpt::math::TPose2
 
 TEST_CASE("read_rawlog takes an actions-sensory frames log", "[localizer][rawlog]") {
   TempDir dir;
-  const auto world = hycar::test::synthetic_room();
   const auto path = hycar::test::synthetic_path();
-  hycar::test::write_actions_rawlog(dir.file("run.rawlog"), world, path, true);
+  hycar::test::write_actions_rawlog(dir.file("run.rawlog"), hycar::test::synthetic_room_polygons(),
+                                    path, true);
 
   RawlogOptions options;
   options.laser_beams = 19;
@@ -84,9 +84,9 @@ TEST_CASE("read_rawlog takes an actions-sensory frames log", "[localizer][rawlog
 TEST_CASE("read_rawlog takes an observations-only log, odometry from differences",
           "[localizer][rawlog]") {
   TempDir dir;
-  const auto world = hycar::test::synthetic_room();
   const auto path = hycar::test::synthetic_path();
-  hycar::test::write_observations_rawlog(dir.file("obs.rawlog"), world, path);
+  hycar::test::write_observations_rawlog(dir.file("obs.rawlog"),
+                                         hycar::test::synthetic_room_polygons(), path);
   const RecordedRun run = read_rawlog(dir.file("obs.rawlog"), {});
   CHECK(run.format == "observations");
   CHECK(run.odometry_entries == path.size());
@@ -99,9 +99,9 @@ TEST_CASE("read_rawlog takes an observations-only log, odometry from differences
 TEST_CASE("read_rawlog skips invalid laser beams or reads them as max range",
           "[localizer][rawlog]") {
   TempDir dir;
-  const auto world = hycar::test::synthetic_room();
   const auto path = hycar::test::synthetic_path();
-  hycar::test::write_actions_rawlog(dir.file("run.rawlog"), world, path, false);
+  hycar::test::write_actions_rawlog(dir.file("run.rawlog"), hycar::test::synthetic_room_polygons(),
+                                    path, false);
   RawlogOptions options;
   options.laser_beams = 90;
   const RecordedRun skipped = read_rawlog(dir.file("run.rawlog"), options);
@@ -165,7 +165,6 @@ TEST_CASE("read_rawlog makes one mount per sonar, no echo reading max range",
 
 TEST_CASE("read_rawlog names the file and the entry of bad input", "[localizer][rawlog]") {
   TempDir dir;
-  const auto world = hycar::test::synthetic_room();
   const auto path = hycar::test::synthetic_path();
 
   SECTION("missing") {
@@ -182,7 +181,8 @@ TEST_CASE("read_rawlog names the file and the entry of bad input", "[localizer][
     CHECK_THAT(error_of(dir.file("empty.rawlog")), Contains("empty.rawlog: the rawlog is empty"));
   }
   SECTION("cut short") {
-    hycar::test::write_actions_rawlog(dir.file("cut.rawlog"), world, path, false);
+    hycar::test::write_actions_rawlog(dir.file("cut.rawlog"),
+                                      hycar::test::synthetic_room_polygons(), path, false);
     hycar::test::cut_file(dir.file("cut.rawlog"), 0.6);
     const std::string e = error_of(dir.file("cut.rawlog"));
     CHECK_THAT(e, Contains("cut.rawlog: entry ") && Contains("cut short or corrupt") &&
@@ -190,7 +190,8 @@ TEST_CASE("read_rawlog names the file and the entry of bad input", "[localizer][
     CHECK(e.find('\n') == std::string::npos);
   }
   SECTION("a gzip file cut short") {
-    hycar::test::write_actions_rawlog(dir.file("cut.rawlog.gz"), world, path, true);
+    hycar::test::write_actions_rawlog(dir.file("cut.rawlog.gz"),
+                                      hycar::test::synthetic_room_polygons(), path, true);
     hycar::test::cut_file(dir.file("cut.rawlog.gz"), 0.5);
     CHECK_THAT(error_of(dir.file("cut.rawlog.gz")), Contains("cut short or corrupt"));
   }
@@ -212,7 +213,7 @@ TEST_CASE("read_rawlog names the file and the entry of bad input", "[localizer][
   }
   SECTION("no odometry") {
     {
-      const hycar::localizer::RayCastOracle oracle(world, hycar::test::kScanRange);
+      const hycar::test::ExactRayCaster oracle(hycar::test::synthetic_room_polygons());
       mrpt::io::CFileGZOutputStream stream(dir.file("scans.rawlog").string());
       auto out = mrpt::serialization::archiveFrom(stream);
       for (std::size_t k = 0; k < 3; ++k)

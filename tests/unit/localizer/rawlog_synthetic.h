@@ -26,10 +26,10 @@
 #include <numbers>
 #include <vector>
 
-#include "hycar/localizer/ray_cast_oracle.h"
 #include "hycar/maps/grid_map.h"
 #include "hycar/maps/grid_options.h"
 #include "hycar/maps/polygon_map.h"
+#include "support/exact_ray_caster.h"
 
 namespace hycar::test {
 
@@ -80,9 +80,10 @@ inline const mrpt::poses::CPose3D& synthetic_laser_pose() {
   return pose;
 }
 
-// The laser's scan from `robot`; beams that see nothing within range are invalid, as a real
-// scanner reports them.
-inline mrpt::obs::CObservation2DRangeScan::Ptr synthetic_scan(const localizer::RayCastOracle& world,
+// The laser's scan from `robot`, measured on the room's polygons (not its grid, which the code
+// under test ray-casts on); beams that see nothing within range are invalid, as a real scanner
+// reports them.
+inline mrpt::obs::CObservation2DRangeScan::Ptr synthetic_scan(const ExactRayCaster& world,
                                                               const mrpt::math::TPose2D& robot,
                                                               double time) {
   auto scan = mrpt::obs::CObservation2DRangeScan::Create();
@@ -97,9 +98,8 @@ inline mrpt::obs::CObservation2DRangeScan::Ptr synthetic_scan(const localizer::R
   const auto& s = synthetic_laser_pose();
   const double c = std::cos(robot.phi), sn = std::sin(robot.phi);
   for (int i = 0; i < kScanBeams; ++i) {
-    const double r =
-        world.expected(robot.x + c * s.x() - sn * s.y(), robot.y + sn * s.x() + c * s.y(),
-                       robot.phi + s.yaw() + scan->getScanAngle(i));
+    const double r = world.range(robot.x + c * s.x() - sn * s.y(), robot.y + sn * s.x() + c * s.y(),
+                                 robot.phi + s.yaw() + scan->getScanAngle(i), kScanRange);
     const bool valid = r < kScanRange - 1e-6;
     scan->setScanRange(i, static_cast<float>(valid ? r : kScanRange));
     scan->setScanRangeValidity(i, valid);
@@ -113,9 +113,9 @@ inline double synthetic_time(std::size_t step) {
 
 // Actions-sensory frames format: per step the odometry since the last scan, then the scan.
 // Uncompressed unless `gz`, so that a test can cut it at a known byte.
-inline void write_actions_rawlog(const std::filesystem::path& file, const maps::GridMap& world,
+inline void write_actions_rawlog(const std::filesystem::path& file, const maps::PolygonMap& walls,
                                  const std::vector<mrpt::math::TPose2D>& path, bool gz) {
-  const localizer::RayCastOracle oracle(world, kScanRange);
+  const ExactRayCaster oracle(walls);
   auto write = [&](mrpt::io::CStream& stream) {
     auto out = mrpt::serialization::archiveFrom(stream);
     for (std::size_t k = 0; k < path.size(); ++k) {
@@ -143,9 +143,10 @@ inline void write_actions_rawlog(const std::filesystem::path& file, const maps::
 }
 
 // Observations-only format: an absolute odometry observation before every scan.
-inline void write_observations_rawlog(const std::filesystem::path& file, const maps::GridMap& world,
+inline void write_observations_rawlog(const std::filesystem::path& file,
+                                      const maps::PolygonMap& walls,
                                       const std::vector<mrpt::math::TPose2D>& path) {
-  const localizer::RayCastOracle oracle(world, kScanRange);
+  const ExactRayCaster oracle(walls);
   mrpt::io::CFileGZOutputStream stream(file.string());
   auto out = mrpt::serialization::archiveFrom(stream);
   // Odometry in its own frame, which starts elsewhere than the map's.
@@ -161,9 +162,9 @@ inline void write_observations_rawlog(const std::filesystem::path& file, const m
 }
 
 // The run's scans at their true poses, as a map builder would have left them.
-inline void write_simplemap(const std::filesystem::path& file, const maps::GridMap& world,
+inline void write_simplemap(const std::filesystem::path& file, const maps::PolygonMap& walls,
                             const std::vector<mrpt::math::TPose2D>& path) {
-  const localizer::RayCastOracle oracle(world, kScanRange);
+  const ExactRayCaster oracle(walls);
   mrpt::maps::CSimpleMap map;
   for (std::size_t k = 0; k < path.size(); ++k) {
     auto frame = mrpt::obs::CSensoryFrame::Create();

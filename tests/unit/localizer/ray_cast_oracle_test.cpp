@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -13,6 +14,7 @@
 #include "hycar/maps/grid_map.h"
 #include "hycar/maps/grid_options.h"
 #include "hycar/maps/polygon_map.h"
+#include "support/exact_ray_caster.h"
 
 using hycar::localizer::ExpectedRangeTable;
 using hycar::localizer::RayCastOracle;
@@ -25,19 +27,46 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 // Walls on cell boundaries, so that the grid is the exact map and any error is the oracle's.
-GridMap room() {
+hycar::maps::PolygonMap room_polygons() {
   hycar::maps::PolygonWithHoles p;
   p.outer = TPolygon2D(std::vector<TPoint2D>{{0, 0}, {4, 0}, {4, 2}, {0, 2}});
   p.holes.push_back(
       TPolygon2D(std::vector<TPoint2D>{{2.0, 0.8}, {2.0, 1.2}, {2.4, 1.2}, {2.4, 0.8}}));
+  return hycar::maps::PolygonMap({p});
+}
+
+GridMap room() {
   hycar::maps::GridOptions o;
   o.resolution = 0.05;
   o.robot_radius = 0;
   o.margin = 0.1;
-  return GridMap::rasterize(hycar::maps::PolygonMap({p}), o);
+  return GridMap::rasterize(room_polygons(), o);
 }
 
 }  // namespace
+
+TEST_CASE("RayCastOracle agrees with closed-form ray-polygon intersection",
+          "[localizer][ray_cast]") {
+  // An independent answer: the walls' edges intersected in closed form, no grid. Where the walls
+  // lie on cell boundaries the two must agree up to the ray caster's sub-cell precision.
+  const GridMap g = room();
+  const RayCastOracle oracle(g, 10);
+  const hycar::test::ExactRayCaster exact(room_polygons());
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> ux(0.05, 3.95), uy(0.05, 1.95), uh(-kPi, kPi);
+  int compared = 0;
+  double worst = 0;
+  while (compared < 2000) {
+    const double x = ux(rng), y = uy(rng), h = uh(rng);
+    const int cx = g.cell_x(x), cy = g.cell_y(y);
+    if (!g.inside(cx, cy) || !g.is_free(cx, cy))
+      continue;  // the hole
+    worst = std::max(worst, std::abs(oracle.expected(x, y, h) - exact.range(x, y, h, 10)));
+    ++compared;
+  }
+  INFO("largest difference " << worst << " m");
+  CHECK(worst < 1e-6);
+}
 
 TEST_CASE("RayCastOracle measures to the first occupied cell", "[localizer][ray_cast]") {
   const GridMap g = room();
