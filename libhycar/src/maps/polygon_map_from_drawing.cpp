@@ -35,6 +35,13 @@ using mrpt::math::TPoint2D;
 constexpr int kSolid = 0;
 constexpr int kFree = 1;
 
+// Hashes a cell of the uniform grids that bucket points and segments.
+struct PairHash {
+  std::size_t operator()(const std::pair<long, long>& c) const {
+    return std::hash<long>()(c.first * 73856093L ^ c.second * 19349663L);
+  }
+};
+
 // Closes the tiny gaps of hand-drawn plans: path ends within `tol` of each other are joined, an
 // end within `tol` of another vertex moves onto it, and an end that meets nothing is lengthened
 // by `tol`, so that a line stopping just short of a wall crosses it and closes the room.
@@ -64,11 +71,6 @@ void snap_and_extend(std::vector<Path>& paths, double tol) {
   auto cell_of = [&](const TPoint2D& p) {
     return std::pair<long, long>{static_cast<long>(std::floor(p.x / tol)),
                                  static_cast<long>(std::floor(p.y / tol))};
-  };
-  struct PairHash {
-    std::size_t operator()(const std::pair<long, long>& c) const {
-      return std::hash<long>()(c.first * 73856093L ^ c.second * 19349663L);
-    }
   };
   std::unordered_map<std::pair<long, long>, std::vector<std::size_t>, PairHash> grid;
   for (std::size_t i = 0; i < ends.size(); ++i)
@@ -138,6 +140,78 @@ void snap_and_extend(std::vector<Path>& paths, double tol) {
     if (len <= 0)
       continue;
     point(e) = {tip.x + (tip.x - prev.x) / len * tol, tip.y + (tip.y - prev.y) / len * tol};
+  }
+}
+
+// Closes the near misses snap_and_extend cannot: a closed outline has no end to lengthen, so a
+// partition drawn as the outline of its body that stops 3 mm short of the exterior wall leaves a
+// 3 mm channel joining the rooms either side into one free face (office.dxf's Office 166 and 167
+// were one room so). Every vertex of a closed outline within `tol` of another path's segment,
+// but not on it, moves onto its nearest point there. Segments are bucketed on a grid of 1 m
+// cells (`tol` when larger) by their box grown by `tol`; a vertex tests only its own cell's. A
+// vertex already within 1e-9 m stays, so that pieces drawn face to face do not move by
+// rounding noise.
+void snap_outline_vertices(std::vector<Path>& paths, double tol) {
+  if (tol <= 0)
+    return;
+  const double cell = std::max(1.0, tol);
+  struct Segment {
+    std::size_t path;
+    TPoint2D a, b;
+  };
+  std::vector<Segment> segments;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const auto& pts = paths[i].points;
+    const std::size_t n = pts.size();
+    const std::size_t edges = paths[i].closed ? n : (n > 0 ? n - 1 : 0);
+    for (std::size_t k = 0; k < edges; ++k)
+      segments.push_back({i, pts[k], pts[(k + 1) % n]});
+  }
+  const auto key = [&](double x, double y) {
+    return std::pair<long, long>{static_cast<long>(std::floor(x / cell)),
+                                 static_cast<long>(std::floor(y / cell))};
+  };
+  std::unordered_map<std::pair<long, long>, std::vector<std::size_t>, PairHash> buckets;
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    const auto& g = segments[s];
+    const auto [x0, y0] = key(std::min(g.a.x, g.b.x) - tol, std::min(g.a.y, g.b.y) - tol);
+    const auto [x1, y1] = key(std::max(g.a.x, g.b.x) + tol, std::max(g.a.y, g.b.y) + tol);
+    for (long x = x0; x <= x1; ++x) {
+      for (long y = y0; y <= y1; ++y)
+        buckets[{x, y}].push_back(s);
+    }
+  }
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    if (!paths[i].closed)
+      continue;
+    for (TPoint2D& v : paths[i].points) {
+      const auto it = buckets.find(key(v.x, v.y));
+      if (it == buckets.end())
+        continue;
+      double best = tol;
+      std::optional<TPoint2D> onto;
+      for (const std::size_t s : it->second) {
+        const Segment& g = segments[s];
+        if (g.path == i)
+          continue;
+        const double vx = g.b.x - g.a.x, vy = g.b.y - g.a.y;
+        const double len2 = vx * vx + vy * vy;
+        const double t =
+            len2 > 0 ? std::clamp(((v.x - g.a.x) * vx + (v.y - g.a.y) * vy) / len2, 0.0, 1.0) : 0;
+        const TPoint2D q{g.a.x + t * vx, g.a.y + t * vy};
+        const double d = std::hypot(v.x - q.x, v.y - q.y);
+        if (d < 1e-9) {
+          onto.reset();
+          break;  // already touching this one
+        }
+        if (d <= best) {
+          best = d;
+          onto = q;
+        }
+      }
+      if (onto)
+        v = *onto;
+    }
   }
 }
 
@@ -256,6 +330,7 @@ PolygonMap PolygonMap::from_drawing(const DxfDrawing& drawing, const DxfOptions&
   std::vector<Path> walls = drawing.walls;
   walls.insert(walls.end(), drawing.centerline_walls.begin(), drawing.centerline_walls.end());
   snap_and_extend(walls, options.snap_tolerance);
+  snap_outline_vertices(walls, options.snap_tolerance);
   std::vector<Path> obstacles = drawing.obstacles;
   snap_and_extend(obstacles, options.snap_tolerance);
 

@@ -80,6 +80,26 @@ TEST_CASE("ends that stop just short of a wall are joined", "[maps][polygon]") {
   CHECK(build(dir.file("gaps.dxf"), o).free_area() > 6.5);
 }
 
+TEST_CASE("a partition outline stopping just short of a wall still divides the rooms",
+          "[maps][polygon]") {
+  test::TempDir dir;
+  DxfWriter w(4);  // mm
+  // A 6 x 3 m room, its wall drawn as the two faces, split by a 150 mm partition drawn as the
+  // closed outline of its body, which stops 3 mm short of the north face (as in office.dxf).
+  w.polyline("WALLS", {{0, 0}, {6000, 0}, {6000, 3000}, {0, 3000}}, true);
+  w.polyline("WALLS", {{-150, -150}, {6150, -150}, {6150, 3150}, {-150, 3150}}, true);
+  w.polyline("WALLS", {{2925, 0}, {3075, 0}, {3075, 2997}, {2925, 2997}}, true);
+  w.save(dir.file("partition.dxf"));
+  DxfOptions o;
+  o.snap_tolerance = 0.005;
+  const PolygonMap snapped = build(dir.file("partition.dxf"), o);
+  CHECK(snapped.free_space().size() == 2);
+  CHECK(snapped.free_area() == Approx(2 * 2.925 * 3.0).epsilon(0.001));
+  o.snap_tolerance = 0.0;
+  // Without it the 3 mm channel joins them into one free piece.
+  CHECK(build(dir.file("partition.dxf"), o).free_space().size() == 1);
+}
+
 TEST_CASE("door swing arcs can be taken as doorways", "[maps][polygon]") {
   test::TempDir dir;
   test::write_two_rooms(dir.file("swing.dxf"), {.door = test::DoorStyle::SwingArc});
