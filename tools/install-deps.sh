@@ -13,6 +13,8 @@ packages=(
   parallel slurmctld slurmd slurm-client
   # rawlog-edit, which the [rawlog] test runs on a run's rawlog.
   mrpt-apps
+  # assimp's own test models: the [bounded] tests import its valid and invalid ones.
+  assimp-testmodels
 )
 
 missing=()

@@ -4,6 +4,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -396,9 +397,41 @@ std::vector<std::uint32_t> without_collinear(std::vector<std::uint32_t> ring,
   return kept;
 }
 
+// The rings as the bounded child hands them over: CBOR keeps every double bit for bit.
+std::string rings_to_bytes(const std::vector<Ring>& rings) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& ring : rings) {
+    nlohmann::json flat = nlohmann::json::array();
+    for (const auto& p : ring) {
+      flat.push_back(p.x);
+      flat.push_back(p.y);
+    }
+    j.push_back(std::move(flat));
+  }
+  const std::vector<std::uint8_t> cbor = nlohmann::json::to_cbor(j);
+  return {cbor.begin(), cbor.end()};
+}
+
+std::vector<Ring> rings_from_bytes(const std::string& bytes) {
+  std::vector<Ring> rings;
+  for (const auto& flat : nlohmann::json::from_cbor(bytes)) {
+    Ring ring;
+    for (std::size_t i = 0; i + 1 < flat.size(); i += 2)
+      ring.push_back({flat[i].get<double>(), flat[i + 1].get<double>()});
+    rings.push_back(std::move(ring));
+  }
+  return rings;
+}
+
 }  // namespace
 
 std::vector<Ring> slice_model(const fs::path& model, const ModelImportOptions& options) {
+  return rings_from_bytes(hycar::read_within_memory_cap(model, options.memory, [&] {
+    return rings_to_bytes(slice_model_unbounded(model, options));
+  }));
+}
+
+std::vector<Ring> slice_model_unbounded(const fs::path& model, const ModelImportOptions& options) {
   if (!(options.slice_height > 0) || !std::isfinite(options.slice_height))
     fail(model, "slice height must be > 0 m, got " + metres(options.slice_height));
   if (!(options.metres_per_unit > 0) || !std::isfinite(options.metres_per_unit))

@@ -100,7 +100,10 @@ const SectionSchema<WorldOptions>& WorldOptions::schema() {
         "the model's up axis",
         {"y", "z"}},
        {"sensor_height", &WorldOptions::sensor_height, "m", Range::above(0),
-        "height of the plane the model is cut at"}}};
+        "height of the plane the model is cut at"},
+       {"model_max_memory_mib", &WorldOptions::model_max_memory_mib, "MiB", Range::above(0),
+        "memory the model's import may take; a model needing more is refused (the import runs "
+        "in a child process with this address-space limit)"}}};
   return s;
 }
 

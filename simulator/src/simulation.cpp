@@ -53,6 +53,7 @@ void build_world(World& world, const Scenario& sc, const hycar::maps::Environmen
     mo.metres_per_unit = sc.world.model_metres_per_unit;
     mo.up_axis = sc.world.model_up_axis;
     mo.slice_height = sc.world.sensor_height;
+    mo.memory.mib = sc.world.model_max_memory_mib;
     world.add_walls(slice_model(sc.resolve(sc.world.model), mo));
   } else if (!sc.world.world_dxf.empty()) {
     const auto world_env =

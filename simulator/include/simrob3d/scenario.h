@@ -45,6 +45,7 @@ struct WorldOptions {
   double model_metres_per_unit = 1.0;
   UpAxis model_up_axis = UpAxis::Z;
   double sensor_height = 0.10;
+  double model_max_memory_mib = 1024;  // what importing `model` may allocate
   static const hycar::config::SectionSchema<WorldOptions>& schema();
 };
 

@@ -8,9 +8,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,7 @@
 using simrob3d::ModelImportOptions;
 using simrob3d::Ring;
 using simrob3d::slice_model;
+using simrob3d::slice_model_unbounded;
 using simrob3d::UpAxis;
 using simrob3d::WorldOptions;
 
@@ -477,4 +480,78 @@ TEST_CASE("a large floor plan survives the round trip through .3ds", "[simulator
   for (std::size_t i = 0; i < a.size(); ++i)
     CHECK(a[i] == Approx(b[i]).margin(1e-4));
   CHECK(total_perimeter(sliced) == Approx(total_perimeter(expected)).margin(1e-3));
+}
+
+// assimp's own test models (Debian's assimp-testmodels, which tools/install-deps.sh installs).
+namespace {
+
+const fs::path kAssimpModels = "/usr/share/assimp/models";
+
+// What slicing gives, rings or the error, so that two ways of slicing can be compared.
+std::string outcome_of(const std::function<std::vector<Ring>()>& slice) {
+  try {
+    std::ostringstream s;
+    s.precision(17);
+    for (const auto& ring : slice()) {
+      for (const auto& p : ring)
+        s << p.x << ' ' << p.y << ' ';
+      s << '\n';
+    }
+    return s.str();
+  } catch (const hycar::InputError& e) {
+    return std::string("error: ") + e.what();
+  }
+}
+
+}  // namespace
+
+TEST_CASE("a model whose import needs more than the memory cap is refused in one line",
+          "[simulator][model][bounded]") {
+  const fs::path oom = kAssimpModels / "invalid" / "OutOfMemory.off";
+  INFO("needs " << oom << " from assimp-testmodels (tools/install-deps.sh)");
+  REQUIRE(fs::exists(oom));
+  // 309 bytes declaring 1.3e9 vertices: assimp asks for 16 GB at once.
+  CHECK(error_of(oom, {}) == oom.string() +
+                                 ": reading it needs more than the memory cap of 1024 MiB set by "
+                                 "[world] model_max_memory_mib");
+  // The cap is what refuses it, and it applies to any model: 20,000 boxes (240,000 triangles,
+  // tens of MB once imported) fit under the default cap, not under 4 MiB.
+  hycar::test::TempDir dir;
+  std::vector<Tri> boxes;
+  for (int i = 0; i < 20000; ++i) {
+    const double x = 0.2 * (i % 200), y = 0.2 * (i / 200);
+    const auto one = box({x, y, 0}, {x + 0.1, y + 0.1, 1});
+    boxes.insert(boxes.end(), one.begin(), one.end());
+  }
+  const fs::path many = dir.file("boxes.obj");
+  write_obj(many, boxes, 1, false);
+  ModelImportOptions tight;
+  tight.memory.mib = 4;
+  CHECK(error_of(many, tight) == many.string() +
+                                     ": reading it needs more than the memory cap of 4 MiB set by "
+                                     "[world] model_max_memory_mib");
+  CHECK(slice_model(many, {}).size() == 20000);
+}
+
+TEST_CASE("models sliced under the memory cap come out as without it, bit for bit",
+          "[simulator][model][bounded]") {
+  INFO("needs " << kAssimpModels << " from assimp-testmodels (tools/install-deps.sh)");
+  REQUIRE(fs::is_directory(kAssimpModels));
+  const ModelImportOptions options{.slice_height = 0.1};
+  const auto cube = slice_model(kAssimpModels / "OFF" / "Cube.off", options);
+  REQUIRE(cube.size() == 1);
+  CHECK(std::fabs(simrob3d::ring_area(cube[0])) == Approx(1.0));
+  int sliced = 0;
+  for (const char* name :
+       {"OFF/Cube.off", "OFF/Wuson.off", "OBJ/box.obj", "OBJ/spider.obj", "PLY/cube_binary.ply",
+        "PLY/Wuson.ply", "STL/Spider_binary.stl", "STL/Wuson.stl", "invalid/empty.off",
+        "invalid/empty.3ds", "invalid/empty.obj", "invalid/malformed.obj",
+        "invalid/malformed2.obj"}) {
+    INFO(name);
+    const fs::path model = kAssimpModels / name;
+    const std::string bounded = outcome_of([&] { return slice_model(model, options); });
+    CHECK(bounded == outcome_of([&] { return slice_model_unbounded(model, options); }));
+    sliced += bounded.rfind("error: ", 0) != 0;
+  }
+  CHECK(sliced >= 5);
 }
