@@ -1,13 +1,16 @@
 #include "hycar/localizer/rawlog_map.h"
 
 #include <mrpt/io/CFileGZInputStream.h>
+#include <mrpt/io/CMemoryStream.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/serialization/CArchive.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 
+#include "hycar/core/bounded_read.h"
 #include "hycar/core/input_error.h"
 #include "hycar/maps/environment.h"
 
@@ -77,6 +80,42 @@ mrpt::maps::COccupancyGridMap2D grid_from_simplemap(const fs::path& file,
   return built;
 }
 
+// The grid of a .gridmap or .simplemap, read in a child process under [grid] max_memory_mib (see
+// read_within_memory_cap), which hands it over in MRPT's own serialisation.
+mrpt::maps::COccupancyGridMap2D bounded_grid(const fs::path& file, const std::string& format,
+                                             const maps::GridOptions& grid,
+                                             const RawlogOptions& options) {
+  const hycar::MemoryCap cap{.mib = static_cast<double>(grid.max_memory_mib),
+                             .setting = "[grid] max_memory_mib"};
+  const std::string bytes = read_within_memory_cap(file, cap, [&] {
+    mrpt::maps::COccupancyGridMap2D read;
+    if (format == "gridmap")
+      read_mrpt(file, "an MRPT occupancy grid (COccupancyGridMap2D)", read);
+    else
+      read = grid_from_simplemap(file, grid, options);
+    mrpt::io::CMemoryStream out;
+    mrpt::serialization::archiveFrom(out) << read;
+    return std::string(static_cast<const char*>(out.getRawBufferData()),
+                       static_cast<std::size_t>(out.getTotalBytesCount()));
+  });
+  mrpt::io::CMemoryStream in;
+  in.assignMemoryNotOwn(bytes.data(), bytes.size());
+  mrpt::maps::COccupancyGridMap2D read;
+  mrpt::serialization::archiveFrom(in) >> read;
+  // HyCAR's grid takes more per cell than MRPT's; it must fit the same cap.
+  const double mib = static_cast<double>(read.getSizeX()) * static_cast<double>(read.getSizeY()) *
+                     static_cast<double>(maps::GridMap::bytes_per_cell()) / (1024.0 * 1024.0);
+  if (mib > cap.mib) {
+    throw InputError({.file = file.string()},
+                     "the grid is " + std::to_string(read.getSizeX()) + "x" +
+                         std::to_string(read.getSizeY()) + " cells and needs " +
+                         std::to_string(static_cast<long long>(std::ceil(mib))) +
+                         " MiB, more than the memory cap of " +
+                         std::to_string(grid.max_memory_mib) + " MiB set by " + cap.setting);
+  }
+  return read;
+}
+
 }  // namespace
 
 RawlogMap load_rawlog_map(const fs::path& file, const maps::MapsConfig& maps,
@@ -87,12 +126,8 @@ RawlogMap load_rawlog_map(const fs::path& file, const maps::MapsConfig& maps,
     map.grid = maps::Environment::build(file, maps, false).grid;
     return map;
   }
-  mrpt::maps::COccupancyGridMap2D grid;
-  if (map.format == "gridmap")
-    read_mrpt(file, "an MRPT occupancy grid (COccupancyGridMap2D)", grid);
-  else
-    grid = grid_from_simplemap(file, maps.grid, options);
-  map.grid = maps::GridMap::from_mrpt(grid, maps.grid.robot_radius);
+  map.grid = maps::GridMap::from_mrpt(bounded_grid(file, map.format, maps.grid, options),
+                                      maps.grid.robot_radius);
   if (map.grid.free_cell_count() == 0)
     throw InputError({.file = file.string()}, "the map has no free cell");
   return map;

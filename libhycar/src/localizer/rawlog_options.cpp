@@ -37,6 +37,9 @@ const config::SectionSchema<RawlogOptions>& RawlogOptions::schema() {
            "",
            {},
            ".simplemap: invalid laser ranges clear the cells along the beam"},
+          {"max_memory_mib", &O::max_memory_mib, "MiB", Range::above(0),
+           "memory reading the rawlog may take; a rawlog needing more is refused (it is read in "
+           "a child process with this address-space limit; maps use [grid] max_memory_mib)"},
       }};
   return s;
 }

@@ -11,13 +11,30 @@
 #include <mrpt/obs/CSensoryFrame.h>
 #include <mrpt/poses/CPose2D.h>
 #include <mrpt/serialization/CArchive.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <numbers>
 #include <optional>
 #include <sstream>
 
+#include "hycar/core/bounded_read.h"
 #include "hycar/core/input_error.h"
+
+namespace hycar {
+// How a RecordedRun crosses from the bounded child that read it (read_within_memory_cap): as
+// CBOR, which keeps every double bit for bit.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Odometry, dx, dy, dtheta)
+namespace localizer {
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RangeReading, sensor_id, range)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RangeSensorMount, id, x, y, theta, aperture, min_range,
+                                   max_range)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RawlogStep, entry, time, odometry, readings)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RawlogSensor, label, kind, first_mount, mounts)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RecordedRun, format, entries, odometry_entries, invalid_beams,
+                                   sensors, mounts, steps)
+}  // namespace localizer
+}  // namespace hycar
 
 namespace hycar::localizer {
 namespace {
@@ -347,6 +364,15 @@ class RunBuilder {
 }  // namespace
 
 RecordedRun read_rawlog(const fs::path& file, const RawlogOptions& options) {
+  const std::string cbor = read_within_memory_cap(
+      file, {.mib = options.max_memory_mib, .setting = "[rawlog] max_memory_mib"}, [&] {
+        const auto bytes = nlohmann::json::to_cbor(read_rawlog_unbounded(file, options));
+        return std::string(bytes.begin(), bytes.end());
+      });
+  return nlohmann::json::from_cbor(cbor).get<RecordedRun>();
+}
+
+RecordedRun read_rawlog_unbounded(const fs::path& file, const RawlogOptions& options) {
   std::error_code ec;
   if (!fs::exists(file, ec))
     throw InputError({.file = file.string()}, "no such file");

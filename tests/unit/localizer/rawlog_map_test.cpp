@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <mrpt/maps/COccupancyGridMap2D.h>
+
 #include <fstream>
 #include <string>
 
@@ -93,4 +95,29 @@ TEST_CASE("load_rawlog_map names the file of a bad map", "[localizer][rawlog]") 
   // A file of the other kind.
   hycar::test::write_gridmap(dir.file("grid.simplemap.gz"), hycar::test::synthetic_room());
   CHECK_THAT(error_of(dir.file("grid.simplemap.gz")), Contains("not an MRPT simple map"));
+}
+
+TEST_CASE("load_rawlog_map refuses a grid needing more than [grid] max_memory_mib",
+          "[localizer][rawlog][bounded]") {
+  TempDir dir;
+  // 2000 x 2000 cells: 8 MB in MRPT, more in HyCAR's grid.
+  mrpt::maps::COccupancyGridMap2D large(-50, 50, -50, 50, 0.05f);
+  large.fill(1.0f);  // all free
+  {
+    mrpt::io::CFileGZOutputStream stream(dir.file("large.gridmap.gz").string());
+    mrpt::serialization::archiveFrom(stream) << large;
+  }
+  MapsConfig capped = config(0.05, 0);
+  capped.grid.max_memory_mib = 4;
+  try {
+    load_rawlog_map(dir.file("large.gridmap.gz"), capped, {});
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Contains(dir.file("large.gridmap.gz").string()) &&
+                             Contains("memory cap of 4 MiB set by [grid] max_memory_mib"));
+  }
+  // Under the default cap it is read, every cell of it.
+  const auto map = load_rawlog_map(dir.file("large.gridmap.gz"), config(0.05, 0), {});
+  CHECK(map.grid.width() == 2000);
+  CHECK(map.grid.height() == 2000);
 }

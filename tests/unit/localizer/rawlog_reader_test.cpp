@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <mrpt/io/CFileGZOutputStream.h>
+#include <mrpt/io/CFileOutputStream.h>
 #include <mrpt/obs/CObservationComment.h>
 #include <mrpt/obs/CObservationRange.h>
 
@@ -13,6 +14,7 @@
 
 #include "hycar/core/input_error.h"
 #include "localizer/rawlog_synthetic.h"
+#include "support/read_file.h"
 #include "support/temp_dir.h"
 
 using Catch::Matchers::Contains;
@@ -259,4 +261,68 @@ TEST_CASE("read_rawlog turns the beams of a laser mounted upside down", "[locali
   CHECK(run.mounts[1].theta == Approx(0).margin(1e-6));
   CHECK(run.mounts[2].theta == Approx(-std::numbers::pi / 2).margin(1e-6));
   CHECK(run.mounts[0].x == Approx(0.2));
+}
+
+TEST_CASE("read_rawlog refuses a rawlog needing more than [rawlog] max_memory_mib",
+          "[localizer][rawlog][bounded]") {
+  TempDir dir;
+  const auto world = hycar::test::synthetic_room();
+  const auto path = hycar::test::synthetic_path();
+  hycar::test::write_actions_rawlog(dir.file("run.rawlog"), world, path, false);
+  {
+    mrpt::io::CFileOutputStream stream(dir.file("run.rawlog").string(), mrpt::io::OpenMode::APPEND);
+    mrpt::obs::CObservationComment comment;
+    comment.text = "HYCAR-OVERSIZE";
+    mrpt::serialization::archiveFrom(stream) << comment;
+  }
+  // The comment's text now declares 4 GB, in the 32-bit length before it; the file stays small.
+  std::string bytes = hycar::test::read_file(dir.file("run.rawlog"));
+  const auto at = bytes.rfind("HYCAR-OVERSIZE");
+  REQUIRE(at != std::string::npos);
+  REQUIRE(bytes.substr(at - 4, 4) == std::string("\x0e\x00\x00\x00", 4));
+  bytes.replace(at - 4, 4, "\xf0\xff\xff\xff");
+  {
+    std::ofstream out(dir.file("huge.rawlog"), std::ios::binary);
+    out << bytes;
+  }
+  CHECK(error_of(dir.file("huge.rawlog")) ==
+        dir.file("huge.rawlog").string() +
+            ": reading it needs more than the memory cap of 1024 MiB set by [rawlog] "
+            "max_memory_mib");
+}
+
+TEST_CASE("read_rawlog under the memory cap reads what it reads without", "[localizer][rawlog]") {
+  TempDir dir;
+  const auto world = hycar::test::synthetic_room();
+  hycar::test::write_actions_rawlog(dir.file("run.rawlog"), world, hycar::test::synthetic_path(),
+                                    true);
+  const RecordedRun bounded = read_rawlog(dir.file("run.rawlog"), {});
+  const RecordedRun unbounded = hycar::localizer::read_rawlog_unbounded(dir.file("run.rawlog"), {});
+  CHECK(bounded.format == unbounded.format);
+  CHECK(bounded.entries == unbounded.entries);
+  CHECK(bounded.odometry_entries == unbounded.odometry_entries);
+  CHECK(bounded.invalid_beams == unbounded.invalid_beams);
+  REQUIRE(bounded.sensors.size() == unbounded.sensors.size());
+  for (std::size_t i = 0; i < bounded.sensors.size(); ++i) {
+    CHECK(bounded.sensors[i].label == unbounded.sensors[i].label);
+    CHECK(bounded.sensors[i].kind == unbounded.sensors[i].kind);
+    CHECK(bounded.sensors[i].first_mount == unbounded.sensors[i].first_mount);
+    CHECK(bounded.sensors[i].mounts == unbounded.sensors[i].mounts);
+  }
+  REQUIRE(bounded.mounts.size() == unbounded.mounts.size());
+  for (std::size_t i = 0; i < bounded.mounts.size(); ++i) {
+    const auto &a = bounded.mounts[i], &b = unbounded.mounts[i];
+    CHECK((a.id == b.id && a.x == b.x && a.y == b.y && a.theta == b.theta &&
+           a.aperture == b.aperture && a.min_range == b.min_range && a.max_range == b.max_range));
+  }
+  REQUIRE(bounded.steps.size() == unbounded.steps.size());
+  for (std::size_t k = 0; k < bounded.steps.size(); ++k) {
+    const auto &a = bounded.steps[k], &b = unbounded.steps[k];
+    CHECK((a.entry == b.entry && a.time == b.time && a.odometry.dx == b.odometry.dx &&
+           a.odometry.dy == b.odometry.dy && a.odometry.dtheta == b.odometry.dtheta));
+    REQUIRE(a.readings.size() == b.readings.size());
+    for (std::size_t r = 0; r < a.readings.size(); ++r)
+      CHECK((a.readings[r].sensor_id == b.readings[r].sensor_id &&
+             a.readings[r].range == b.readings[r].range));
+  }
 }

@@ -21,8 +21,10 @@ struct RawlogMap {
 // - .simplemap: an MRPT CSimpleMap whose observations are inserted at their poses into a
 //   COccupancyGridMap2D of [grid] resolution, as pf-localization builds its map.
 // MRPT grids keep as free the cells more likely free than not, with the configuration space of
-// [grid] robot_radius. InputError naming the file for an unknown extension, a missing or
-// unreadable file, or one without the expected MRPT object.
+// [grid] robot_radius. The MRPT formats are read in a child process whose memory is capped by
+// [grid] max_memory_mib (see read_within_memory_cap), and the grid must fit that cap too.
+// InputError naming the file for an unknown extension, a missing or unreadable file, one without
+// the expected MRPT object, or one needing more memory than the cap.
 RawlogMap load_rawlog_map(const std::filesystem::path& file, const maps::MapsConfig& maps,
                           const RawlogOptions& options);
 

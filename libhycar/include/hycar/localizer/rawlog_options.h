@@ -26,6 +26,10 @@ struct RawlogOptions {
   double simplemap_occupancy_certainty = 0.55;
   bool simplemap_invalid_as_free = true;
 
+  // What reading the rawlog may allocate (see read_within_memory_cap): MRPT trusts the lengths
+  // a file declares, so a corrupt one can ask for gigabytes.
+  double max_memory_mib = 1024;
+
   static const config::SectionSchema<RawlogOptions>& schema();
 };
 

@@ -50,7 +50,12 @@ struct RecordedRun {
 // limits; no echo reads as max range). Throws InputError naming the file, and the entry when
 // one is at fault: a missing file, one that is not a rawlog, one cut short or corrupt (even
 // after good steps: half a log would localize a different run), a sensor with impossible
-// limits, and a log without odometry or without range observations.
+// limits, a log without odometry or without range observations, and a log whose reading needs
+// more than options.max_memory_mib (it is read in a child process under that cap).
 RecordedRun read_rawlog(const std::filesystem::path& file, const RawlogOptions& options);
+
+// The same in this process, with no cap on its memory: for callers that bound it themselves
+// (a fuzzer's own RSS limit) and for measuring what the cap costs.
+RecordedRun read_rawlog_unbounded(const std::filesystem::path& file, const RawlogOptions& options);
 
 }  // namespace hycar::localizer
