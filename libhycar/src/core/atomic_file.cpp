@@ -2,10 +2,12 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <system_error>
 
-#include "hycar/core/input_error.h"
+#include "hycar/core/output_error.h"
 
 namespace hycar {
 namespace fs = std::filesystem;
@@ -23,7 +25,7 @@ fs::path temporary_for(const fs::path& target) {
 }
 
 void fail_unwritable(const fs::path& target, const std::string& why) {
-  throw InputError({.file = target.string()}, "cannot write output: " + why);
+  throw OutputError({.file = target.string()}, "cannot write output: " + why);
 }
 
 void check_parent(const fs::path& target) {
@@ -70,9 +72,10 @@ void write_atomically(const fs::path& target, const std::function<void(std::ostr
     if (!out)
       fail_unwritable(target, "cannot create a temporary file beside it");
     write(out);
-    out.flush();
+    out.close();
+    // errno is the failed write's: the stream makes no more calls once it has failed.
     if (!out)
-      fail_unwritable(target, "write failed (disk full?)");
+      fail_unwritable(target, std::string("write failed: ") + std::strerror(errno));
   });
 }
 
@@ -80,11 +83,11 @@ void ensure_writable_directory(const fs::path& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) {
-    throw InputError({.file = dir.string()},
-                     "cannot create output directory: " + (ec ? ec.message() : "not a directory"));
+    throw OutputError({.file = dir.string()},
+                      "cannot create output directory: " + (ec ? ec.message() : "not a directory"));
   }
   if (::access(dir.c_str(), W_OK) != 0) {
-    throw InputError({.file = dir.string()}, "output directory is not writable");
+    throw OutputError({.file = dir.string()}, "output directory is not writable");
   }
 }
 
@@ -109,12 +112,17 @@ void check_directory_creatable(const fs::path& dir) {
     existing = existing.parent_path();
   }
   if (!fs::is_directory(existing, ec)) {
-    throw InputError({.file = dir.string()}, "cannot create output directory: " +
-                                                 existing.string() + " is not a directory");
+    throw OutputError({.file = dir.string()}, "cannot create output directory: " +
+                                                  existing.string() + " is not a directory");
   }
   if (!accepts_new_files(existing)) {
-    throw InputError({.file = dir.string()}, "cannot create output directory: " +
-                                                 existing.string() + " does not accept new files");
+    if (fs::equivalent(existing, dir, ec)) {
+      throw OutputError({.file = dir.string()},
+                        "output directory does not accept new files (not writable, or on a "
+                        "read-only file system)");
+    }
+    throw OutputError({.file = dir.string()}, "cannot create output directory: " +
+                                                  existing.string() + " does not accept new files");
   }
 }
 

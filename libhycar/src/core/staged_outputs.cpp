@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <string>
 
-#include "hycar/core/input_error.h"
+#include "hycar/core/output_error.h"
 
 namespace hycar {
 namespace fs = std::filesystem;
@@ -17,7 +17,7 @@ std::vector<fs::path> write_all_or_nothing(const fs::path& dir,
   fs::remove_all(staging, ec);
   fs::create_directories(staging, ec);
   if (ec) {
-    throw InputError({.file = dir.string()}, "cannot write output: " + ec.message());
+    throw OutputError({.file = dir.string()}, "cannot write output: " + ec.message());
   }
   auto discard = [&] {
     std::error_code ignored;
@@ -37,7 +37,8 @@ std::vector<fs::path> write_all_or_nothing(const fs::path& dir,
     const fs::path target = dir / file.filename();
     if (fs::is_directory(target, ec)) {
       discard();
-      throw InputError({.file = target.string()}, "cannot write output: a directory is in the way");
+      throw OutputError({.file = target.string()},
+                        "cannot write output: a directory is in the way");
     }
   }
   std::vector<fs::path> moved;
@@ -49,7 +50,7 @@ std::vector<fs::path> write_all_or_nothing(const fs::path& dir,
       for (const auto& m : moved)
         fs::remove(m, ec);
       discard();
-      throw InputError({.file = target.string()}, "cannot write output: " + why);
+      throw OutputError({.file = target.string()}, "cannot write output: " + why);
     }
     moved.push_back(target);
   }

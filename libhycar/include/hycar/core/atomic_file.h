@@ -8,7 +8,8 @@ namespace hycar {
 
 // Writes a file so that readers never see half of it: the content goes to a temporary name in
 // the same directory and is renamed over the target only once it is complete. An unwritable
-// target throws InputError naming the path; a failure midway removes the temporary.
+// target throws OutputError (an InputError) naming the path; a failure midway removes the
+// temporary.
 void write_atomically(const std::filesystem::path& target,
                       const std::function<void(std::ostream&)>& write);
 
@@ -22,7 +23,7 @@ void write_atomically_via_path(const std::filesystem::path& target,
 // say nothing about read-only mounts or pseudo file systems such as /proc.
 bool accepts_new_files(const std::filesystem::path& dir);
 
-// Creates a directory for outputs (and its parents); throws InputError naming it when that is
+// Creates a directory for outputs (and its parents); throws OutputError naming it when that is
 // impossible or it is not writable.
 void ensure_writable_directory(const std::filesystem::path& dir);
 
