@@ -3,7 +3,11 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <atomic>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <exception>
 #include <fstream>
 #include <mutex>
 #include <optional>
@@ -11,6 +15,7 @@
 
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/input_error.h"
+#include "hycar/core/output_error.h"
 #include "hycar/core/parallel_for.h"
 #include "hycar/core/progress.h"
 #include "hycar/experiment/batch_shards.h"
@@ -69,7 +74,28 @@ fs::path batch_run_dir(const fs::path& out, int i) {
 
 namespace {
 
-// Runs the listed run indices of a batch, `jobs` at a time; failures go into `failed`.
+// Where run i is recorded while it runs: beside its directory, under a name no finished run has.
+fs::path partial_run_dir(const fs::path& out, int i) {
+  fs::path dir = batch_run_dir(out, i);
+  return dir.replace_filename("." + dir.filename().string() + ".partial");
+}
+
+// Renames a finished run's directory into place. rename(2) is atomic, so run-NNN either does not
+// exist or holds the whole run, whenever the batch is killed; what an unfinished run left there
+// (by a batch of an older version, which wrote run-NNN directly) goes first.
+void publish_run(const fs::path& partial, const fs::path& dir) {
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  fs::rename(partial, dir, ec);
+  if (ec)
+    throw OutputError({.file = dir.string()}, "cannot write output: " + ec.message());
+}
+
+// Runs the listed run indices of a batch, `jobs` at a time; failures go into `failed`. A run
+// whose directory holds metrics.json is finished and skipped; any other is run from scratch, in
+// out/.run-NNN.partial, which replaces whatever a killed batch left there. An OutputError (a
+// full disk, say) stops the batch: no run can be recorded, and it is thrown once the runs under
+// way have ended.
 BatchOutcome run_runs(const ExperimentScenario& scenario, std::uint64_t base_seed,
                       const std::vector<int>& indices, int jobs, const fs::path& out,
                       std::ostream& log, std::map<int, std::string>& failed,
@@ -77,6 +103,8 @@ BatchOutcome run_runs(const ExperimentScenario& scenario, std::uint64_t base_see
   hycar::ensure_writable_directory(out);
   BatchOutcome outcome;
   std::mutex mutex;
+  std::atomic<bool> stopped{false};
+  std::exception_ptr output_error;
   const int count = static_cast<int>(indices.size());
   std::optional<hycar::Progress> own;
   hycar::Progress& progress =
@@ -92,13 +120,25 @@ BatchOutcome run_runs(const ExperimentScenario& scenario, std::uint64_t base_see
       progress.advance();
       return;
     }
+    if (stopped)
+      return;
+    const fs::path partial = partial_run_dir(out, i);
+    fs::remove_all(partial, ec);
     std::string error;
     try {
-      run_scenario(scenario.for_run(i), base_seed + static_cast<std::uint64_t>(i), dir, nullptr,
+      run_scenario(scenario.for_run(i), base_seed + static_cast<std::uint64_t>(i), partial, nullptr,
                    {.video = extras.video_runs.count(i) > 0});
+      publish_run(partial, dir);
+    } catch (const OutputError&) {
+      fs::remove_all(partial, ec);
+      std::lock_guard lock(mutex);
+      if (!stopped.exchange(true))
+        output_error = std::current_exception();
+      return;
     } catch (const std::exception& e) {
       error = e.what();
     }
+    fs::remove_all(partial, ec);
     std::lock_guard lock(mutex);
     if (error.empty()) {
       ++outcome.completed;
@@ -112,6 +152,8 @@ BatchOutcome run_runs(const ExperimentScenario& scenario, std::uint64_t base_see
   });
   if (own)
     own->finish();
+  if (output_error)
+    std::rethrow_exception(output_error);
   return outcome;
 }
 
@@ -123,7 +165,15 @@ BatchValues read_batch_values(const fs::path& out, int runs,
   for (int i = 0; i < runs; ++i) {
     if (failed.count(i))
       continue;
-    std::ifstream in(batch_run_dir(out, i) / "metrics.json");
+    const fs::path file = batch_run_dir(out, i) / "metrics.json";
+    std::ifstream in(file);
+    const int err = errno;
+    std::error_code ec;
+    if (!in && fs::exists(file, ec)) {
+      // A finished run left out would change the summary without a word.
+      throw OutputError({.file = file.string()},
+                        std::string("cannot read a finished run: ") + std::strerror(err));
+    }
     if (!in)
       continue;
     const auto j = nlohmann::json::parse(in);

@@ -75,7 +75,11 @@ void write_batch_summary(const BatchSummaryInput& batch, const std::filesystem::
 
 // `runs` runs of a scenario with seeds base, base+1, ..., `jobs` at a time, each in
 // out/run-NNN/. A run whose directory already holds metrics.json is not run again; a failing
-// run is reported on `log` and the others go on. Ends with write_batch_summary.
+// run is reported on `log` and the others go on. A run is recorded in out/.run-NNN.partial and
+// renamed into place when complete, so a batch killed at any moment (SIGKILL included) and
+// started again runs exactly the runs it had not finished. An OutputError (an unwritable or full
+// output directory) stops the batch and is thrown, with no summary written. Ends with
+// write_batch_summary.
 BatchOutcome run_batch(const ExperimentScenario& scenario, std::uint64_t base_seed, int runs,
                        int jobs, const std::filesystem::path& out, std::ostream& log,
                        const BatchExtras& extras = {});

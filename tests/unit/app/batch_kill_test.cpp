@@ -1,0 +1,147 @@
+// hycar batch as a process that dies: killed with SIGKILL at any moment and started again, it
+// must end with the very runs and summary of a batch that was never interrupted.
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "support/read_file.h"
+#include "support/temp_dir.h"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using hycar::test::read_file;
+using hycar::test::TempDir;
+
+const fs::path kHycar = fs::path(HYCAR_TOOLS_DIR) / "hycar";
+const fs::path kSource = HYCAR_SOURCE_DIR;
+constexpr int kRuns = 6;
+
+void write_scenario(const fs::path& file) {
+  std::ofstream out(file);
+  out << "@include " << (kSource / "config/defaults/paper-robot.ini").string() << "\n"
+      << "[world]\nmap = " << (kSource / "maps/trinity.dxf").string() << "\n"
+      << "[run]\ncycles = 300\n"
+      << "[controller]\ntype = trajectory\nwaypoints = 2.23 1.60, 2.23 2.23\n";
+  REQUIRE(out.good());
+}
+
+// `hycar batch` started in the background, its output in `log`.
+pid_t start_batch(const fs::path& scenario, const fs::path& out, const fs::path& log) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  const std::vector<std::string> args{kHycar.string(),
+                                      "batch",
+                                      scenario.string(),
+                                      "--runs",
+                                      std::to_string(kRuns),
+                                      "--jobs",
+                                      "2",
+                                      "-o",
+                                      out.string()};
+  std::vector<char*> argv;
+  for (const auto& a : args)
+    argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  const int rc = ::posix_spawn(&pid, kHycar.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  REQUIRE(rc == 0);
+  return pid;
+}
+
+int finished_runs(const fs::path& out) {
+  int n = 0;
+  std::error_code ec;
+  for (int i = 0; i < kRuns; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "run-%03d", i);
+    n += fs::exists(out / name / "metrics.json", ec);
+  }
+  return n;
+}
+
+// Every path under `dir`, relative to it: leftovers of a killed process (a partial run, a
+// staging directory, a temporary) would show up here.
+std::set<std::string> tree_of(const fs::path& dir) {
+  std::set<std::string> paths;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    paths.insert(fs::relative(e.path(), dir).string());
+  return paths;
+}
+
+}  // namespace
+
+TEST_CASE("a batch killed with SIGKILL and started again loses and duplicates nothing",
+          "[cli][batch][kill]") {
+  TempDir box;
+  const fs::path scenario = box.file("scenario.ini");
+  write_scenario(scenario);
+  const fs::path log = box.file("batch.log");
+
+  // The batch as it comes out when nothing interrupts it.
+  const pid_t whole = start_batch(scenario, box.file("whole"), log);
+  int status = 0;
+  REQUIRE(::waitpid(whole, &status, 0) == whole);
+  INFO(read_file(log));
+  REQUIRE((WIFEXITED(status) && WEXITSTATUS(status) == 0));
+
+  // The same batch killed each time one more run has finished, after a delay that moves the kill
+  // through the runs' writing, until a start finishes the batch by itself.
+  const fs::path out = box.file("killed");
+  std::mt19937 rng(14);
+  std::uniform_int_distribution<int> delay_ms(0, 150);
+  int kills = 0;
+  for (int start = 0; start < 3 * kRuns; ++start) {
+    const int before = finished_runs(out);
+    const pid_t pid = start_batch(scenario, out, log);
+    bool exited = false;
+    while (!exited && finished_runs(out) == before) {
+      exited = ::waitpid(pid, &status, WNOHANG) == pid;
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    if (!exited && finished_runs(out) < kRuns) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(rng)));
+      ::kill(pid, SIGKILL);
+      ++kills;
+    }
+    if (!exited)
+      REQUIRE(::waitpid(pid, &status, 0) == pid);
+    if (WIFEXITED(status)) {
+      REQUIRE(WEXITSTATUS(status) == 0);
+      break;
+    }
+    REQUIRE((WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL));
+  }
+  CHECK(kills >= 2);
+  REQUIRE(finished_runs(out) == kRuns);
+
+  // Nothing lost, nothing twice, nothing left over: the same files, and the same bytes in every
+  // one but the wall-clock timings.
+  CHECK(tree_of(out) == tree_of(box.file("whole")));
+  for (const auto& path : tree_of(box.file("whole"))) {
+    INFO(path);
+    if (fs::is_regular_file(box.file("whole") / path) &&
+        fs::path(path).filename() != "timing.json") {
+      CHECK(read_file(out / path) == read_file(box.file("whole") / path));
+    }
+  }
+}
