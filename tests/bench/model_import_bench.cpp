@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "hycar/core/bounded_read.h"
 #include "simrob3d/model_import.h"
 
 namespace fs = std::filesystem;
@@ -45,5 +46,11 @@ TEST_CASE("model import refused by the memory cap: assimp's OutOfMemory.off", "[
       return std::string(e.what()).size();
     }
     return std::size_t{0};
+  };
+}
+
+TEST_CASE("the memory cap's fixed cost: a read that reads nothing", "[bench][model]") {
+  BENCHMARK("fork, cap, empty answer, wait") {
+    return hycar::read_within_memory_cap("none", {}, [] { return std::string(); }).size();
   };
 }
