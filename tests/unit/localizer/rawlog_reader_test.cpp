@@ -267,9 +267,9 @@ TEST_CASE("read_rawlog turns the beams of a laser mounted upside down", "[locali
 TEST_CASE("read_rawlog refuses a rawlog needing more than [rawlog] max_memory_mib",
           "[localizer][rawlog][bounded]") {
   TempDir dir;
-  const auto world = hycar::test::synthetic_room();
   const auto path = hycar::test::synthetic_path();
-  hycar::test::write_actions_rawlog(dir.file("run.rawlog"), world, path, false);
+  hycar::test::write_actions_rawlog(dir.file("run.rawlog"), hycar::test::synthetic_room_polygons(),
+                                    path, false);
   {
     mrpt::io::CFileOutputStream stream(dir.file("run.rawlog").string(), mrpt::io::OpenMode::APPEND);
     mrpt::obs::CObservationComment comment;
@@ -294,9 +294,8 @@ TEST_CASE("read_rawlog refuses a rawlog needing more than [rawlog] max_memory_mi
 
 TEST_CASE("read_rawlog under the memory cap reads what it reads without", "[localizer][rawlog]") {
   TempDir dir;
-  const auto world = hycar::test::synthetic_room();
-  hycar::test::write_actions_rawlog(dir.file("run.rawlog"), world, hycar::test::synthetic_path(),
-                                    true);
+  hycar::test::write_actions_rawlog(dir.file("run.rawlog"), hycar::test::synthetic_room_polygons(),
+                                    hycar::test::synthetic_path(), true);
   const RecordedRun bounded = read_rawlog(dir.file("run.rawlog"), {});
   const RecordedRun unbounded = hycar::localizer::read_rawlog_unbounded(dir.file("run.rawlog"), {});
   CHECK(bounded.format == unbounded.format);
