@@ -32,6 +32,14 @@ const config::SectionSchema<DxfOptions>& DxfOptions::schema() {
            "",
            {},
            "layers whose lines are wall centre-lines, given wall_thickness"},
+          {"wall_style",
+           config::enum_member<&DxfOptions::wall_style>(),
+           "",
+           {},
+           "how wall_layers draw walls: double (both faces), single (centre-lines, given "
+           "wall_thickness), or auto: per layer, double when most of its length runs beside a "
+           "parallel line closer than max_wall_thickness",
+           wall_style_choices()},
           {"wall_thickness", &DxfOptions::wall_thickness, "m", Range::above(0),
            "thickness of centre-line walls"},
           {"door_layers",

@@ -453,7 +453,7 @@ class Expander {
   }
 
   Path polyline_path(const RawPolyline& pl, const Transform& t) const {
-    Path p{{}, pl.closed};
+    Path p{{}, pl.closed, {}};
     const std::size_t n = pl.vertices.size();
     for (std::size_t i = 0; i < n; ++i) {
       const RawVertex& v = pl.vertices[i];
@@ -484,9 +484,10 @@ class Expander {
     return p;
   }
 
-  void add_path(Role role, Path p) {
+  void add_path(Role role, const std::string& layer, Path p) {
     if (p.points.size() < 2)
       return;
+    p.layer = layer;
     switch (role) {
       case Role::Wall:
         out_.walls.push_back(std::move(p));
@@ -501,28 +502,28 @@ class Expander {
         out_.region_outlines.push_back(std::move(p));
         break;
       case Role::Door:
-        out_.doors.push_back({{p.points.front(), p.points.back()}, false});
+        out_.doors.push_back({{p.points.front(), p.points.back()}, false, false});
         break;
       default:
         break;
     }
   }
 
-  void emit(const RawLine& l, Role role, const std::string&, const Transform& t) {
-    add_path(role, {{t.apply(l.a), t.apply(l.b)}, false});
+  void emit(const RawLine& l, Role role, const std::string& layer, const Transform& t) {
+    add_path(role, layer, {{t.apply(l.a), t.apply(l.b)}, false, {}});
   }
-  void emit(const RawPolyline& pl, Role role, const std::string&, const Transform& t) {
-    add_path(role, polyline_path(pl, t));
+  void emit(const RawPolyline& pl, Role role, const std::string& layer, const Transform& t) {
+    add_path(role, layer, polyline_path(pl, t));
   }
-  void emit(const RawCircle& c, Role role, const std::string&, const Transform& t) {
+  void emit(const RawCircle& c, Role role, const std::string& layer, const Transform& t) {
     auto pts = arc_points(c.c, c.r, 0.0, 2 * kPi);
     pts.pop_back();
-    Path p{{}, true};
+    Path p{{}, true, {}};
     for (const auto& q : pts)
       p.points.push_back(t.apply(q));
-    add_path(role == Role::Door ? Role::Obstacle : role, std::move(p));
+    add_path(role == Role::Door ? Role::Obstacle : role, layer, std::move(p));
   }
-  void emit(const RawArc& a, Role role, const std::string&, const Transform& t) {
+  void emit(const RawArc& a, Role role, const std::string& layer, const Transform& t) {
     const double a0 = deg2rad(a.a0_deg);
     double a1 = deg2rad(a.a1_deg);
     while (a1 <= a0)
@@ -540,10 +541,10 @@ class Expander {
                          t.apply({a.c.x + a.r * std::cos(a1), a.c.y + a.r * std::sin(a1)})});
       return;
     }
-    Path p{{}, false};
+    Path p{{}, false, {}};
     for (const auto& q : arc_points(a.c, a.r, a0, a1))
       p.points.push_back(t.apply(q));
-    add_path(role, std::move(p));
+    add_path(role, layer, std::move(p));
   }
   void emit(const RawText& txt, Role role, const std::string& layer, const Transform& t) {
     if (role != Role::Label || txt.text.empty())
@@ -551,11 +552,11 @@ class Expander {
     out_.labels.push_back({txt.text, t.apply(txt.p), layer});
   }
   void emit(const RawInsert&, Role, const std::string&, const Transform&) {}
-  void emit(const RawHatch& h, Role, const std::string&, const Transform& t) {
+  void emit(const RawHatch& h, Role, const std::string& layer, const Transform& t) {
     if (!o_.hatch_as_obstacles)
       return;
     for (const auto& loop : h.loops)
-      add_path(Role::Obstacle, polyline_path(loop, t));
+      add_path(Role::Obstacle, layer, polyline_path(loop, t));
   }
 
  public:
@@ -617,7 +618,7 @@ void resolve_swings(const std::vector<Expander::Swing>& swings, DxfDrawing& d, d
       };
       closed_end = nearest_wall_end(s.end0) <= nearest_wall_end(s.end1) ? &s.end0 : &s.end1;
     }
-    d.doors.push_back({{s.hinge, *closed_end}, true});
+    d.doors.push_back({{s.hinge, *closed_end}, true, false});
   }
 }
 

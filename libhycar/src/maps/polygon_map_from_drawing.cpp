@@ -2,6 +2,7 @@
 #include <CGAL/Arr_extended_dcel.h>
 #include <CGAL/Arr_overlay_2.h>
 #include <CGAL/Arr_segment_traits_2.h>
+#include <CGAL/Arr_walk_along_line_point_location.h>
 #include <CGAL/Arrangement_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polygon_set_2.h>
@@ -19,6 +20,8 @@
 #include "hycar/maps/dxf_drawing.h"
 #include "hycar/maps/dxf_options.h"
 #include "hycar/maps/polygon_map.h"
+#include "hycar/maps/wall_gaps.h"
+#include "hycar/maps/wall_style.h"
 
 namespace hycar::maps {
 namespace {
@@ -142,15 +145,8 @@ void snap_and_extend(std::vector<Path>& paths, double tol) {
 }
 
 void add_path_segments(const Path& p, std::vector<KSegment>& out) {
-  const std::size_t n = p.points.size();
-  const std::size_t edges = p.closed ? n : n - 1;
-  for (std::size_t i = 0; i < edges; ++i) {
-    const TPoint2D& a = p.points[i];
-    const TPoint2D& b = p.points[(i + 1) % n];
-    if (a == b)
-      continue;
-    out.emplace_back(KPoint(a.x, a.y), KPoint(b.x, b.y));
-  }
+  for (const auto& s : p.segments())
+    out.emplace_back(KPoint(s.point1.x, s.point1.y), KPoint(s.point2.x, s.point2.y));
 }
 
 // A centre-line wall is the rectangle around each of its segments, half the thickness to each
@@ -250,20 +246,100 @@ struct FreeOverlay
   }
 };
 
+// The drawing's walls split by style: faces of double-line layers, and centre-lines (those of
+// centerline_layers and of single-line wall layers).
+struct WallLines {
+  std::vector<Path> faces;
+  std::vector<Path> centre_lines;
+};
+
+WallLines wall_lines(const DxfDrawing& drawing, const std::vector<LayerWallStyle>& styles) {
+  WallLines w;
+  w.centre_lines = drawing.centerline_walls;
+  for (const Path& p : drawing.walls) {
+    const auto style = std::find_if(styles.begin(), styles.end(),
+                                    [&](const LayerWallStyle& s) { return s.layer == p.layer; });
+    const bool single = style != styles.end() && style->style == WallStyle::Single;
+    (single ? w.centre_lines : w.faces).push_back(p);
+  }
+  return w;
+}
+
+// The snapped wall lines, and the gaps between their ends.
+struct SnappedWalls {
+  std::vector<Path> lines;
+  std::vector<WallGap> gaps;
+};
+
+SnappedWalls snapped_walls(const WallLines& w, const DxfDrawing& drawing,
+                           const DxfOptions& options) {
+  SnappedWalls s;
+  s.lines = w.faces;
+  s.lines.insert(s.lines.end(), w.centre_lines.begin(), w.centre_lines.end());
+  snap_and_extend(s.lines, options.snap_tolerance);
+  const auto split = s.lines.begin() + static_cast<long>(w.faces.size());
+  s.gaps = find_wall_gaps({s.lines.begin(), split}, {split, s.lines.end()}, drawing.doors, options);
+  return s;
+}
+
+// The gap's closure, and the drawn door across it: the free space then ends at that door, not
+// at the closure behind it, and no sliver of threshold is left between the two.
+void add_closure(const WallGap& g, std::vector<KSegment>& out) {
+  auto add = [&](const mrpt::math::TSegment2D& c) {
+    out.emplace_back(KPoint(c.point1.x, c.point1.y), KPoint(c.point2.x, c.point2.y));
+  };
+  for (const auto& c : g.closure)
+    add(c);
+  if (g.drawn_door && g.drawn_door->point1 != g.drawn_door->point2)
+    add(*g.drawn_door);
+}
+
+// The middle of the gap lies in the unbounded face: the outside reaches in through it.
+bool opens_to_outside(const Arrangement& arr, const WallGap& g) {
+  const auto& o = g.door.opening;
+  const KPoint mid((o.point1.x + o.point2.x) / 2, (o.point1.y + o.point2.y) / 2);
+  const CGAL::Arr_walk_along_line_point_location<Arrangement> locator(arr);
+  const auto where = locator.locate(mid);
+  if (const auto* f = boost::get<Arrangement::Face_const_handle>(&where))
+    return (*f)->is_unbounded();
+  if (const auto* e = boost::get<Arrangement::Halfedge_const_handle>(&where))
+    return (*e)->face()->is_unbounded() || (*e)->twin()->face()->is_unbounded();
+  return false;
+}
+
 }  // namespace
 
 PolygonMap PolygonMap::from_drawing(const DxfDrawing& drawing, const DxfOptions& options) {
-  std::vector<Path> walls = drawing.walls;
-  walls.insert(walls.end(), drawing.centerline_walls.begin(), drawing.centerline_walls.end());
-  snap_and_extend(walls, options.snap_tolerance);
+  const auto styles = wall_styles_of(drawing.walls, options.wall_style, options.max_wall_thickness);
+  const WallLines lines = wall_lines(drawing, styles);
+  const SnappedWalls walls = snapped_walls(lines, drawing, options);
   std::vector<Path> obstacles = drawing.obstacles;
   snap_and_extend(obstacles, options.snap_tolerance);
 
   std::vector<KSegment> wall_segments;
-  for (const auto& p : walls)
+  for (const auto& p : walls.lines)
     add_path_segments(p, wall_segments);
+  // The gaps closed, so that an open doorway does not join a room to the outside. Gaps a door
+  // of the drawing spans are closed only where they open onto the outside: closing every one
+  // moves vertices of the free space in plans that need none closed (office.dxf came out with
+  // two more regions), at the cost of a second arrangement for plans with a drawn entrance.
+  for (const auto& g : walls.gaps) {
+    if (!g.drawn_door)
+      add_closure(g, wall_segments);
+  }
   Arrangement rooms;
   CGAL::insert(rooms, wall_segments.begin(), wall_segments.end());
+  bool reopened = false;
+  for (const auto& g : walls.gaps) {
+    if (g.drawn_door && opens_to_outside(rooms, g)) {
+      add_closure(g, wall_segments);
+      reopened = true;
+    }
+  }
+  if (reopened) {
+    rooms.clear();
+    CGAL::insert(rooms, wall_segments.begin(), wall_segments.end());
+  }
   for (auto f = rooms.faces_begin(); f != rooms.faces_end(); ++f) {
     f->set_data(!f->is_unbounded() && width_measure(f) >= options.max_wall_thickness ? kFree
                                                                                      : kSolid);
@@ -285,7 +361,7 @@ PolygonMap PolygonMap::from_drawing(const DxfDrawing& drawing, const DxfOptions&
     if (!f->is_unbounded())
       solid_polygons.push_back(polygon_of(f->outer_ccb()));
   }
-  for (const auto& p : drawing.centerline_walls) {
+  for (const auto& p : lines.centre_lines) {
     add_wall_body(p, options.wall_thickness, solid_polygons);
   }
   PolygonSet solids;
@@ -333,7 +409,13 @@ PolygonMap PolygonMap::from_drawing(const DxfDrawing& drawing, const DxfOptions&
     outlines.push_back(std::move(ring));
   }
 
-  PolygonMap map(std::move(polygons), drawing.doors, drawing.labels, std::move(outlines));
+  std::vector<Door> doors = drawing.doors;
+  for (const auto& g : walls.gaps) {
+    if (!g.drawn_door)
+      doors.push_back(g.door);
+  }
+  PolygonMap map(std::move(polygons), std::move(doors), drawing.labels, std::move(outlines));
+  map.wall_styles_ = styles;
   // The extent covers the walls too, so that the outer walls are part of the grid.
   auto cover = [&](const std::vector<Path>& paths, double pad) {
     for (const auto& p : paths) {
@@ -343,8 +425,8 @@ PolygonMap PolygonMap::from_drawing(const DxfDrawing& drawing, const DxfOptions&
       }
     }
   };
-  cover(drawing.walls, 0.0);
-  cover(drawing.centerline_walls, options.wall_thickness / 2);
+  cover(lines.faces, 0.0);
+  cover(lines.centre_lines, options.wall_thickness / 2);
   return map;
 }
 

@@ -26,6 +26,7 @@ using hycar::maps::DxfOptions;
 using hycar::maps::GridOptions;
 using hycar::maps::MapsConfig;
 using hycar::maps::TopoOptions;
+using hycar::maps::WallStyle;
 
 namespace {
 
@@ -78,6 +79,7 @@ void check_same(const DxfOptions& a, const DxfOptions& b) {
   CHECK(a.unitless_as == b.unitless_as);
   CHECK(a.wall_layers == b.wall_layers);
   CHECK(a.centerline_layers == b.centerline_layers);
+  CHECK(a.wall_style == b.wall_style);
   CHECK(a.wall_thickness == b.wall_thickness);
   CHECK(a.door_layers == b.door_layers);
   CHECK(a.obstacle_layers == b.obstacle_layers);
@@ -113,6 +115,7 @@ DxfOptions unusual_dxf() {
   o.unitless_as = DrawingUnit::Inch;
   o.wall_layers = {"W1", "W2*"};
   o.centerline_layers = {"C?"};
+  o.wall_style = WallStyle::Single;
   o.wall_thickness = 0.15;
   o.door_layers = {};
   o.obstacle_layers = {"F*"};

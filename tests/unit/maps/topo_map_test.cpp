@@ -3,7 +3,6 @@
 #include "hycar/config/config_file.h"
 
 #include <cmath>
-#include <deque>
 #include <set>
 
 #include "hycar/maps/dxf_drawing.h"
@@ -14,6 +13,7 @@
 #include "hycar/maps/polygon_map.h"
 #include "hycar/maps/topo_map.h"
 #include "support/blueprints.h"
+#include "support/region_graph.h"
 #include "support/temp_dir.h"
 
 using namespace hycar;
@@ -55,18 +55,7 @@ const Region& by_label(const TopoMap& t, const std::string& label) {
 }
 
 bool connected(const TopoMap& t) {
-  std::set<int> seen{0};
-  std::deque<int> queue{0};
-  while (!queue.empty()) {
-    const int r = queue.front();
-    queue.pop_front();
-    for (const auto& e : t.edges()) {
-      const int other = e.from == r ? e.to : e.to == r ? e.from : -1;
-      if (other >= 0 && seen.insert(other).second)
-        queue.push_back(other);
-    }
-  }
-  return seen.size() == t.regions().size();
+  return test::all_reached(t, [](const RegionEdge&) { return true; });
 }
 
 }  // namespace

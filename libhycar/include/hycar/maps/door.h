@@ -8,6 +8,7 @@ namespace hycar::maps {
 struct Door {
   mrpt::math::TSegment2D opening;
   bool from_swing_arc = false;  // recognised from a door-swing arc rather than a door-layer line
+  bool from_wall_gap = false;   // an opening between wall ends, with nothing drawn across it
 };
 
 }  // namespace hycar::maps

@@ -2,6 +2,7 @@
 
 #include <mrpt/math/TPoint2D.h>
 #include <mrpt/math/TPolygon2D.h>
+#include <mrpt/math/TSegment2D.h>
 
 #include <filesystem>
 #include <map>
@@ -20,6 +21,10 @@ struct DxfOptions;
 struct Path {
   std::vector<mrpt::math::TPoint2D> points;
   bool closed = false;
+  std::string layer;  // where it was drawn: wall style is decided per layer
+
+  // Its straight pieces in order, the closing one included, without zero-length ones.
+  std::vector<mrpt::math::TSegment2D> segments() const;
 };
 
 // What a blueprint holds once blocks are expanded, units converted and every entity sorted by

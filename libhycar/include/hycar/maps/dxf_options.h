@@ -5,6 +5,7 @@
 
 #include "hycar/config/section_schema.h"
 #include "hycar/maps/drawing_unit.h"
+#include "hycar/maps/wall_style.h"
 
 namespace hycar::maps {
 
@@ -16,7 +17,8 @@ struct DxfOptions {
   DrawingUnit unitless_as = DrawingUnit::Auto;
   std::vector<std::string> wall_layers = {"WALL*", "A-WALL*"};
   std::vector<std::string> centerline_layers = {};
-  double wall_thickness = 0.02;
+  WallStyle wall_style = WallStyle::Auto;
+  double wall_thickness = 0.1;
   std::vector<std::string> door_layers = {"DOOR*", "A-DOOR*"};
   std::vector<std::string> obstacle_layers = {"FURN*", "A-FURN*", "OBST*", "A-EQPM*"};
   std::vector<std::string> label_layers = {"LABEL*", "A-ANNO*", "TEXT*", "A-AREA-IDEN*"};

@@ -10,6 +10,7 @@
 #include "hycar/maps/door.h"
 #include "hycar/maps/map_label.h"
 #include "hycar/maps/polygon_with_holes.h"
+#include "hycar/maps/wall_style.h"
 
 namespace hycar::maps {
 
@@ -34,6 +35,8 @@ class PolygonMap {
   const std::vector<Door>& doors() const { return doors_; }
   const std::vector<MapLabel>& labels() const { return labels_; }
   const std::vector<mrpt::math::TPolygon2D>& region_outlines() const { return region_outlines_; }
+  // How from_drawing read each wall layer (empty for a map not made from a drawing).
+  const std::vector<LayerWallStyle>& wall_styles() const { return wall_styles_; }
 
   // Every edge between free and occupied space: what range sensors see.
   std::vector<mrpt::math::TSegment2D> boundary_segments() const;
@@ -48,6 +51,7 @@ class PolygonMap {
   std::vector<Door> doors_;
   std::vector<MapLabel> labels_;
   std::vector<mrpt::math::TPolygon2D> region_outlines_;
+  std::vector<LayerWallStyle> wall_styles_;
   mrpt::math::TPoint2D min_{0, 0};
   mrpt::math::TPoint2D max_{0, 0};
 };

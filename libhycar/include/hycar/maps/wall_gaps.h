@@ -1,0 +1,35 @@
+#pragma once
+
+#include <mrpt/math/TSegment2D.h>
+
+#include <optional>
+#include <vector>
+
+#include "hycar/maps/door.h"
+
+namespace hycar::maps {
+
+struct DxfOptions;
+struct Path;
+
+// An opening of door width between the ends of two walls. The closure shuts it for the
+// computation of the building's interior (so that an open entrance does not let the outside
+// in); the door is the portal across it.
+struct WallGap {
+  std::vector<mrpt::math::TSegment2D> closure;  // across the opening, and any open wall end
+  Door door;
+  // The door line or swing of the drawing that already spans it, if one does.
+  std::optional<mrpt::math::TSegment2D> drawn_door;
+};
+
+// The gaps between facing ends of walls, found in lines already snapped: ends of centre-lines
+// (single-line walls), and ends of double-line walls, where a jamb line joins the two faces or
+// the faces stop side by side. Two ends make a gap when they point at each other within 10
+// degrees, nothing of the walls lies between them, each is the other's nearest such end, and
+// the clear width lies within [dxf] door_min_width..door_max_width. A wall end facing the
+// middle of another wall makes no gap, nor does a window drawn in the opening.
+std::vector<WallGap> find_wall_gaps(const std::vector<Path>& faces,
+                                    const std::vector<Path>& centre_lines,
+                                    const std::vector<Door>& doors, const DxfOptions& options);
+
+}  // namespace hycar::maps

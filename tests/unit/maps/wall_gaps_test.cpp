@@ -1,0 +1,284 @@
+#include <catch2/catch.hpp>
+
+#include "hycar/config/config_file.h"
+#include "hycar/core/input_error.h"
+#include "hycar/maps/dxf_drawing.h"
+#include "hycar/maps/dxf_options.h"
+#include "hycar/maps/dxf_writer.h"
+#include "hycar/maps/grid_map.h"
+#include "hycar/maps/polygon_map.h"
+#include "hycar/maps/topo_map.h"
+#include "support/region_graph.h"
+#include "support/temp_dir.h"
+
+using namespace hycar;
+using namespace hycar::maps;
+using V = DxfWriter::Vertex;
+
+namespace {
+
+// A plan through all three views, with the defaults a user without a config gets, but whole
+// rooms as regions so that regions count rooms.
+struct Plan {
+  PolygonMap polygons;
+  GridMap grid;
+  TopoMap topo;
+
+  explicit Plan(const std::filesystem::path& dxf, const DxfOptions& o = {}) {
+    polygons = PolygonMap::from_drawing(read_dxf(dxf, o), o);
+    GridOptions g;
+    g.resolution = 0.05;
+    g.robot_radius = 0.1;
+    grid = GridMap::rasterize(polygons, g);
+    TopoOptions t;
+    t.decomposition = Decomposition::Rooms;
+    topo = TopoMap::build(polygons, grid, t);
+  }
+
+  std::size_t gap_doors() const {
+    std::size_t n = 0;
+    for (const Door& d : polygons.doors())
+      n += d.from_wall_gap;
+    return n;
+  }
+
+  // Every region reached from region 0 through traversable door portals.
+  bool connected_through_doors() const {
+    return test::all_reached(topo, [](const RegionEdge& e) {
+      return std::any_of(e.portals.begin(), e.portals.end(),
+                         [](const Portal& p) { return p.door && p.traversable; });
+    });
+  }
+
+  WallStyle style_of(const std::string& layer) const {
+    for (const auto& s : polygons.wall_styles()) {
+      if (s.layer == layer)
+        return s.style;
+    }
+    FAIL("no wall style for layer " << layer);
+    return WallStyle::Auto;
+  }
+};
+
+// Three rooms of 4 x 3 m in a row, drawn with one line per wall (metres): the partitions at
+// x 4 and 8 stop `gap` short of each other around y 1.0 .. 1.0 + gap.
+void write_single_line_row(const std::filesystem::path& path, double gap, bool swing = false) {
+  DxfWriter w(6);
+  w.polyline("WALL", {V{0, 0}, V{12, 0}, V{12, 3}, V{0, 3}}, true);
+  for (double x : {4.0, 8.0}) {
+    w.line("WALL", x, 0, x, 1.0);
+    w.line("WALL", x, 1.0 + gap, x, 3);
+  }
+  if (swing) {
+    // Hinged at the lower wall end of the first partition, the leaf open into the first room.
+    w.arc("WALL", 4, 1.0, gap, 90, 180);
+    w.line("WALL", 4, 1.0, 4 - gap, 1.0);
+  }
+  w.text("LABEL", 2, 2, 0.2, "West");
+  w.text("LABEL", 6, 2, 0.2, "Middle");
+  w.text("LABEL", 10, 2, 0.2, "East");
+  w.save(path);
+}
+
+// Rooms of a 12 x 3 m row inside 0.1 m thick single-line walls, less the two partition pieces
+// that stand in it (each 0.1 m wide, 2.1 m of it inside the rooms once the body runs 5 cm past
+// the wall ends).
+constexpr double kRowFreeArea = 11.9 * 2.9 - 2 * 0.1 * 2.1;
+
+}  // namespace
+
+TEST_CASE("single-line walls are centre-lines and their gaps doors between the rooms",
+          "[maps][gaps]") {
+  test::TempDir dir;
+  write_single_line_row(dir.file("row.dxf"), 0.9);
+  const Plan plan(dir.file("row.dxf"));
+  CHECK(plan.style_of("WALL") == WallStyle::Single);
+  CHECK(plan.polygons.free_area() == Approx(kRowFreeArea).epsilon(0.002));
+  CHECK(plan.polygons.max_corner().x - plan.polygons.min_corner().x == Approx(12.1));
+  CHECK(plan.gap_doors() == 2);
+  REQUIRE(plan.topo.regions().size() == 3);
+  for (const auto& r : plan.topo.regions())
+    CHECK(r.area == Approx(kRowFreeArea / 3).epsilon(0.03));
+  CHECK(plan.topo.edges().size() == 2);
+  CHECK(plan.connected_through_doors());
+  CHECK_FALSE(plan.polygons.is_free({4.0, 0.5}));  // in the partition body
+  CHECK(plan.polygons.is_free({4.0, 1.45}));       // in the doorway
+}
+
+TEST_CASE("a gap wider than door_max_width stays an opening", "[maps][gaps]") {
+  test::TempDir dir;
+  write_single_line_row(dir.file("wide.dxf"), 1.9);
+  DxfOptions o;
+  o.door_max_width = 1.5;
+  const Plan plan(dir.file("wide.dxf"), o);
+  CHECK(plan.gap_doors() == 0);
+  CHECK(plan.polygons.doors().empty());
+  // One room: nothing separates the three parts of the row.
+  CHECK(plan.topo.regions().size() == 1);
+  CHECK(plan.polygons.free_space().size() == 1);
+}
+
+TEST_CASE("a swing arc in a wall gap gives one door, not two", "[maps][gaps]") {
+  test::TempDir dir;
+  write_single_line_row(dir.file("swing.dxf"), 0.9, true);
+  const Plan plan(dir.file("swing.dxf"));
+  // The swing door and the second partition's gap.
+  REQUIRE(plan.polygons.doors().size() == 2);
+  CHECK(plan.gap_doors() == 1);
+  const auto swings = std::count_if(plan.polygons.doors().begin(), plan.polygons.doors().end(),
+                                    [](const Door& d) { return d.from_swing_arc; });
+  CHECK(swings == 1);
+  CHECK(plan.topo.regions().size() == 3);
+  CHECK(plan.connected_through_doors());
+}
+
+TEST_CASE("wall_style double keeps single lines as faces without thickness", "[maps][gaps]") {
+  test::TempDir dir;
+  write_single_line_row(dir.file("row.dxf"), 0.9);
+  DxfOptions o = DxfOptions::schema().load(
+      config::ConfigFile::from_text("[dxf]\nwall_style = double\n", "double.ini"));
+  const Plan plan(dir.file("row.dxf"), o);
+  CHECK(plan.style_of("WALL") == WallStyle::Double);
+  // Today's reading of such a plan: lines without thickness, and a lone face end is no wall
+  // end, so the rooms run into each other.
+  CHECK(plan.polygons.free_area() == Approx(36.0).epsilon(1e-6));
+  CHECK(plan.gap_doors() == 0);
+  CHECK(plan.topo.regions().size() == 1);
+}
+
+TEST_CASE("wall_style is one of its choices", "[maps][gaps]") {
+  CHECK_THROWS_AS(DxfOptions::schema().load(
+                      config::ConfigFile::from_text("[dxf]\nwall_style = dotted\n", "bad.ini")),
+                  InputError);
+}
+
+namespace {
+
+// A 480 x 360 in building (40 x 30 ft) in inches, with 6 in double-line outer walls and a
+// 36 in entrance in the south wall closed by jambs, cut at x 240 by a 4.5 in partition of two
+// closed outlines with a 36 in doorway (y 150 .. 186) between them. With `glazing` set, the
+// north wall has a 48 in window (x 300 .. 348): jambs, and two panes on that layer. With
+// `swing`, the entrance has a door hinged at its west jamb, drawn open into the building.
+void write_open_entrance(const std::filesystem::path& path, const std::string& glazing = {},
+                         bool swing = false) {
+  DxfWriter w(1);
+  const double W = 480, H = 360, t = 6;
+  for (double y : {0.0, t}) {
+    const double x0 = y, x1 = W - y, y1 = H - y;  // this face's corners
+    if (glazing.empty()) {
+      w.polyline("A-WALL", {V{100, y}, V{x0, y}, V{x0, y1}, V{x1, y1}, V{x1, y}, V{136, y}}, false);
+      continue;
+    }
+    w.polyline("A-WALL", {V{100, y}, V{x0, y}, V{x0, y1}, V{300, y1}}, false);
+    w.polyline("A-WALL", {V{348, y1}, V{x1, y1}, V{x1, y}, V{136, y}}, false);
+  }
+  w.line("A-WALL", 100, 0, 100, t);
+  w.line("A-WALL", 136, 0, 136, t);
+  if (swing) {
+    w.arc("A-WALL", 100, t, 36, 0, 90);
+    w.line("A-WALL", 100, t, 100, t + 36);
+  }
+  if (!glazing.empty()) {
+    w.line("A-WALL", 300, H, 300, H - t);
+    w.line("A-WALL", 348, H, 348, H - t);
+    w.line(glazing, 300, H - 2, 348, H - 2);
+    w.line(glazing, 300, H - 4, 348, H - 4);
+  }
+  w.polyline("A-WALL", {V{237.75, t}, V{242.25, t}, V{242.25, 150}, V{237.75, 150}}, true);
+  w.polyline("A-WALL", {V{237.75, 186}, V{242.25, 186}, V{242.25, H - t}, V{237.75, H - t}}, true);
+  w.text("A-ANNO", 100, 200, 10, "Shop");
+  w.text("A-ANNO", 360, 200, 10, "Store");
+  w.save(path);
+}
+
+constexpr double kInch = 0.0254;
+// Inside the outer walls, less the partition: 468 x 348 in less 4.5 x (348 - 36) in, and the
+// entrance's inner half, 36 x 3 in.
+constexpr double kShopFreeArea = (468.0 * 348.0 - 4.5 * 312.0 + 36.0 * 3.0) * kInch * kInch;
+
+}  // namespace
+
+TEST_CASE("an open entrance in double-line walls in inches does not empty the building",
+          "[maps][gaps]") {
+  test::TempDir dir;
+  write_open_entrance(dir.file("shop.dxf"));
+  const Plan plan(dir.file("shop.dxf"));
+  CHECK(plan.style_of("A-WALL") == WallStyle::Double);
+  CHECK(plan.polygons.max_corner().x - plan.polygons.min_corner().x ==
+        Approx(480 * kInch).epsilon(1e-6));
+  CHECK(plan.polygons.free_area() == Approx(kShopFreeArea).epsilon(0.002));
+  CHECK_FALSE(plan.polygons.is_free({118 * kInch, -10 * kInch}));  // outside the entrance
+  CHECK_FALSE(plan.polygons.is_free({-1, -1}));
+  CHECK(plan.polygons.is_free({118 * kInch, 4 * kInch}));  // on the entrance's inner half
+  // The entrance and the inner doorway.
+  CHECK(plan.gap_doors() == 2);
+  REQUIRE(plan.topo.regions().size() == 2);
+  CHECK(plan.connected_through_doors());
+}
+
+TEST_CASE("without the gaps closed the open entrance would leave no free space", "[maps][gaps]") {
+  test::TempDir dir;
+  write_open_entrance(dir.file("shop.dxf"));
+  DxfOptions o;
+  o.door_max_width = 0.5;  // the 0.91 m entrance is no door now
+  CHECK_THROWS_WITH(Plan(dir.file("shop.dxf"), o),
+                    Catch::Contains("the walls enclose no free space"));
+}
+
+TEST_CASE("an entrance with a door swing is closed once and one door", "[maps][gaps]") {
+  test::TempDir dir;
+  write_open_entrance(dir.file("swing.dxf"), {}, true);
+  const Plan plan(dir.file("swing.dxf"));
+  CHECK(plan.polygons.free_area() == Approx(kShopFreeArea).epsilon(0.002));
+  CHECK_FALSE(plan.polygons.is_free({118 * kInch, -10 * kInch}));
+  REQUIRE(plan.polygons.doors().size() == 2);
+  CHECK(plan.gap_doors() == 1);  // the inner doorway; the entrance is the swing's
+  CHECK(plan.topo.regions().size() == 2);
+}
+
+TEST_CASE("a window's opening is no doorway", "[maps][gaps]") {
+  test::TempDir dir;
+  write_open_entrance(dir.file("window.dxf"), "FENSTER");
+  DxfOptions o;
+  o.wall_layers = {"A-WALL", "FENSTER"};
+  const Plan plan(dir.file("window.dxf"), o);
+  CHECK(plan.gap_doors() == 2);  // the entrance and the inner doorway only
+  CHECK_FALSE(plan.polygons.is_free({324 * kInch, 357 * kInch}));  // between the panes
+  CHECK(plan.polygons.free_area() == Approx(kShopFreeArea).epsilon(0.002));
+}
+
+namespace {
+
+// Double-line outer walls (0.3 m, closed outlines) on one layer, single-line partitions on
+// another: a 10 x 6 m flat inside, three rooms, the partitions' gaps 0.9 m wide. The east
+// partition ends 0.9 m short of the middle of the north one: no doorway, but a T missed.
+void write_mixed(const std::filesystem::path& path) {
+  DxfWriter w(6);
+  w.polyline("WALL-EXT", {V{-0.3, -0.3}, V{10.3, -0.3}, V{10.3, 6.3}, V{-0.3, 6.3}}, true);
+  w.polyline("WALL-EXT", {V{0, 0}, V{10, 0}, V{10, 6}, V{0, 6}}, true);
+  w.line("WALL-INT", 5, 0, 5, 2.0);
+  w.line("WALL-INT", 5, 2.9, 5, 6);
+  w.line("WALL-INT", 5, 3.5, 7, 3.5);
+  w.line("WALL-INT", 7.9, 3.5, 10, 3.5);
+  w.line("WALL-INT", 7.5, 0, 7.5, 2.6);
+  w.save(path);
+}
+
+}  // namespace
+
+TEST_CASE("a drawing may mix double-line and single-line wall layers", "[maps][gaps]") {
+  test::TempDir dir;
+  write_mixed(dir.file("mixed.dxf"));
+  const Plan plan(dir.file("mixed.dxf"));
+  CHECK(plan.style_of("WALL-EXT") == WallStyle::Double);
+  CHECK(plan.style_of("WALL-INT") == WallStyle::Single);
+  // The west room, the north-east room and the south-east area; the T missed at x 7.5 leaves
+  // the south-east one room.
+  CHECK(plan.gap_doors() == 2);
+  REQUIRE(plan.topo.regions().size() == 3);
+  CHECK(plan.connected_through_doors());
+  // Partition bodies inside the flat; the one at y 3.5 starts in the body of the one at x 5.
+  const double bodies = 0.1 * (2.05 + 3.15) + 0.1 * (2.0 + 2.15) + 0.1 * 2.65;
+  CHECK(plan.polygons.free_area() == Approx(60.0 - bodies).epsilon(0.002));
+  CHECK(plan.polygons.max_corner().x - plan.polygons.min_corner().x == Approx(10.6));
+}
