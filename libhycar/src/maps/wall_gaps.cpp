@@ -48,14 +48,17 @@ double distance_to(const TSegment2D& s, const TPoint2D& p) {
   return norm(minus(p, {s.point1.x + t * d.x, s.point1.y + t * d.y}));
 }
 
+// Whether a and b share a point; collinear segments do where their spans overlap.
 bool crosses(const TSegment2D& a, const TSegment2D& b) {
   const TPoint2D da = minus(a.point2, a.point1), db = minus(b.point2, b.point1);
   const double o1 = cross(da, minus(b.point1, a.point1)), o2 = cross(da, minus(b.point2, a.point1));
   const double o3 = cross(db, minus(a.point1, b.point1)), o4 = cross(db, minus(a.point2, b.point1));
+  if (o1 == 0 && o2 == 0) {
+    const double t1 = dot(minus(b.point1, a.point1), da), t2 = dot(minus(b.point2, a.point1), da);
+    return std::max(t1, t2) >= 0 && std::min(t1, t2) <= dot(da, da);
+  }
   return ((o1 <= 0 && o2 >= 0) || (o1 >= 0 && o2 <= 0)) &&
-         ((o3 <= 0 && o4 >= 0) || (o3 >= 0 && o4 <= 0)) &&
-         !(o1 == 0 && o2 == 0 &&
-           std::max(dot(minus(b.point1, a.point1), da), dot(minus(b.point2, a.point1), da)) < 0);
+         ((o3 <= 0 && o4 >= 0) || (o3 >= 0 && o4 <= 0));
 }
 
 // Where a wall stops. `at` is on the wall's axis; the body goes on for `reach` beyond it.

@@ -105,6 +105,26 @@ TEST_CASE("single-line walls are centre-lines and their gaps doors between the r
   CHECK(plan.polygons.is_free({4.0, 1.45}));       // in the doorway
 }
 
+TEST_CASE("rooms along a corridor open onto it through gaps in one wall line", "[maps][gaps]") {
+  test::TempDir dir;
+  DxfWriter w(6);
+  // A 12 x 5 m floor: a corridor along the south (y 0 .. 2), three rooms north of it; the
+  // corridor wall runs on past every doorway, in line with it, one line per room.
+  w.polyline("WALL", {V{0, 0}, V{12, 0}, V{12, 5}, V{0, 5}}, true);
+  for (double x : {0.0, 4.0, 8.0}) {
+    w.line("WALL", x, 2, x + 1.5, 2);
+    w.line("WALL", x + 2.4, 2, x + 4, 2);
+  }
+  w.line("WALL", 4, 2, 4, 5);
+  w.line("WALL", 8, 2, 8, 5);
+  w.save(dir.file("corridor.dxf"));
+  const Plan plan(dir.file("corridor.dxf"));
+  CHECK(plan.gap_doors() == 3);
+  CHECK(plan.topo.regions().size() == 4);
+  CHECK(plan.topo.edges().size() == 3);
+  CHECK(plan.connected_through_doors());
+}
+
 TEST_CASE("a gap wider than door_max_width stays an opening", "[maps][gaps]") {
   test::TempDir dir;
   write_single_line_row(dir.file("wide.dxf"), 1.9);
