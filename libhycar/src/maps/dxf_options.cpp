@@ -22,6 +22,17 @@ const config::SectionSchema<DxfOptions>& DxfOptions::schema() {
            "units of a file that declares none ($INSUNITS absent or 0); auto guesses them from "
            "the drawing's size (a building 3-300 m across) and door widths, with a warning",
            drawing_unit_choices()},
+          {"layer_roles",
+           config::enum_member<&DxfOptions::layer_roles>(),
+           "",
+           {},
+           "patterns: only the *_layers lists give roles; auto: they decide first, then a layer "
+           "they miss is named by its name in several languages (wall/Wand/mur/muro/pared/壁, "
+           "door/Tür/porte/puerta/ドア, furniture/Möbel/mueble, 2X6 lumber, ELEC*, PLUMB*, ...), "
+           "and a layer with an unknown name (layer 0 too) gets walls from its lines only if no "
+           "layer holds walls, labels from its texts only if none holds labels; the inferred "
+           "roles are printed and written into the effective config",
+           layer_role_mode_choices()},
           {"wall_layers",
            &DxfOptions::wall_layers,
            "",
@@ -48,7 +59,8 @@ const config::SectionSchema<DxfOptions>& DxfOptions::schema() {
            &DxfOptions::label_layers,
            "",
            {},
-           "layers whose TEXT/MTEXT name the rooms they stand in"},
+           "layers whose TEXT/MTEXT name the rooms they stand in (texts only: the same layer may "
+           "also be in a geometry list)"},
           {"region_layers",
            &DxfOptions::region_layers,
            "",

@@ -1,6 +1,5 @@
 #include <dxflib/dl_creationadapter.h>
 #include <dxflib/dl_dxf.h>
-#include <fnmatch.h>
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <type_traits>
 #include <unordered_map>
 #include <variant>
 
@@ -16,6 +16,7 @@
 #include "hycar/maps/drawing_text.h"
 #include "hycar/maps/dxf_drawing.h"
 #include "hycar/maps/dxf_options.h"
+#include "hycar/maps/layer_roles.h"
 #include "hycar/maps/units_guess.h"
 
 namespace hycar::maps {
@@ -51,6 +52,7 @@ struct RawCircle {
 struct RawText {
   TPoint2D p;
   std::string text;
+  bool multiline = false;  // MTEXT
 };
 struct RawInsert {
   std::string block;
@@ -62,8 +64,12 @@ struct RawInsert {
 struct RawHatch {
   std::vector<RawPolyline> loops;
 };
+// Entities never converted (points, faces, solids, dimensions), kept to tell what a layer holds.
+struct RawOther {
+  const char* type;
+};
 using RawGeometry =
-    std::variant<RawLine, RawPolyline, RawArc, RawCircle, RawText, RawInsert, RawHatch>;
+    std::variant<RawLine, RawPolyline, RawArc, RawCircle, RawText, RawInsert, RawHatch, RawOther>;
 struct RawEntity {
   std::string layer;
   int line = 0;
@@ -168,7 +174,7 @@ class Collector final : public DL_CreationAdapter {
   }
   void addMTextChunk(const std::string& text) override { mtext_chunks_ += text; }
   void addMText(const DL_MTextData& d) override {
-    add("MTEXT", RawText{xy(d.ipx, d.ipy), printable(plain_mtext(mtext_chunks_ + d.text))});
+    add("MTEXT", RawText{xy(d.ipx, d.ipy), printable(plain_mtext(mtext_chunks_ + d.text)), true});
     mtext_chunks_.clear();
   }
   void addInsert(const DL_InsertData& d) override {
@@ -200,6 +206,23 @@ class Collector final : public DL_CreationAdapter {
     }
   }
 
+  void addPoint(const DL_PointData&) override { other("POINT"); }
+  void add3dFace(const DL_3dFaceData&) override { other("3DFACE"); }
+  void addSolid(const DL_SolidData&) override { other("SOLID"); }
+  void addTrace(const DL_TraceData&) override { other("TRACE"); }
+  void addLeader(const DL_LeaderData&) override { other("LEADER"); }
+  void addDimAlign(const DL_DimensionData&, const DL_DimAlignedData&) override { dimension(); }
+  void addDimLinear(const DL_DimensionData&, const DL_DimLinearData&) override { dimension(); }
+  void addDimRadial(const DL_DimensionData&, const DL_DimRadialData&) override { dimension(); }
+  void addDimDiametric(const DL_DimensionData&, const DL_DimDiametricData&) override {
+    dimension();
+  }
+  void addDimAngular(const DL_DimensionData&, const DL_DimAngular2LData&) override { dimension(); }
+  void addDimAngular3P(const DL_DimensionData&, const DL_DimAngular3PData&) override {
+    dimension();
+  }
+  void addDimOrdinate(const DL_DimensionData&, const DL_DimOrdinateData&) override { dimension(); }
+
   void finish() { close_polyline(); }
 
  private:
@@ -220,6 +243,8 @@ class Collector final : public DL_CreationAdapter {
     return it->second;
   }
   int line() const { return static_cast<int>(pairs * 2); }
+  void other(const char* type) { add(type, RawOther{type}); }
+  void dimension() { other("DIMENSION"); }
   std::vector<RawEntity>& target() {
     return current_block_ ? blocks[*current_block_].entities : model;
   }
@@ -309,32 +334,78 @@ void check_framing(const std::filesystem::path& path) {
   }
 }
 
-bool layer_matches(const std::string& layer, const std::vector<std::string>& patterns) {
-  for (const auto& p : patterns) {
-    if (fnmatch(p.c_str(), layer.c_str(), FNM_CASEFOLD) == 0)
-      return true;
-  }
-  return false;
-}
-
 enum class Role { Ignore, Door, Obstacle, Label, Region, Centerline, Wall, Unassigned };
 
-Role role_of(const std::string& layer, const DxfOptions& o) {
-  if (layer_matches(layer, o.ignore_layers))
-    return Role::Ignore;
-  if (layer_matches(layer, o.door_layers))
-    return Role::Door;
-  if (layer_matches(layer, o.obstacle_layers))
-    return Role::Obstacle;
-  if (layer_matches(layer, o.label_layers))
-    return Role::Label;
-  if (layer_matches(layer, o.region_layers))
-    return Role::Region;
-  if (layer_matches(layer, o.centerline_layers))
-    return Role::Centerline;
-  if (layer_matches(layer, o.wall_layers))
-    return Role::Wall;
+// Texts are labels or nothing; other entities take their layer's geometry role.
+Role role_of(const std::string& layer, bool text, const DxfOptions& o) {
+  if (text) {
+    if (labels_by_pattern(layer, o))
+      return Role::Label;
+    return layer_matches(layer, o.ignore_layers) ? Role::Ignore : Role::Unassigned;
+  }
+  switch (geometry_role_by_pattern(layer, o)) {
+    case GeometryRole::Ignore:
+      return Role::Ignore;
+    case GeometryRole::Door:
+      return Role::Door;
+    case GeometryRole::Obstacle:
+      return Role::Obstacle;
+    case GeometryRole::Region:
+      return Role::Region;
+    case GeometryRole::Centerline:
+      return Role::Centerline;
+    case GeometryRole::Wall:
+      return Role::Wall;
+    case GeometryRole::Unassigned:
+      break;
+  }
   return Role::Unassigned;
+}
+
+// The layer an entity counts on: entities drawn on layer 0 inside a block take the layer of
+// the INSERT that places them.
+const std::string& effective_layer(const RawEntity& e, const std::string& parent_layer) {
+  return (e.layer == "0" && !parent_layer.empty()) ? parent_layer : e.layer;
+}
+
+// What each layer holds, blocks expanded as the Expander will expand them; a block nesting
+// deeper than max_block_depth is left to the Expander to refuse.
+void count_layers(const Collector& c, const std::vector<RawEntity>& entities,
+                  const std::string& parent_layer, int depth, int max_depth,
+                  std::map<std::string, LayerContent>& out) {
+  for (const RawEntity& e : entities) {
+    const std::string& layer = effective_layer(e, parent_layer);
+    if (const auto* ins = std::get_if<RawInsert>(&e.geometry)) {
+      const auto it = c.blocks.find(ins->block);
+      if (it != c.blocks.end() && depth < max_depth) {
+        for (int i = 0; i < ins->rows * ins->cols; ++i)
+          count_layers(c, it->second.entities, layer, depth + 1, max_depth, out);
+      }
+      continue;
+    }
+    const char* type = std::visit(
+        [](const auto& g) -> const char* {
+          using G = std::decay_t<decltype(g)>;
+          if constexpr (std::is_same_v<G, RawLine>)
+            return "LINE";
+          else if constexpr (std::is_same_v<G, RawPolyline>)
+            return "POLYLINE";
+          else if constexpr (std::is_same_v<G, RawArc>)
+            return "ARC";
+          else if constexpr (std::is_same_v<G, RawCircle>)
+            return "CIRCLE";
+          else if constexpr (std::is_same_v<G, RawText>)
+            return g.multiline ? "MTEXT" : "TEXT";
+          else if constexpr (std::is_same_v<G, RawHatch>)
+            return "HATCH";
+          else if constexpr (std::is_same_v<G, RawOther>)
+            return g.type;
+          else
+            return "INSERT";
+        },
+        e.geometry);
+    ++out[layer].by_type[type];
+  }
 }
 
 // Maps block coordinates to the drawing: translate(p) * rotate * scale * translate(-base).
@@ -383,14 +454,13 @@ class Expander {
 
  private:
   void expand(const RawEntity& e, const Transform& t, const std::string& parent_layer, int depth) {
-    // Entities drawn on layer 0 inside a block take the layer of the INSERT that places them.
-    const std::string layer = (e.layer == "0" && !parent_layer.empty()) ? parent_layer : e.layer;
+    const std::string& layer = effective_layer(e, parent_layer);
     if (const auto* ins = std::get_if<RawInsert>(&e.geometry)) {
       insert(*ins, e, layer, t, depth);
       return;
     }
     ++out_.entities_by_layer[layer];
-    const Role role = role_of(layer, o_);
+    const Role role = role_of(layer, std::holds_alternative<RawText>(e.geometry), o_);
     if (role == Role::Ignore)
       return;
     if (role == Role::Unassigned) {
@@ -551,6 +621,7 @@ class Expander {
     out_.labels.push_back({txt.text, t.apply(txt.p), layer});
   }
   void emit(const RawInsert&, Role, const std::string&, const Transform&) {}
+  void emit(const RawOther&, Role, const std::string&, const Transform&) {}
   void emit(const RawHatch& h, Role, const std::string&, const Transform& t) {
     if (!o_.hatch_as_obstacles)
       return;
@@ -602,6 +673,18 @@ void resolve_swings(const std::vector<Expander::Swing>& swings, DxfDrawing& d, d
       });
       if (it != d.walls.end()) {
         d.walls.erase(it);
+        closed_end = which == 0 ? &s.end1 : &s.end0;
+        continue;
+      }
+      // Drawn on a door layer, the leaf came out as a door line; it is no doorway either.
+      auto leaf = std::find_if(d.doors.begin(), d.doors.end(), [&](const Door& door) {
+        const auto& a = door.opening.point1;
+        const auto& b = door.opening.point2;
+        return !door.from_swing_arc && ((dist2(a, s.hinge) <= tol2 && dist2(b, leaf_tip) <= tol2) ||
+                                        (dist2(b, s.hinge) <= tol2 && dist2(a, leaf_tip) <= tol2));
+      });
+      if (leaf != d.doors.end()) {
+        d.doors.erase(leaf);
         closed_end = which == 0 ? &s.end1 : &s.end0;
       }
     }
@@ -661,9 +744,12 @@ UnitsEvidence units_evidence(const Collector& c, const DxfOptions& o, const std:
 
 // [dxf] units, else $INSUNITS, else [dxf] unitless_as, else a guess; the last two are warned.
 DrawingUnit drawing_unit(const Collector& c, const DxfOptions& o, DxfDrawing& d) {
-  if (o.units != DrawingUnit::Auto)
+  if (o.units != DrawingUnit::Auto) {
+    d.units_source = "[dxf] units";
     return o.units;
+  }
   if (c.insunits && *c.insunits != 0) {
+    d.units_source = "$INSUNITS " + std::to_string(*c.insunits);
     if (const auto unit = unit_for_insunits(*c.insunits))
       return *unit;
     throw InputError({.file = d.file, .entity = "$INSUNITS"},
@@ -673,6 +759,7 @@ DrawingUnit drawing_unit(const Collector& c, const DxfOptions& o, DxfDrawing& d)
   if (o.unitless_as != DrawingUnit::Auto) {
     d.warnings.push_back("the drawing declares no units ($INSUNITS); read as " +
                          name_of(o.unitless_as) + " ([dxf] unitless_as)");
+    d.units_source = "no $INSUNITS; [dxf] unitless_as";
     return o.unitless_as;
   }
   const UnitsEvidence evidence = units_evidence(c, o, d.file);
@@ -686,6 +773,7 @@ DrawingUnit drawing_unit(const Collector& c, const DxfOptions& o, DxfDrawing& d)
                          "[dxf] units");
   }
   d.warnings.push_back("no $INSUNITS; " + guess->reason + "; set [dxf] units if wrong");
+  d.units_source = "guessed: " + guess->reason;
   return guess->unit;
 }
 
@@ -711,10 +799,14 @@ DxfDrawing read_dxf(const std::filesystem::path& path, const DxfOptions& options
   DxfDrawing d;
   d.file = file;
   d.entities_read = collector.counts;
-  d.units = drawing_unit(collector, options, d);
+  std::map<std::string, LayerContent> layers;
+  count_layers(collector, collector.model, "", 0, options.max_block_depth, layers);
+  d.layer_roles = infer_layer_roles(layers, options);
+  const DxfOptions effective = with_inferred_roles(options, d.layer_roles);
+  d.units = drawing_unit(collector, effective, d);
   d.metres_per_unit = metres_per(d.units);
 
-  Expander expander(collector, options, d, d.metres_per_unit);
+  Expander expander(collector, effective, d, d.metres_per_unit);
   expander.run();
   resolve_swings(expander.swings_, d, std::max(options.snap_tolerance, 1e-6));
 

@@ -322,7 +322,10 @@ TEST_CASE("layer names in a code page are decoded or escaped, never crash", "[ma
     test::write_house(path, {.wall_layer = c.raw});
     if (*c.codepage)
       declare_codepage(path, c.codepage);
-    CHECK_THAT(error_of(path),
+    // Only the patterns, which name no such layer: the message shows the name as it can be read.
+    DxfOptions fixed;
+    fixed.layer_roles = LayerRoleMode::Patterns;
+    CHECK_THAT(error_of(path, fixed),
                Contains("no usable wall geometry") && Contains(std::string(c.shown) + " (4)"));
     DxfOptions o;
     o.wall_layers = {"*"};
@@ -330,6 +333,16 @@ TEST_CASE("layer names in a code page are decoded or escaped, never crash", "[ma
     CHECK(d.walls.size() == 4);
     CHECK(d.entities_by_layer.count(c.shown) == 1);
   }
+  // With roles inferred, 壁 decoded from Shift-JIS is a wall layer by its name.
+  test::write_house(path, {.wall_layer = "\x95\xC7"});
+  declare_codepage(path, "ANSI_932");
+  const DxfDrawing inferred = read_dxf(path, DxfOptions{});
+  CHECK(inferred.walls.size() == 4);
+  REQUIRE(inferred.layer_roles.size() == 3);
+  CHECK(inferred.layer_roles.front().describe() == "DOORS: doors (pattern DOOR*); 1 LINE");
+  CHECK(inferred.layer_roles[1].describe() == "LABELS: labels (pattern LABEL*); 2 TEXT");
+  CHECK(inferred.layer_roles.back().describe() ==
+        "\xE5\xA3\x81: walls (name: \xE5\xA3\x81); 4 POLYLINE");
   // Patterns match the name as shown: a glob through the escape, or the decoded word.
   test::write_house(path, {.wall_layer = "T\xFCr"});
   DxfOptions glob;

@@ -10,6 +10,7 @@
 
 #include "hycar/maps/door.h"
 #include "hycar/maps/drawing_unit.h"
+#include "hycar/maps/layer_roles.h"
 #include "hycar/maps/map_label.h"
 
 namespace hycar::maps {
@@ -28,6 +29,7 @@ struct Path {
 struct DxfDrawing {
   std::string file;
   DrawingUnit units = DrawingUnit::Auto;  // the unit the drawing was read in
+  std::string units_source;               // "$INSUNITS 4", "[dxf] units", "guessed: ..."
   double metres_per_unit = 1.0;
 
   std::vector<Path> walls;             // wall faces (outline style)
@@ -39,6 +41,7 @@ struct DxfDrawing {
 
   std::map<std::string, int> entities_read;      // by DXF entity type
   std::map<std::string, int> entities_by_layer;  // every layer seen, used or not
+  std::vector<LayerRole> layer_roles;            // every layer's role and where it came from
   std::vector<std::string> warnings;
 };
 

@@ -5,15 +5,19 @@
 
 #include "hycar/config/section_schema.h"
 #include "hycar/maps/drawing_unit.h"
+#include "hycar/maps/layer_roles.h"
 
 namespace hycar::maps {
 
 // [dxf]: how a blueprint is read. Layer lists hold glob patterns (`*`, `?`), matched without
-// regard to case; an entity takes the role of the first list its layer matches, in the order
-// ignore, door, obstacle, label, region, centre-line wall, wall.
+// regard to case. TEXT and MTEXT are labels on layers label_layers match (unless ignore_layers
+// do); every other entity takes the role of the first list its layer matches, in the order
+// ignore, door, obstacle, region, centre-line wall, wall. With layer_roles = auto, layers no list
+// matches get a role from their name or content (see infer_layer_roles).
 struct DxfOptions {
   DrawingUnit units = DrawingUnit::Auto;
   DrawingUnit unitless_as = DrawingUnit::Auto;
+  LayerRoleMode layer_roles = LayerRoleMode::Auto;
   std::vector<std::string> wall_layers = {"WALL*", "A-WALL*"};
   std::vector<std::string> centerline_layers = {};
   double wall_thickness = 0.02;
