@@ -12,6 +12,7 @@
 #include "hycar/experiment/planning_experiment.h"
 #include "hycar/localizer/rawlog_options.h"
 #include "hycar/maps/environment.h"
+#include "hycar/maps/map_explanation.h"
 #include "hycar/maps/map_outputs.h"
 
 namespace hycar::cli {
@@ -67,6 +68,24 @@ void add_map_options(CLI::App& app, MapOptions& options, const std::string& conf
       ->check(positive_length(true));
 }
 
+void add_explain_flag(CLI::App& app, bool& explain) {
+  app.add_flag("--explain", explain,
+               "tell what was inferred: units and where they came from, every layer's role and "
+               "why, how walls were read, rooms and doors");
+}
+
+void print_inferences(const maps::Environment& env, const maps::MapsConfig& config, bool explain) {
+  const auto lines = explain ? maps::explain(env, config) : maps::inferred_layer_lines(env);
+  for (const auto& line : lines)
+    std::cout << line << "\n";
+}
+
+maps::MapsConfig effective_config(const maps::MapsConfig& config, const maps::Environment& env) {
+  maps::MapsConfig effective = config;
+  effective.dxf = maps::with_inferred_roles(config.dxf, env.drawing.layer_roles);
+  return effective;
+}
+
 config::SchemaRegistry all_sections() {
   config::SchemaRegistry registry;
   experiment::ExperimentScenario::register_sections(registry);
@@ -94,9 +113,11 @@ int run_map_tool(int argc, char** argv, const std::string& name, const std::stri
   CLI::App app{description, name};
   std::string dxf, prefix;
   MapOptions options;
+  bool explain = false;
   app.add_option("dxf", dxf, "DXF blueprint")->required();
   app.add_option("-o,--output", prefix, "output prefix")->required();
   add_map_options(app, options);
+  add_explain_flag(app, explain);
   return run(argc, argv, app, [&] {
     const maps::MapsConfig config = load_maps_config(options);
     maps::check_output_prefix(prefix);
@@ -108,6 +129,7 @@ int run_map_tool(int argc, char** argv, const std::string& name, const std::stri
     progress.finish();
     for (const auto& w : env.drawing.warnings)
       std::cerr << "warning: " << dxf << ": " << w << "\n";
+    print_inferences(env, config, explain);
     std::cout << dxf << ": " << env.summary() << "; wrote " << files.size() << " files\n";
     return 0;
   });

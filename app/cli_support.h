@@ -11,6 +11,10 @@
 #include "hycar/config/schema_registry.h"
 #include "hycar/maps/maps_config.h"
 
+namespace hycar::maps {
+struct Environment;
+}
+
 namespace hycar::cli {
 
 // Runs a command-line program body with the project's exit-code contract: 0 success, 2 bad
@@ -27,6 +31,16 @@ struct MapOptions {
 void add_map_options(
     CLI::App& app, MapOptions& options,
     const std::string& config_help = "INI file with [dxf], [grid], [topology] sections");
+
+// --explain, for the commands that convert a blueprint.
+void add_explain_flag(CLI::App& app, bool& explain);
+
+// What a conversion inferred, on stdout before its summary: with `explain` everything
+// maps::explain says; otherwise one line per layer whose role was inferred, if any.
+void print_inferences(const maps::Environment& env, const maps::MapsConfig& config, bool explain);
+
+// The [dxf] the drawing was read with: the config's, with the inferred layer roles spelled out.
+maps::MapsConfig effective_config(const maps::MapsConfig& config, const maps::Environment& env);
 
 // Every section the hycar programs understand, for validating whole files.
 config::SchemaRegistry all_sections();

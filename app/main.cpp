@@ -25,7 +25,8 @@ using namespace hycar;
 namespace {
 
 // `hycar maps`: the environment-map layer end to end, blueprint to the three views.
-int run_maps(const std::string& dxf_arg, const std::string& out_arg, const cli::MapOptions& mo) {
+int run_maps(const std::string& dxf_arg, const std::string& out_arg, const cli::MapOptions& mo,
+             bool explain) {
   const fs::path dxf = cli::shipped_file(dxf_arg);
   const fs::path out = out_arg.empty() ? fs::path("results/maps") / dxf.stem() : fs::path(out_arg);
   const maps::MapsConfig config = cli::load_maps_config(mo);
@@ -40,13 +41,14 @@ int run_maps(const std::string& dxf_arg, const std::string& out_arg, const cli::
       env, prefix, {.extra = [&](const fs::path& dir) {
         write_atomically(dir / "config.ini", [&](std::ostream& o) {
           o << "; effective configuration of: hycar maps " << dxf.string() << "\n";
-          config.write(o);
+          cli::effective_config(config, env).write(o);
         });
       }});
   progress.finish();
 
   for (const auto& w : env.drawing.warnings)
     std::cerr << "warning: " << dxf.string() << ": " << w << "\n";
+  cli::print_inferences(env, config, explain);
   std::cout << dxf.string() << ": " << env.summary() << "\n";
   for (const auto& r : env.topology->regions()) {
     std::printf("  region %3d  %-22s %8.3f m2  %8zu cells\n", r.id, r.label.c_str(), r.area,
@@ -148,6 +150,8 @@ int main(int argc, char** argv) {
   maps_cmd->add_option("dxf", dxf, "DXF blueprint")->capture_default_str();
   maps_cmd->add_option("-o,--out", out, "output directory (default results/maps/<name>)");
   cli::add_map_options(*maps_cmd, map_options);
+  bool explain = false;
+  cli::add_explain_flag(*maps_cmd, explain);
 
   auto* run_cmd = app.add_subcommand("run", "Run a scenario once and record it");
   std::string scenario_file, run_out;
@@ -248,6 +252,6 @@ int main(int argc, char** argv) {
     if (*merge_cmd)
       return run_merge(merge_dirs, merge_out, allow_gaps, link);
     // With no subcommand the main job runs on the shipped arena.
-    return run_maps(dxf, out, map_options);
+    return run_maps(dxf, out, map_options, explain);
   });
 }

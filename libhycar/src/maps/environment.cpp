@@ -59,6 +59,9 @@ std::string Environment::summary() const {
                   topology->regions().size(), topology->edges().size(), topology->portal_count());
     s += buf;
   }
+  const std::string inferred = inferred_roles_summary(drawing.layer_roles);
+  if (!inferred.empty())
+    s += ", " + inferred;
   std::snprintf(buf, sizeof buf, ", %.3f s", timings.total());
   return s + buf;
 }

@@ -158,9 +158,16 @@ void save_topo_png(const TopoMap& topo, const GridMap& grid, const std::filesyst
     cv::line(img, px(a), px(m), cv::Scalar(120, 60, 0), 1, cv::LINE_AA);
     cv::line(img, px(m), px(b), cv::Scalar(120, 60, 0), 1, cv::LINE_AA);
     for (const auto& p : e.portals) {
-      cv::line(img, px(p.segment.point1), px(p.segment.point2),
-               p.traversable ? cv::Scalar(0, 170, 0) : cv::Scalar(0, 0, 220), thick + 1,
-               cv::LINE_AA);
+      // Doors in orange with their jambs dotted, cuts between parts of a room in green; a
+      // portal narrower than the robot is red either way.
+      const cv::Scalar colour = !p.traversable ? cv::Scalar(0, 0, 220)
+                                : p.door       ? cv::Scalar(0, 140, 255)
+                                               : cv::Scalar(0, 170, 0);
+      cv::line(img, px(p.segment.point1), px(p.segment.point2), colour, thick + 1, cv::LINE_AA);
+      if (p.door) {
+        for (const auto& jamb : {p.segment.point1, p.segment.point2})
+          cv::circle(img, px(jamb), thick + 2, colour, cv::FILLED, cv::LINE_AA);
+      }
     }
   }
   // One caption per name, on its largest region: a room cut into parts is still one room.

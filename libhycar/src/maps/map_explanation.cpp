@@ -1,0 +1,92 @@
+#include "hycar/maps/map_explanation.h"
+
+#include <cstdio>
+#include <set>
+
+#include "hycar/maps/environment.h"
+
+namespace hycar::maps {
+namespace {
+
+std::string format(const char* fmt, auto... args) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, fmt, args...);
+  return buf;
+}
+
+std::string units_line(const DxfDrawing& d) {
+  return "units: " + std::string(plural_name_of(d.units)) + " (" + d.units_source + ")";
+}
+
+// How the walls were read. Each layer's wall style is what its role says: faces of outlines
+// for wall layers, centre-lines of wall_thickness for centre-line layers.
+std::string wall_style_line(const DxfDrawing& d, const DxfOptions& o) {
+  std::string outline, centre;
+  for (const LayerRole& r : d.layer_roles) {
+    if (r.geometry == GeometryRole::Wall)
+      outline += (outline.empty() ? "" : ", ") + r.layer;
+    if (r.geometry == GeometryRole::Centerline)
+      centre += (centre.empty() ? "" : ", ") + r.layer;
+  }
+  std::string s = "wall style: " + std::to_string(d.walls.size()) + " wall faces (outlines)";
+  if (!outline.empty())
+    s += " on " + outline;
+  if (!d.centerline_walls.empty() || !centre.empty()) {
+    s += format(", %zu centre-lines given %.3g m", d.centerline_walls.size(), o.wall_thickness);
+    if (!centre.empty())
+      s += " on " + centre;
+  }
+  return s;
+}
+
+std::string rooms_line(const Environment& env) {
+  const DxfDrawing& d = env.drawing;
+  std::size_t swings = 0;
+  for (const Door& door : d.doors)
+    swings += door.from_swing_arc ? 1 : 0;
+  std::string s =
+      format("doors in the drawing: %zu (%zu from swing arcs, %zu door lines); %zu labels",
+             d.doors.size(), swings, d.doors.size() - swings, d.labels.size());
+  if (!env.topology)
+    return s;
+  std::set<int> rooms;
+  std::size_t door_portals = 0, blocked = 0;
+  for (const Region& r : env.topology->regions())
+    rooms.insert(r.room);
+  for (const RegionEdge& e : env.topology->edges()) {
+    for (const Portal& p : e.portals) {
+      door_portals += p.door ? 1 : 0;
+      blocked += p.traversable ? 0 : 1;
+    }
+  }
+  return s + format(
+                 "; topology: %zu rooms in %zu regions, %zu door portals, %zu portals "
+                 "narrower than the robot",
+                 rooms.size(), env.topology->regions().size(), door_portals, blocked);
+}
+
+}  // namespace
+
+std::vector<std::string> inferred_layer_lines(const Environment& env) {
+  std::vector<std::string> lines;
+  for (const LayerRole& r : env.drawing.layer_roles) {
+    if (r.source == RoleSource::Name || r.source == RoleSource::Content)
+      lines.push_back("layer " + r.describe());
+  }
+  return lines;
+}
+
+std::vector<std::string> explain(const Environment& env, const MapsConfig& config) {
+  const DxfDrawing& d = env.drawing;
+  std::vector<std::string> lines{units_line(d)};
+  lines.push_back(format(
+      "layer roles ([dxf] layer_roles = %s):",
+      layer_role_mode_choices().at(static_cast<std::size_t>(config.dxf.layer_roles)).c_str()));
+  for (const LayerRole& r : d.layer_roles)
+    lines.push_back("  layer " + r.describe());
+  lines.push_back(wall_style_line(d, config.dxf));
+  lines.push_back(rooms_line(env));
+  return lines;
+}
+
+}  // namespace hycar::maps
