@@ -116,9 +116,25 @@ struct DxfWriter::EntityWriter {
     dxf.writeHatchLoop2(dw, loop);
     dxf.writeHatch2(dw, hatch, by_layer(e.layer));
   }
+
+  void operator()(const Point& e) const {
+    dxf.writePoint(dw, DL_PointData(e.x, e.y, 0.0), by_layer(e.layer));
+  }
+
+  void operator()(const FilledRect& e) const {
+    if (e.fill == Fill::Solid) {
+      // SOLID corners run in a Z: the third and fourth are swapped against the outline.
+      dxf.writeSolid(dw, DL_SolidData(e.x0, e.y0, 0, e.x1, e.y0, 0, e.x0, e.y1, 0, e.x1, e.y1, 0),
+                     by_layer(e.layer));
+    } else {
+      dxf.write3dFace(dw, DL_3dFaceData(e.x0, e.y0, 0, e.x1, e.y0, 0, e.x1, e.y1, 0, e.x0, e.y1, 0),
+                      by_layer(e.layer));
+    }
+  }
 };
 
-DxfWriter::DxfWriter(int insunits) : insunits_(insunits) {}
+DxfWriter::DxfWriter(int insunits, Version version, std::string codepage)
+    : insunits_(insunits), version_(version), codepage_(std::move(codepage)) {}
 
 void DxfWriter::add_layer(const std::string& name, int color) {
   require(!name.empty(), "layer name must not be empty");
@@ -192,6 +208,24 @@ void DxfWriter::hatch_rectangle(const std::string& layer, double x0, double y0, 
   add(Hatch{layer, x0, y0, x1, y1});
 }
 
+void DxfWriter::point(const std::string& layer, double x, double y) {
+  add(Point{layer, x, y});
+}
+
+void DxfWriter::fill_rectangle(const std::string& layer, Fill fill, double x0, double y0, double x1,
+                               double y1) {
+  require(x0 != x1 && y0 != y1, "a filled rectangle must have an area");
+  add(FilledRect{layer, fill, x0, y0, x1, y1});
+}
+
+void DxfWriter::check_version(const Entity& e) const {
+  if (version_ != Version::R12)
+    return;
+  const auto* text = std::get_if<Text>(&e);
+  require(!(text && text->multiline), "R12 has no MTEXT");
+  require(!std::holds_alternative<Hatch>(e), "R12 has no HATCH");
+}
+
 void DxfWriter::begin_block(const std::string& name, double base_x, double base_y) {
   require(!open_block_, "block '" + name + "' begun inside block '" +
                             (open_block_ ? blocks_[*open_block_].name : "") + "'");
@@ -212,6 +246,7 @@ void DxfWriter::add(Entity entity) {
   const std::string& layer =
       std::visit([](const auto& e) -> const std::string& { return e.layer; }, entity);
   require(!layer.empty(), "entity layer must not be empty");
+  check_version(entity);
   const bool known = std::any_of(used_layers_.begin(), used_layers_.end(),
                                  [&](const std::string& used) { return same_name(used, layer); });
   if (!known)
@@ -282,12 +317,14 @@ void DxfWriter::save(const fs::path& path) const {
   const std::vector<Layer> layers = all_layers();
 
   write_atomically_via_path(path, [&](const fs::path& tmp) {
+    const bool r12_file = version_ == Version::R12;
     DL_Dxf dxf;
     DL_Dxf r12;
     // DL_Dxf learns its version only from out(); this opens and drops a writer on the same
     // temporary, which the real writer below truncates again.
     delete r12.out(tmp.c_str(), DL_Codes::AC1009);
-    std::unique_ptr<DL_WriterA> dw(dxf.out(tmp.c_str(), DL_Codes::AC1015));
+    std::unique_ptr<DL_WriterA> dw(
+        dxf.out(tmp.c_str(), r12_file ? DL_Codes::AC1009 : DL_Codes::AC1015));
     if (!dw) {
       throw InputError({.file = path.string()}, "cannot write output: cannot create " +
                                                     tmp.filename().string() + " beside it");
@@ -298,6 +335,10 @@ void DxfWriter::save(const fs::path& path) const {
     if (insunits_ >= 0) {
       dw->dxfString(9, "$INSUNITS");
       dw->dxfInt(70, insunits_);
+    }
+    if (!codepage_.empty()) {
+      dw->dxfString(9, "$DWGCODEPAGE");
+      dw->dxfString(3, codepage_);
     }
     dw->sectionEnd();
 
@@ -325,15 +366,19 @@ void DxfWriter::save(const fs::path& path) const {
     dw->tableAppid(1);
     dxf.writeAppid(*dw, "ACAD");
     dw->tableEnd();
-    dxf.writeDimStyle(*dw, kDimStyleTextHeight, 0.625, 0.625, 0.625, kDimStyleTextHeight);
-    dxf.writeBlockRecord(*dw);
-    for (const Block* block : blocks)
-      dxf.writeBlockRecord(*dw, block->name);
-    dw->tableEnd();
+    if (!r12_file) {
+      dxf.writeDimStyle(*dw, kDimStyleTextHeight, 0.625, 0.625, 0.625, kDimStyleTextHeight);
+      dxf.writeBlockRecord(*dw);
+      for (const Block* block : blocks)
+        dxf.writeBlockRecord(*dw, block->name);
+      dw->tableEnd();
+    }
     dw->sectionEnd();
 
     dw->sectionBlocks();
     for (const char* space : {"*Model_Space", "*Paper_Space", "*Paper_Space0"}) {
+      if (r12_file)
+        continue;  // layout blocks came with AutoCAD R13
       dxf.writeBlock(*dw, DL_BlockData(space, 0, 0.0, 0.0, 0.0));
       dxf.writeEndBlock(*dw, space);
     }
@@ -350,8 +395,10 @@ void DxfWriter::save(const fs::path& path) const {
       std::visit(writer, e);
     dw->sectionEnd();
 
-    dxf.writeObjects(*dw);
-    dxf.writeObjectsEnd(*dw);
+    if (!r12_file) {
+      dxf.writeObjects(*dw);
+      dxf.writeObjectsEnd(*dw);
+    }
     dw->dxfEOF();
     dw->close();
 

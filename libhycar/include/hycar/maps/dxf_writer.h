@@ -9,11 +9,11 @@
 
 namespace hycar::maps {
 
-// Builds a DXF drawing in memory and writes it as one AutoCAD 2000 (AC1015) file through
-// dxflib. A DXF file must declare its layers, styles and blocks before the entities that use
-// them, while a generator naturally draws first; buffering the drawing lets the tables be
-// derived from what was drawn when the file is saved. Coordinates are in drawing units (the
-// unit $INSUNITS names) and angles in degrees, as DXF stores them.
+// Builds a DXF drawing in memory and writes it as one AutoCAD 2000 (AC1015) file, or R12
+// (AC1009), through dxflib. A DXF file must declare its layers, styles and blocks before the
+// entities that use them, while a generator naturally draws first; buffering the drawing lets the
+// tables be derived from what was drawn when the file is saved. Coordinates are in drawing units
+// (the unit $INSUNITS names) and angles in degrees, as DXF stores them.
 class DxfWriter {
  public:
   struct Vertex {
@@ -24,9 +24,15 @@ class DxfWriter {
     double bulge = 0;
   };
 
+  // R12 files have no MTEXT, HATCH, LWPOLYLINE or block records; they are what older CAD
+  // programs, and many plans in the wild, still write.
+  enum class Version { R2000, R12 };
+
   // insunits is the $INSUNITS code (0 unitless, 1 inch, 2 foot, 4 mm, 5 cm, 6 m); a negative
-  // value leaves the variable out, as files from older CAD programs do.
-  explicit DxfWriter(int insunits);
+  // value leaves the variable out, as files from older CAD programs do. A non-empty codepage is
+  // written as $DWGCODEPAGE ("ANSI_932"); names and texts are written as the bytes given, so
+  // that a drawing in that code page can be made.
+  explicit DxfWriter(int insunits, Version version = Version::R2000, std::string codepage = {});
 
   // Layers used but never added are written with color 7 (white/black).
   void add_layer(const std::string& name, int color);
@@ -53,6 +59,12 @@ class DxfWriter {
               double sy, double rot_deg);
   // A solid fill whose single boundary loop is the axis-aligned rectangle.
   void hatch_rectangle(const std::string& layer, double x0, double y0, double x1, double y1);
+  void point(const std::string& layer, double x, double y);
+  // SOLID or 3DFACE covering the axis-aligned rectangle, as plans fill wall poche or carry
+  // faces from a 3D model.
+  enum class Fill { Solid, Face3d };
+  void fill_rectangle(const std::string& layer, Fill fill, double x0, double y0, double x1,
+                      double y1);
   // No DIMENSION entity: dxflib writes it without the anonymous block holding its rendered
   // geometry, which strict readers (ezdxf's audit) discard. Draw dimensions as lines and text.
 
@@ -99,7 +111,16 @@ class DxfWriter {
     std::string layer;
     double x0, y0, x1, y1;
   };
-  using Entity = std::variant<Line, Polyline, Arc, Circle, Text, Insert, Hatch>;
+  struct Point {
+    std::string layer;
+    double x, y;
+  };
+  struct FilledRect {
+    std::string layer;
+    Fill fill;
+    double x0, y0, x1, y1;
+  };
+  using Entity = std::variant<Line, Polyline, Arc, Circle, Text, Insert, Hatch, Point, FilledRect>;
 
   struct Layer {
     std::string name;
@@ -118,7 +139,11 @@ class DxfWriter {
   std::vector<Layer> all_layers() const;
   std::vector<const Block*> blocks_in_dependency_order() const;
 
+  void check_version(const Entity& e) const;
+
   int insunits_;
+  Version version_;
+  std::string codepage_;
   std::vector<Layer> layers_;
   std::vector<std::string> used_layers_;  // in order of first use, for deterministic tables
   std::vector<std::string> styles_;
