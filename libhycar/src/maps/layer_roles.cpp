@@ -111,22 +111,38 @@ struct NameMatch {
   std::string word;
 };
 
+bool is_ignore(const NameKind& kind) {
+  return kind.geometry == GeometryRole::Ignore;
+}
+
+// Hatching and annotation anywhere in a name make it no wall ("Wand-Schraffur"); otherwise the
+// name's first word that means something decides, so that MUR_PORTEUR (bearing wall) is a wall
+// and not a door for its "porte". Words in scripts without spaces are looked for last.
 NameMatch role_by_name(const std::string& layer) {
   const std::string lowered = lower(layer);
   const std::vector<std::string> words = words_of(lowered);
-  for (const NameKind& kind : name_kinds()) {
-    for (std::string_view w : kind.words) {
-      if (names(lowered, words, w))
-        return {&kind, std::string(w)};
-    }
-    if (kind.geometry == GeometryRole::Wall) {
-      for (const std::string& word : words) {
-        if (is_lumber(word))
+  const auto kind_of = [&](const std::vector<std::string>& some, bool ignore) -> NameMatch {
+    for (const NameKind& kind : name_kinds()) {
+      if (is_ignore(kind) != ignore)
+        continue;
+      for (std::string_view w : kind.words) {
+        if (names(lowered, some, w))
+          return {&kind, std::string(w)};
+      }
+      for (const std::string& word : some) {
+        if (kind.geometry == GeometryRole::Wall && is_lumber(word))
           return {&kind, word};
       }
     }
+    return {};
+  };
+  if (NameMatch m = kind_of(words, true); m.kind)
+    return m;
+  for (const std::string& word : words) {
+    if (NameMatch m = kind_of({word}, false); m.kind)
+      return m;
   }
-  return {};
+  return kind_of({}, false);
 }
 
 const std::string* matching_pattern(const std::string& layer,

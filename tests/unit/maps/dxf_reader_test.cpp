@@ -211,8 +211,18 @@ TEST_CASE("broken files are named for what is wrong with them", "[maps][dxf][bad
     w.text("LABELS", 0, 0, 1, "just a label");
     w.line("SOMETHING", 0, 0, 1, 1);
     w.save(dir.file("nowalls.dxf"));
-    CHECK_THAT(error_of(dir.file("nowalls.dxf")),
+    // With the patterns alone the line is on no wall layer; inferred, it is the only wall.
+    DxfOptions fixed;
+    fixed.layer_roles = LayerRoleMode::Patterns;
+    CHECK_THAT(error_of(dir.file("nowalls.dxf"), fixed),
                Contains("no usable wall geometry") && Contains("SOMETHING"));
+    CHECK(read_dxf(dir.file("nowalls.dxf"), DxfOptions{}).walls.size() == 1);
+    DxfWriter points(6);
+    points.text("LABELS", 0, 0, 1, "just a label");
+    points.point("SOMETHING", 1, 1);
+    points.save(dir.file("points.dxf"));
+    CHECK_THAT(error_of(dir.file("points.dxf")),
+               Contains("no usable wall geometry") && Contains("SOMETHING (1)"));
   }
   SECTION("walls that enclose nothing") {
     DxfWriter w(6);

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "hycar/maps/dxf_options.h"
 #include "hycar/maps/layer_roles.h"
 
@@ -39,7 +41,7 @@ TEST_CASE("layer names in several languages give roles", "[maps][dxf][roles]") {
       {"Pared", GeometryRole::Wall, false},
       {"\xE5\xA3\x81", GeometryRole::Wall, false},              // 壁
       {"\xE5\xA3\x81\xE7\xB7\x9A", GeometryRole::Wall, false},  // 壁線
-      {"A-WALL-EXT", GeometryRole::Wall, false},
+      {"EXT-WALL", GeometryRole::Wall, false},
       {"2X6", GeometryRole::Wall, false},
       {"2x10 framing", GeometryRole::Wall, false},
       {"JAMB", GeometryRole::Wall, false},
@@ -58,7 +60,7 @@ TEST_CASE("layer names in several languages give roles", "[maps][dxf][roles]") {
       {"ELEC-PLAN", GeometryRole::Ignore, false},
       {"PLUMBING", GeometryRole::Ignore, false},
       {"Bema\xC3\x9Fung", GeometryRole::Ignore, false},  // Bemaßung
-      {"WALL-HATCH", GeometryRole::Ignore, false},
+      {"Wand-Schraffur", GeometryRole::Ignore, false},
       {"Beschriftung", GeometryRole::Unassigned, true},
       {"ROOMS", GeometryRole::Region, true},
   };
@@ -121,9 +123,13 @@ TEST_CASE("inferred roles written as patterns read back the same roles", "[maps]
                                                    {"DIMS", lines(1)}};
   const auto first = infer_layer_roles(layers, DxfOptions{});
   const DxfOptions effective = with_inferred_roles(DxfOptions{}, first);
-  CHECK(effective.wall_layers.back() == "0");
-  CHECK(effective.label_layers.back() == "0");
-  CHECK(effective.door_layers.back() == "T\xC3\xBCr");
+  const auto has = [](const std::vector<std::string>& list, const std::string& item) {
+    return std::find(list.begin(), list.end(), item) != list.end();
+  };
+  CHECK(has(effective.wall_layers, "0"));
+  CHECK(has(effective.label_layers, "0"));
+  CHECK(has(effective.door_layers, "T\xC3\xBCr"));
+  CHECK(has(effective.wall_layers, "odd\\*name?with?marks"));
   const auto again = infer_layer_roles(layers, effective);
   REQUIRE(again.size() == first.size());
   for (std::size_t i = 0; i < first.size(); ++i) {
