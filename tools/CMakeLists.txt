@@ -8,6 +8,10 @@ endforeach()
 add_executable(hycar-make-maps make_maps.cpp)
 target_link_libraries(hycar-make-maps PRIVATE hycar PkgConfig::DXFLIB)
 
+# Draws the corpus of real-style floor plans in tests/data/plans/ (see its manifest.json).
+add_executable(hycar-make-plans make_plans.cpp)
+target_link_libraries(hycar-make-plans PRIVATE hycar PkgConfig::DXFLIB)
+
 # Extrudes a blueprint into a 3-D world model for SimRob3D (maps/trinity.3ds is made by it).
 # assimp's imported target is local to simulator/, where it was found; find it here too.
 find_package(assimp REQUIRED)

@@ -688,3 +688,31 @@ TEST_CASE("cli: real-time timing on one thread stops hycar run with one line and
   CHECK_THAT(err, Catch::Contains("[hycar] threaded"));
   CHECK_THAT(err, Catch::Contains("timing = realtime"));
 }
+
+TEST_CASE("cli: inferred layer roles are printed, explained and written into config.ini",
+          "[cli][corpus]") {
+  Sandbox box;
+  const std::string german =
+      shell_quote((fs::path(HYCAR_TEST_DATA_DIR) / "plans" / "german.dxf").string());
+  const Result r =
+      box.run(exe("hycar") + " maps " + german + " -o " + shell_quote(box.out("m").string()));
+  report(r);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Contains("layer Wand: walls (name: wand); ") &&
+                        Contains("layer T\xC3\xBCr: doors (name: t\xC3\xBCr); 3 ARC, 3 LINE") &&
+                        Contains("4 layer roles inferred (Beschriftung: labels, Fenster: walls, "));
+  const std::string ini = hycar::test::read_file(box.out("m") / "config.ini");
+  CHECK_THAT(ini, Contains("wall_layers = WALL*,A-WALL*,Fenster,Wand\n") &&
+                      Contains("door_layers = DOOR*,A-DOOR*,T\xC3\xBCr\n") &&
+                      Contains("label_layers = LABEL*,A-ANNO*,TEXT*,A-AREA-IDEN*,Beschriftung\n"));
+  // The written config reads the drawing as the inference did, with nothing left to infer.
+  const Result again =
+      box.run(exe("hycar-dxf2topo") + " " + german + " -o " + shell_quote(box.out("t").string()) +
+              " --config " + shell_quote((box.out("m") / "config.ini").string()) + " --explain");
+  report(again);
+  REQUIRE(again.exit_code == 0);
+  CHECK_THAT(again.out, Contains("units: metres ($INSUNITS 6)") &&
+                            Contains("  layer Wand: walls (pattern Wand); ") &&
+                            Contains("topology: 3 rooms in 3 regions, 3 door portals"));
+  CHECK_THAT(again.out, !Contains("inferred"));
+}
