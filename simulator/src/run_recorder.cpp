@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "fault_log.h"
 #include "figure_canvas.h"
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/staged_outputs.h"
@@ -198,6 +199,10 @@ void RunRecorder::write(const fs::path& run_dir, const Scenario& sc, std::uint64
                           {"caused_by", to_string(c.cause)}});
   }
   j["collision_log"] = collisions;
+  const int cycles_run = static_cast<int>(m.at("cycles"));
+  // Only a run with faults has a fault log, so that every other run's record stays as it was.
+  if (!sc.faults.empty())
+    j["faults"] = fault_log_json(sc.faults, cycles_run);
   // Timing is kept apart from the metrics so that metrics.json stays identical across runs.
   std::ostringstream timing;
   timing << "{\"wall_time_s\": " << wall_s << ", \"cycles_per_second\": " << m.at("cycles") / wall_s
@@ -212,6 +217,10 @@ void RunRecorder::write(const fs::path& run_dir, const Scenario& sc, std::uint64
     hycar::write_atomically(dir / "trajectory_odom.tum", [&](std::ostream& o) { o << tum_odom_; });
     if (telemetry_)
       hycar::write_atomically(dir / "controller_trace.txt", [&](std::ostream& o) { o << trace_; });
+    if (!sc.faults.empty()) {
+      hycar::write_atomically(dir / "faults.csv",
+                              [&](std::ostream& o) { o << fault_log_csv(sc.faults, cycles_run); });
+    }
     for (const CycleObserver* o : observers_)
       o->write_files(dir);
     hycar::write_atomically(dir / "timing.json", [&](std::ostream& o) { o << timing.str(); });

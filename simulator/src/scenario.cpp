@@ -300,7 +300,8 @@ void Scenario::register_sections(hycar::config::SchemaRegistry& registry) {
       .add(LaserOptions::schema())
       .add(ControllerOptions::schema())
       .add_family(ObstacleOptions::schema())
-      .add_family(EventOptions::schema());
+      .add_family(EventOptions::schema())
+      .add_family(FaultOptions::schema());
 }
 
 Scenario Scenario::load(const std::filesystem::path& path) {
@@ -393,6 +394,7 @@ Scenario Scenario::from_file(const hycar::config::ConfigFile& file,
       file.fail(section, e.where().key, e.problem());
     }
   }
+  sc.faults = faults_from_file(file, sc.sensors(), sc.run.cycle_time);
   try {
     (void)Kinematics::create(sc.robot.kinematics_spec());
   } catch (const hycar::InputError& e) {
@@ -450,6 +452,7 @@ void Scenario::write(std::ostream& out) const {
     EventOptions::schema().write(out, {e.time, e.obstacle, e.action, e.x, e.y},
                                  "event." + std::to_string(n++));
   }
+  write_faults(out, faults);
 }
 
 namespace {

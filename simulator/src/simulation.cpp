@@ -16,6 +16,7 @@
 #include "run_video.h"
 #include "simrob3d/clearance.h"
 #include "simrob3d/controller_plugin.h"
+#include "simrob3d/fault_injector.h"
 #include "simrob3d/model_import.h"
 #include "simrob3d/range_sensor.h"
 #include "simrob3d/rawlog_recorder.h"
@@ -31,6 +32,22 @@ namespace {
 
 enum Module : std::uint64_t { kActuators = 1, kEncoders = 2, kSensors = 3, kController = 4 };
 static_assert(kController < kFirstObserverModule);
+// The faults' generator: an id no observer reaches (they count up from kFirstObserverModule), so
+// that adding faults leaves every other module's draws as they were.
+constexpr std::uint64_t kFaults = 0xFA0175;
+
+// A kidnap's pose is checked against the world once it is built, before the first cycle.
+void check_kidnaps(const Scenario& sc, const World& world) {
+  for (const auto& f : sc.faults) {
+    if (f.options.type != FaultType::Kidnap)
+      continue;
+    const std::string problem =
+        world.footprint_problem(sc.robot.length, sc.robot.width,
+                                {f.options.x, f.options.y, f.options.theta_deg * M_PI / 180}, 0);
+    if (!problem.empty())
+      throw hycar::InputError({.file = sc.file, .section = "fault." + f.name, .key = "x"}, problem);
+  }
+}
 
 std::vector<Ring> rings_from_map(const hycar::maps::PolygonMap& map) {
   std::vector<Ring> rings;
@@ -94,6 +111,7 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
   const auto env = hycar::maps::Environment::build(sc.resolve(sc.world.map), sc.maps, false);
   World world;
   build_world(world, sc, env);
+  check_kidnaps(sc, world);
 
   auto kinematics = Kinematics::create(sc.robot.kinematics_spec());
   const auto sensors = sc.sensors();
@@ -113,6 +131,7 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
   std::mt19937_64 actuators(module_seed(seed, kActuators));
   std::mt19937_64 encoders(module_seed(seed, kEncoders));
   std::mt19937_64 sensing(module_seed(seed, kSensors));
+  FaultInjector faults(sc.faults, sensors, module_seed(seed, kFaults));
 
   std::vector<std::unique_ptr<CycleObserver>> owned;
   if (hooks.observers)
@@ -141,12 +160,15 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
       std::this_thread::sleep_until(paced_from +
                                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                         std::chrono::duration<double>(cycle * dt)));
+    if (const auto to = faults.kidnap(cycle))
+      world.move_robot(0, *to);
     const TPose2D pose = world.robot_pose();
     readings.clear();
     for (const auto& s : sensors) {
       if (s.reads_at(static_cast<std::uint64_t>(cycle)))
         read_sensor(world, pose, s, sensing, readings);
     }
+    faults.readings(cycle, readings);
     SR3_SensorFrame frame{};
     frame.cycle = static_cast<uint64_t>(cycle);
     frame.time = world.time();
@@ -171,9 +193,10 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
     }
     if (video)
       video->add(record, world);
+    // The encoders count what the wheels do; a slip or a spin changes only what the robot does.
     const Motion motion = kinematics->advance(command, dt, actuators);
-    world.step(motion, dt);
-    odom = kinematics->odometry(motion, encoders);
+    world.step(faults.motion(cycle, motion), dt);
+    odom = faults.odometry(cycle, kinematics->odometry(motion, encoders));
     recorder.record(record, cells, readings, odom, world, trace);
     min_clearance = std::min(min_clearance, footprint_clearance(world, world.robot_pose(),
                                                                 sc.robot.length, sc.robot.width));

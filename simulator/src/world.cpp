@@ -268,34 +268,40 @@ bool World::inside_walls_or_obstacles(const TPoint2D& p) const {
   return false;
 }
 
-std::size_t World::place_robot(double length, double width, const TPose2D& pose) {
+std::string World::footprint_problem(double length, double width, const TPose2D& pose,
+                                     std::size_t skip) const {
   const double c = std::cos(pose.phi), s = std::sin(pose.phi);
   bool inside_any = false;
   for (const auto& ring : walls_)
     inside_any = inside_any || ring_contains(ring, {pose.x, pose.y});
-  if (!inside_any) {
-    throw hycar::InputError({.section = "robot", .key = "start"},
-                            "start pose (" + std::to_string(pose.x) + ", " +
-                                std::to_string(pose.y) + ") is outside the world");
-  }
+  if (!inside_any)
+    return "the robot's pose (" + std::to_string(pose.x) + ", " + std::to_string(pose.y) +
+           ") is outside the world";
   for (double fx : {-0.5, 0.0, 0.5}) {
     for (double fy : {-0.5, 0.0, 0.5}) {
       const TPoint2D corner{pose.x + c * fx * length - s * fy * width,
                             pose.y + s * fx * length + c * fy * width};
       bool on_robot = false;
-      for (b2Body* other : impl_->robots) {
-        for (b2Fixture* f = other->GetFixtureList(); f; f = f->GetNext()) {
+      for (std::size_t r = 0; r < impl_->robots.size(); ++r) {
+        if (r == skip)
+          continue;
+        for (b2Fixture* f = impl_->robots[r]->GetFixtureList(); f; f = f->GetNext()) {
           on_robot = on_robot || f->TestPoint(to_b2(corner));
         }
       }
       if (on_robot || inside_walls_or_obstacles(corner)) {
-        throw hycar::InputError({.section = "robot", .key = "start"},
-                                "the robot's footprint at (" + std::to_string(pose.x) + ", " +
-                                    std::to_string(pose.y) +
-                                    ") overlaps a wall, an obstacle or another robot");
+        return "the robot's footprint at (" + std::to_string(pose.x) + ", " +
+               std::to_string(pose.y) + ") overlaps a wall, an obstacle or another robot";
       }
     }
   }
+  return "";
+}
+
+std::size_t World::place_robot(double length, double width, const TPose2D& pose) {
+  const std::string problem = footprint_problem(length, width, pose, impl_->robots.size());
+  if (!problem.empty())
+    throw hycar::InputError({.section = "robot", .key = "start"}, problem);
   b2BodyDef def;
   def.type = b2_dynamicBody;
   def.position = to_b2({pose.x, pose.y});
@@ -313,6 +319,13 @@ std::size_t World::place_robot(double length, double width, const TPose2D& pose)
   body->CreateFixture(&fd);
   impl_->robots.push_back(body);
   return impl_->robots.size() - 1;
+}
+
+void World::move_robot(std::size_t robot, const TPose2D& pose) {
+  b2Body* body = impl_->robots.at(robot);
+  body->SetTransform(to_b2({pose.x, pose.y}), static_cast<float>(pose.phi));
+  body->SetLinearVelocity({0, 0});
+  body->SetAngularVelocity(0);
 }
 
 TPose2D World::robot_pose(std::size_t robot) const {

@@ -8,6 +8,7 @@
 #include "hycar/config/config_file.h"
 #include "hycar/config/schema_registry.h"
 #include "hycar/maps/maps_config.h"
+#include "simrob3d/fault.h"
 #include "simrob3d/kinematics.h"
 #include "simrob3d/model_import.h"
 #include "simrob3d/range_sensor.h"
@@ -137,7 +138,7 @@ struct EventOptions {
   static const hycar::config::SectionSchema<EventOptions>& schema();
 };
 
-// A whole experiment as one INI file: maps, world, robot, sensors, obstacles, controller.
+// A whole experiment as one INI file: maps, world, robot, sensors, obstacles, faults, controller.
 struct Scenario {
   std::string file;
   std::string name;  // the file's stem: results go under results/<name>/
@@ -151,6 +152,7 @@ struct Scenario {
   ControllerOptions controller;
   std::vector<ObstacleSpec> obstacles;
   std::vector<ObstacleEvent> events;
+  std::vector<FaultSpec> faults;                 // [fault.NAME]
   std::vector<mrpt::math::TPoint2D> trajectory;  // [controller] waypoints, parsed
 
   // Throws hycar::InputError naming the file, section and key for anything wrong; a section the

@@ -80,6 +80,13 @@ class World {
   // "robot") when the footprint overlaps walls, obstacles or another robot.
   std::size_t place_robot(double length, double width, const mrpt::math::TPose2D& pose);
 
+  // Why a robot of this footprint cannot stand at `pose` (outside the world, or overlapping a
+  // wall, an obstacle or a robot other than `skip`), or "" when it can.
+  std::string footprint_problem(double length, double width, const mrpt::math::TPose2D& pose,
+                                std::size_t skip) const;
+  // Carries a robot to `pose` at rest, as a hand lifting it would: no contact on the way.
+  void move_robot(std::size_t robot, const mrpt::math::TPose2D& pose);
+
   // Drives each robot by its motion (robot frame) over dt, moves obstacles, applies due events.
   void step(const std::vector<Motion>& motions, double dt);
   void step(const Motion& motion, double dt) { step(std::vector<Motion>{motion}, dt); }
