@@ -100,7 +100,13 @@ int run_batch(const std::string& file, std::optional<std::uint64_t> seed, int ru
     std::printf("%s: %d runs done, %d already finished, %d failed -> %s\n", scenario.name.c_str(),
                 outcome.completed, outcome.skipped, outcome.failed,
                 (out / "summary.csv").string().c_str());
-    return outcome.failed > 0 ? 1 : 0;
+    bool expected = true;
+    if (experiment_scenario.expect) {
+      const auto verdict = experiment::judge_batch(*experiment_scenario.expect, out, runs);
+      experiment::print_verdict(std::cout, verdict);
+      expected = verdict.pass;
+    }
+    return outcome.failed > 0 || !expected ? 1 : 0;
   }
   const auto outcome =
       experiment::run_batch(experiment_scenario, base, runs, jobs, *shard, out, std::cerr);

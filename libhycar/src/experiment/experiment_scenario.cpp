@@ -1,6 +1,7 @@
 #include "hycar/experiment/experiment_scenario.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "hycar/config/config_file.h"
@@ -10,7 +11,9 @@ namespace hycar::experiment {
 
 void ExperimentScenario::register_sections(config::SchemaRegistry& registry) {
   simrob3d::Scenario::register_sections(registry);
-  registry.add(localizer::LocalizerOptions::schema()).add(localizer::SonarModelOptions::schema());
+  registry.add(localizer::LocalizerOptions::schema())
+      .add(localizer::SonarModelOptions::schema())
+      .add(ExpectOptions::schema());
   controller::HycarConfig::register_own_sections(registry);
 }
 
@@ -47,6 +50,7 @@ ExperimentScenario ExperimentScenario::load(const std::filesystem::path& path) {
   sc.sim = simrob3d::Scenario::from_file(file, path);
   sc.localizer = localizer::LocalizerOptions::schema().load(file);
   sc.sonar_model = localizer::SonarModelOptions::schema().load(file);
+  sc.expect = Expectation::load(file);
   if (drives_hycar(file, sc.sim)) {
     const auto& r = sc.sim.robot;
     char start[96];
@@ -72,6 +76,14 @@ ExperimentScenario ExperimentScenario::for_run(int index) const {
   return run;
 }
 
+ScoringOptions ExperimentScenario::scoring() const {
+  ScoringOptions s{localizer.correct_xy, localizer.correct_heading_deg * M_PI / 180,
+                   localizer.found_cycles};
+  for (const auto& f : sim.faults)
+    s.faults.push_back({f.name, f.onset, f.end});
+  return s;
+}
+
 void ExperimentScenario::write(std::ostream& out) const {
   sim.write(out);
   out << "\n";
@@ -81,6 +93,10 @@ void ExperimentScenario::write(std::ostream& out) const {
   if (hycar) {
     out << "\n";
     hycar->write_own_sections(out);
+  }
+  if (expect) {
+    out << "\n";
+    expect->write(out);
   }
 }
 

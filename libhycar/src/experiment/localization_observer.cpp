@@ -38,9 +38,7 @@ LocalizationObserver::LocalizationObserver(const ExperimentScenario& sc,
     // scenario file.
     throw e.in_file(sc.sim.file);
   }
-  score_ = std::make_unique<hycar::experiment::LocalizationScore>(hycar::experiment::ScoringOptions{
-      sc.localizer.correct_xy, sc.localizer.correct_heading_deg * M_PI / 180,
-      sc.localizer.found_cycles});
+  score_ = std::make_unique<hycar::experiment::LocalizationScore>(sc.scoring());
 }
 
 LocalizationObserver::~LocalizationObserver() = default;

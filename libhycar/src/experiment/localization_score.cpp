@@ -2,6 +2,7 @@
 
 #include <mrpt/math/wrap2pi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -22,7 +23,46 @@ long first_run(const std::vector<bool>& flags, std::size_t from, int length) {
   return -1;
 }
 
+// The index of the first cycle numbered `cycle` or later; the size when there is none.
+std::size_t index_of(const auto& cycles, int cycle) {
+  std::size_t i = 0;
+  while (i < cycles.size() && cycles[i].cycle < cycle)
+    ++i;
+  return i;
+}
+
 }  // namespace
+
+void LocalizationScore::add_fault_metrics(std::map<std::string, double>& m) const {
+  std::vector<bool> correct;
+  for (const auto& c : cycles_)
+    correct.push_back(c.correct);
+  const auto max_error = [&](std::size_t from, std::size_t to) {
+    double worst = 0;
+    for (std::size_t i = from; i < to; ++i)
+      worst = std::max(worst, cycles_[i].error_xy);
+    return 100 * worst;
+  };
+  for (const FaultWindow& f : options_.faults) {
+    const std::string key = "fault_" + f.name + "_";
+    const std::size_t onset = index_of(cycles_, f.onset), end = index_of(cycles_, f.end);
+    if (onset >= cycles_.size())
+      continue;  // the run ended before the fault began
+    m[key + "max_error_during_cm"] = max_error(onset, end);
+    const auto doubt = std::find_if(cycles_.begin() + static_cast<long>(onset), cycles_.end(),
+                                    [](const Cycle& c) { return !c.localized || c.relocalizing; });
+    if (doubt != cycles_.end())
+      m[key + "detect_cycles"] = doubt->cycle - f.onset;
+    if (end >= cycles_.size())
+      continue;  // still on when the run ended: nothing to recover from yet
+    const long recovered = first_run(correct, end, options_.found_cycles);
+    m[key + "recovered"] = recovered >= 0 ? 1.0 : 0.0;
+    if (recovered < 0)
+      continue;
+    m[key + "recover_cycles"] = cycles_[static_cast<std::size_t>(recovered)].cycle - f.end;
+    m[key + "max_error_after_cm"] = max_error(static_cast<std::size_t>(recovered), cycles_.size());
+  }
+}
 
 void LocalizationScore::add(int cycle, const localizer::LocalizerState& state,
                             const mrpt::math::TPose2D& truth) {
@@ -78,6 +118,7 @@ std::map<std::string, double> LocalizationScore::metrics() const {
     m["loc_dispersion_theta_deg"] = dth / n / kDeg;
     m["loc_grouped"] = grp / n;
   }
+  add_fault_metrics(m);
   if (detected >= 0) {
     m["loc_detect_cycle"] = cycles_[static_cast<std::size_t>(detected)].cycle;
     const long recovered =
