@@ -18,6 +18,10 @@ namespace hycar::localizer {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
+// Above this share of the particles off the map after a motion, the robot is taken to be blocked
+// (Localizer::update). A cloud that tracks a moving robot loses a few particles to the walls
+// beside it; one that follows wheels spinning against a wall loses all of them.
+constexpr double kBlockedShare = 0.9;
 
 // MRPT's particle filter draws from the calling thread's generator. Swapping our own in for
 // the duration of a call gives this localizer a generator of its own: its draws depend only on
@@ -211,9 +215,7 @@ void Localizer::renew(int count) {
   state_.renewed = count;
 }
 
-const LocalizerState& Localizer::update(const Odometry& odometry,
-                                        const std::vector<RangeReading>& readings) {
-  GeneratorScope generator(rng_);
+void Localizer::filter_step(const Odometry& odometry, const std::vector<RangeReading>& readings) {
   // MRPT's Gaussian odometry model. Its Thrun model is not usable here: it hands the filter a
   // particle set with unnormalised weights, from which every draw returns the first sample, so
   // all particles would move alike.
@@ -235,6 +237,29 @@ const LocalizerState& Localizer::update(const Odometry& odometry,
   const bool run_filter = state_.localized || model_options_.filter_when == FilterWhen::Always;
   pdf_->set_readings(readings, run_filter, model_options_.gamma);
   filter_.executeOn(*pdf_, &actions, nullptr);
+}
+
+bool Localizer::motion_blocked() const {
+  const SonarMcl::UpdateReport& report = pdf_->last_update();
+  const auto scored = static_cast<double>(pdf_->size());
+  return !report.mounts.empty() && static_cast<double>(report.off_map) > kBlockedShare * scored;
+}
+
+const LocalizerState& Localizer::update(const Odometry& odometry,
+                                        const std::vector<RangeReading>& readings) {
+  GeneratorScope generator(rng_);
+  // Wheels that spin against a wall count a motion the robot does not make. Moved by it, the
+  // whole cloud would stand in the wall, where every particle scores alike, and march on
+  // through it with the odometry. When nearly all of it lands off the map, the robot is taken
+  // to be blocked: the cloud goes back and is moved by no motion instead. It costs a copy of
+  // the particles per update, and a second update in the cycles that are blocked.
+  previous_ = pdf_->m_particles;
+  filter_step(odometry, readings);
+  state_.blocked = motion_blocked();
+  if (state_.blocked) {
+    pdf_->m_particles = previous_;
+    filter_step({}, readings);
+  }
   const SonarMcl::UpdateReport& report = pdf_->last_update();
   const bool scored = !report.mounts.empty();
 

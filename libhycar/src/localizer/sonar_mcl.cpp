@@ -200,6 +200,7 @@ void SonarMcl::update_weights(double power) {
       out[i] = static_cast<float>(e);
     }
     off_map_[k++] = off ? 1 : 0;
+    report_.off_map += off ? 1 : 0;
   }
 
   std::vector<const SonarModel*> models(n);

@@ -41,10 +41,11 @@ struct LocalizerState {
   double match_smoothed = 0;  // its exponential average, which the status uses
   bool localized = false;
   int particles = 0;
-  int renewed = 0;                        // particles redrawn uniformly in this update
-  bool relocalizing = false;              // this update restarted global localization
-  bool on_probation = false;              // LocalizerOptions::probation_m
-  int relocalizations = 0;                // so far
+  int renewed = 0;            // particles redrawn uniformly in this update
+  bool relocalizing = false;  // this update restarted global localization
+  bool blocked = false;       // the odometry's motion would have put the cloud off the map
+  bool on_probation = false;  // LocalizerOptions::probation_m
+  int relocalizations = 0;    // so far
   std::vector<FilteredReading> filtered;  // this update's
 };
 
@@ -84,6 +85,9 @@ class Localizer {
   void draw_local(const LocalizerOptions::Pose& pose);
   void renew(int count);
   void refresh_state(bool scored);
+  // One particle-filter update: the motion, the readings' weights, the resampling.
+  void filter_step(const Odometry& odometry, const std::vector<RangeReading>& readings);
+  bool motion_blocked() const;
 
   LocalizerOptions options_;
   SonarModelOptions model_options_;
@@ -99,6 +103,7 @@ class Localizer {
   bool match_fresh_ = true;    // no reading scored since the last (re)initialisation
   double probation_left_ = 0;  // m still to travel localized after a global draw
   double w_slow_ = 0, w_fast_ = 0;
+  decltype(SonarMcl::m_particles) previous_;  // the cloud before this update's motion
 };
 
 }  // namespace hycar::localizer

@@ -35,6 +35,8 @@ class SonarMcl : public mrpt::slam::CMonteCarloLocalization2D {
     // Prior-weighted mean over particles of the per-reading geometric mean likelihood; the
     // augmented-MCL renewal averages it. 0 unless asked for (an exponential per particle).
     double mean_likelihood = 0;
+    // Particles scored whose pose, or one of whose sensors, was not in free space.
+    std::size_t off_map = 0;
   };
   void report_mean_likelihood(bool on) { want_mean_likelihood_ = on; }
   const UpdateReport& last_update() const { return report_; }
