@@ -94,7 +94,7 @@ TEST_CASE("a run applies its faults in their windows and logs them", "[experimen
 
 TEST_CASE("the localizer keeps its pose while the robot is pressed against a wall",
           "[experiment][faults]") {
-  // North from the start into the arena's top wall at 2.46 m, reached by cycle 140; the wheels
+  // North from the start into the arena's top wall at 2.46 m, reached at cycle 128; the wheels
   // then spin against it for the rest of the run.
   test::TempDir dir;
   const auto file = scenario(dir, 600, "2.23 1.60, 2.23 2.60", "");
