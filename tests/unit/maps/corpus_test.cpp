@@ -107,22 +107,24 @@ TEST_CASE("corpus: residential construction drawing with dozens of layers", "[co
   check_plan("residential.dxf");
 }
 
-// Waiting for wall style per layer (single-line walls become centre-lines of wall_thickness).
+TEST_CASE("corpus: doorways as bare gaps", "[corpus]") {
+  check_plan("gaps-bare.dxf");
+}
+TEST_CASE("corpus: double-line walls in inches with an open entrance", "[corpus]") {
+  check_plan("inches-open-entrance.dxf");
+}
+
+// Known to fail (issue 13 open): with the single-line layers told apart and the gaps found, these
+// three still do not convert as they should. single-line and room-outlines: "the walls enclose
+// no free space"; gaps-with-arcs: the rooms are not separated at the swung doors.
 TEST_CASE("corpus: single-line walls", "[corpus][!mayfail]") {
   check_plan("single-line.dxf");
 }
 TEST_CASE("corpus: rooms as closed polylines with single-line walls", "[corpus][!mayfail]") {
   check_plan("room-outlines.dxf");
 }
-// Waiting for doorways from wall gaps (and the interior computed with the gaps closed).
 TEST_CASE("corpus: doorways as gaps with swing arcs", "[corpus][!mayfail]") {
   check_plan("gaps-with-arcs.dxf");
-}
-TEST_CASE("corpus: doorways as bare gaps", "[corpus][!mayfail]") {
-  check_plan("gaps-bare.dxf");
-}
-TEST_CASE("corpus: double-line walls in inches with an open entrance", "[corpus][!mayfail]") {
-  check_plan("inches-open-entrance.dxf");
 }
 
 TEST_CASE("corpus: every plan in the manifest has a test case and its file", "[corpus]") {
