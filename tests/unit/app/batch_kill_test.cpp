@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -36,7 +37,7 @@ void write_scenario(const fs::path& file) {
   std::ofstream out(file);
   out << "@include " << (kSource / "config/defaults/paper-robot.ini").string() << "\n"
       << "[world]\nmap = " << (kSource / "maps/trinity.dxf").string() << "\n"
-      << "[run]\ncycles = 300\n"
+      << "[run]\ncycles = 3000\n"
       << "[controller]\ntype = trajectory\nwaypoints = 2.23 1.60, 2.23 2.23\n";
   REQUIRE(out.good());
 }
@@ -98,18 +99,27 @@ TEST_CASE("a batch killed with SIGKILL and started again loses and duplicates no
   const fs::path log = box.file("batch.log");
 
   // The batch as it comes out when nothing interrupts it.
+  const auto began = std::chrono::steady_clock::now();
   const pid_t whole = start_batch(scenario, box.file("whole"), log);
   int status = 0;
   REQUIRE(::waitpid(whole, &status, 0) == whole);
   INFO(read_file(log));
   REQUIRE((WIFEXITED(status) && WEXITSTATUS(status) == 0));
+  // A run's share of that batch's time (two at a time). The kills come within half of it after a
+  // run finishes, so that they land while runs are being written, and never so late that the
+  // rest of the batch has finished in the meantime, which on a fast machine a fixed delay let
+  // happen (a batch of six 300-cycle runs took 0.4 s).
+  const auto whole_ms = std::chrono::duration_cast<std::chrono::milliseconds>(
+                            std::chrono::steady_clock::now() - began)
+                            .count();
+  const int run_ms = std::max(2, static_cast<int>(whole_ms * 2 / kRuns));
 
   // The same batch killed each time one more run has finished, after a delay that moves the kill
   // through the runs' writing, until a start finishes the batch by itself.
   const fs::path out = box.file("killed");
   std::mt19937 rng(14);
-  std::uniform_int_distribution<int> delay_ms(0, 150);
-  int kills = 0;
+  std::uniform_int_distribution<int> delay_ms(0, run_ms / 2);
+  int kills = 0;  // that landed: the process died of the signal
   for (int start = 0; start < 3 * kRuns; ++start) {
     const int before = finished_runs(out);
     const pid_t pid = start_batch(scenario, out, log);
@@ -121,7 +131,6 @@ TEST_CASE("a batch killed with SIGKILL and started again loses and duplicates no
     if (!exited && finished_runs(out) < kRuns) {
       std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(rng)));
       ::kill(pid, SIGKILL);
-      ++kills;
     }
     if (!exited)
       REQUIRE(::waitpid(pid, &status, 0) == pid);
@@ -130,6 +139,7 @@ TEST_CASE("a batch killed with SIGKILL and started again loses and duplicates no
       break;
     }
     REQUIRE((WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL));
+    ++kills;
   }
   CHECK(kills >= 2);
   REQUIRE(finished_runs(out) == kRuns);
