@@ -156,13 +156,9 @@ mrpt::math::TPose2D Localizer::uniform_free_pose() {
 
 void Localizer::draw_global() {
   match_fresh_ = true;
-  auto& particles = pdf_->m_particles;
-  particles.resize(static_cast<std::size_t>(
-      options_.global_particles > 0 ? options_.global_particles : options_.particles));
-  for (auto& p : particles) {
-    p.d = uniform_free_pose();
-    p.log_w = 0;
-  }
+  pdf_->reset(static_cast<std::size_t>(options_.global_particles > 0 ? options_.global_particles
+                                                                     : options_.particles),
+              [this] { return uniform_free_pose(); });
   trusted_ = false;
   bad_streak_ = 0;
   w_slow_ = w_fast_ = 0;
@@ -181,15 +177,14 @@ void Localizer::draw_local(const LocalizerOptions::Pose& pose) {
     throw InputError({.section = "localizer", .key = "init_pose"},
                      "initial position " + where.str() + " is inside an obstacle or wall");
   auto& rng = mrpt::random::getRandomGenerator();
-  auto& particles = pdf_->m_particles;
-  particles.resize(static_cast<std::size_t>(options_.particles));
-  for (auto& p : particles) {
-    p.d = {pose.x + options_.init_sigma_xy * rng.drawGaussian1D_normalized(),
-           pose.y + options_.init_sigma_xy * rng.drawGaussian1D_normalized(),
-           mrpt::math::wrapToPi(pose.theta + options_.init_sigma_theta_deg * kDeg *
-                                                 rng.drawGaussian1D_normalized())};
-    p.log_w = 0;
-  }
+  // Braced: x, y and then the heading drawn, in that order.
+  pdf_->reset(static_cast<std::size_t>(options_.particles), [&] {
+    return mrpt::math::TPose2D{
+        pose.x + options_.init_sigma_xy * rng.drawGaussian1D_normalized(),
+        pose.y + options_.init_sigma_xy * rng.drawGaussian1D_normalized(),
+        mrpt::math::wrapToPi(pose.theta + options_.init_sigma_theta_deg * kDeg *
+                                              rng.drawGaussian1D_normalized())};
+  });
   // Told where it is: a pose that the readings then contradict is a wrong pose to recover from.
   trusted_ = true;
   bad_streak_ = 0;
@@ -198,7 +193,7 @@ void Localizer::draw_local(const LocalizerOptions::Pose& pose) {
 }
 
 void Localizer::renew(int count) {
-  auto& particles = pdf_->m_particles;
+  const auto& particles = pdf_->cloud();
   if (count <= 0 || particles.empty())
     return;
   double mean_w = 0;
@@ -208,9 +203,8 @@ void Localizer::renew(int count) {
   auto& rng = mrpt::random::getRandomGenerator();
   const auto n = static_cast<std::uint32_t>(particles.size());
   for (int j = 0; j < count; ++j) {
-    auto& p = particles[rng.drawUniform32bit() % n];
-    p.d = uniform_free_pose();
-    p.log_w = log_w;
+    const std::size_t index = rng.drawUniform32bit() % n;
+    pdf_->replace(index, uniform_free_pose(), log_w);
   }
   state_.renewed = count;
 }
@@ -253,11 +247,11 @@ const LocalizerState& Localizer::update(const Odometry& odometry,
   // through it with the odometry. When nearly all of it lands off the map, the robot is taken
   // to be blocked: the cloud goes back and is moved by no motion instead. It costs a copy of
   // the particles per update, and a second update in the cycles that are blocked.
-  previous_ = pdf_->m_particles;
+  previous_ = pdf_->cloud();
   filter_step(odometry, readings);
   state_.blocked = motion_blocked();
   if (state_.blocked) {
-    pdf_->m_particles = previous_;
+    pdf_->restore(previous_);
     filter_step({}, readings);
   }
   const SonarMcl::UpdateReport& report = pdf_->last_update();
@@ -292,7 +286,7 @@ void Localizer::refresh_state(bool scored) {
   std::vector<WeightedPose> cloud;
   cloud.reserve(pdf_->size());
   // Resampling leaves every log-weight at 0: no exponential to take then.
-  for (const auto& p : pdf_->m_particles)
+  for (const auto& p : pdf_->cloud())
     cloud.push_back({p.d, p.log_w == 0 ? 1.0 : std::exp(p.log_w)});
   state_.estimate =
       estimate_pose(cloud, {.cluster_radius = options_.cluster_radius,

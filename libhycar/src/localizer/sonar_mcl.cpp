@@ -92,6 +92,20 @@ void SonarMcl::performSubstitution(const std::vector<std::size_t>& indices) {
   std::swap(m_particles, resampled_);
 }
 
+void SonarMcl::reset(std::size_t count, const std::function<mrpt::math::TPose2D()>& draw) {
+  m_particles.resize(count);
+  for (auto& p : m_particles) {
+    p.d = draw();
+    p.log_w = 0;
+  }
+}
+
+void SonarMcl::replace(std::size_t index, const mrpt::math::TPose2D& pose, double log_w) {
+  auto& p = m_particles.at(index);
+  p.d = pose;
+  p.log_w = log_w;
+}
+
 void SonarMcl::set_readings(const std::vector<RangeReading>& readings, bool run_filter,
                             double gamma) {
   pending_ = readings;

@@ -181,19 +181,17 @@ TEST_CASE("localizer: readings score the true pose above displaced ones", "[loca
 
     // The same ordering through the particle filter's weight update, with no motion.
     SonarMcl pdf(model);
-    pdf.m_particles.resize(displaced.size() + 1);
-    pdf.m_particles[0].d = truth;
-    for (std::size_t i = 0; i < displaced.size(); ++i)
-      pdf.m_particles[i + 1].d = displaced[i];
-    for (auto& p : pdf.m_particles)
-      p.log_w = 0;
+    std::size_t next = 0;
+    pdf.reset(displaced.size() + 1, [&] { return next++ == 0 ? truth : displaced[next - 2]; });
     pdf.set_readings(readings, false, 0.99);
     mrpt::bayes::CParticleFilter::TParticleFilterOptions pf;
     pdf.prediction_and_update_pfStandardProposal(nullptr, nullptr, pf);
     REQUIRE(pdf.last_update().mounts.size() == readings.size());
-    for (std::size_t i = 1; i < pdf.m_particles.size(); ++i) {
-      INFO("truth " << pose_text(truth) << ", displaced " << pose_text(pdf.m_particles[i].d));
-      CHECK(pdf.m_particles[i].log_w < pdf.m_particles[0].log_w);
+    const auto& cloud = pdf.cloud();
+    REQUIRE(cloud.size() == displaced.size() + 1);
+    for (std::size_t i = 1; i < cloud.size(); ++i) {
+      INFO("truth " << pose_text(truth) << ", displaced " << pose_text(cloud[i].d));
+      CHECK(cloud[i].log_w < cloud[0].log_w);
     }
   }
 }

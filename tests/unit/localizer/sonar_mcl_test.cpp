@@ -46,14 +46,14 @@ TEST_CASE(
                                });
   SonarMcl mcl(model);
   // Headings all round, some next to +-pi, where the sum with the increment must wrap.
-  mcl.m_particles.resize(200);
-  for (std::size_t i = 0; i < mcl.m_particles.size(); ++i) {
-    const double phi = mrpt::math::wrapToPi(-3.14 + 0.0315 * static_cast<double>(i));
-    mcl.m_particles[i].d = {0.01 * static_cast<double>(i % 17), -0.02 * static_cast<double>(i % 5),
-                            phi};
-    mcl.m_particles[i].log_w = 0;
-  }
-  const auto before = mcl.m_particles;
+  std::size_t made = 0;
+  mcl.reset(200, [&] {
+    const std::size_t k = made++;
+    return mrpt::math::TPose2D{0.01 * static_cast<double>(k % 17),
+                               -0.02 * static_cast<double>(k % 5),
+                               mrpt::math::wrapToPi(-3.14 + 0.0315 * static_cast<double>(k))};
+  });
+  const auto before = mcl.cloud();
 
   mrpt::obs::CActionRobotMovement2D::TMotionModelOptions mm;
   mm.modelSelection = mrpt::obs::CActionRobotMovement2D::mmGaussian;
@@ -82,7 +82,7 @@ TEST_CASE(
     const mrpt::math::TPose3D want =
         (mrpt::poses::CPose3D(mrpt::poses::CPose2D(before[i].d)) + mrpt::poses::CPose3D(increment))
             .asTPose();
-    const auto& got = mcl.m_particles[i].d;
+    const auto& got = mcl.cloud()[i].d;
     const bool same = std::abs(got.x - want.x) < 1e-12 && std::abs(got.y - want.y) < 1e-12 &&
                       std::abs(mrpt::math::wrapToPi(got.phi - want.yaw)) < 1e-12 &&
                       std::abs(got.phi) <= std::numbers::pi;

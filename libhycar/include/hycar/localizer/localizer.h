@@ -103,7 +103,7 @@ class Localizer {
   bool match_fresh_ = true;    // no reading scored since the last (re)initialisation
   double probation_left_ = 0;  // m still to travel localized after a global draw
   double w_slow_ = 0, w_fast_ = 0;
-  decltype(SonarMcl::m_particles) previous_;  // the cloud before this update's motion
+  SonarMcl::Cloud previous_;  // the cloud before this update's motion
 };
 
 }  // namespace hycar::localizer

@@ -2,6 +2,7 @@
 
 #include <mrpt/slam/CMonteCarloLocalization2D.h>
 
+#include <functional>
 #include <vector>
 
 #include "hycar/localizer/observation_model.h"
@@ -39,6 +40,18 @@ class SonarMcl : public mrpt::slam::CMonteCarloLocalization2D {
     std::size_t off_map = 0;
   };
   void report_mean_likelihood(bool on) { want_mean_likelihood_ = on; }
+
+  // The cloud, which MRPT's base keeps in its public m_particles. Outside this class it is read
+  // through cloud() and changed only through the three calls below, so that the scratch kept
+  // for it here never meets a cloud changed behind its back.
+  using Cloud = decltype(mrpt::slam::CMonteCarloLocalization2D::m_particles);
+  const Cloud& cloud() const { return m_particles; }
+  // A new cloud of `count` particles at the poses `draw` returns, in turn, equally weighted.
+  void reset(std::size_t count, const std::function<mrpt::math::TPose2D()>& draw);
+  // Particle `index` moved to `pose`, with log-weight `log_w`.
+  void replace(std::size_t index, const mrpt::math::TPose2D& pose, double log_w);
+  // A cloud taken with cloud() put back as it was.
+  void restore(const Cloud& cloud) { m_particles = cloud; }
   const UpdateReport& last_update() const { return report_; }
 
   // MRPT's CRTP base reaches the particles through a dynamic_cast on every access, in the
