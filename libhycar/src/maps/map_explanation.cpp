@@ -4,6 +4,7 @@
 #include <set>
 
 #include "hycar/maps/environment.h"
+#include "hycar/maps/wall_style.h"
 
 namespace hycar::maps {
 namespace {
@@ -37,6 +38,22 @@ std::string wall_style_line(const DxfDrawing& d, const DxfOptions& o) {
       s += " on " + centre;
   }
   return s;
+}
+
+// Per wall layer, the style it was read in and the evidence for it, so that a user whose
+// single-line layer was taken for double lines (or the reverse) sees why and what to set.
+std::vector<std::string> layer_style_lines(const PolygonMap& polygons, const DxfOptions& o) {
+  std::vector<std::string> lines;
+  for (const LayerWallStyle& s : polygons.wall_styles()) {
+    lines.push_back(format(
+        "  layer %s: %s lines, %zu segments, %.0f %% of their length paired "
+        "within %.3g m (%s)",
+        s.layer.c_str(), name_of(s.style).c_str(), s.segments, 100 * s.paired_fraction,
+        o.max_wall_thickness,
+        o.wall_style == WallStyle::Auto ? "wall_style = auto: double when at least half is paired"
+                                        : "set by [dxf] wall_style"));
+  }
+  return lines;
 }
 
 std::string rooms_line(const Environment& env) {
@@ -85,6 +102,8 @@ std::vector<std::string> explain(const Environment& env, const MapsConfig& confi
   for (const LayerRole& r : d.layer_roles)
     lines.push_back("  layer " + r.describe());
   lines.push_back(wall_style_line(d, config.dxf));
+  for (auto& line : layer_style_lines(env.polygons, config.dxf))
+    lines.push_back(std::move(line));
   lines.push_back(rooms_line(env));
   return lines;
 }

@@ -713,6 +713,8 @@ TEST_CASE("cli: inferred layer roles are printed, explained and written into con
   REQUIRE(again.exit_code == 0);
   CHECK_THAT(again.out, Contains("units: metres ($INSUNITS 6)") &&
                             Contains("  layer Wand: walls (pattern Wand); ") &&
+                            Contains("  layer Wand: double lines, 36 segments, 96 % of their "
+                                     "length paired within 0.35 m") &&
                             Contains("topology: 3 rooms in 3 regions, 3 door portals"));
   CHECK_THAT(again.out, !Contains("inferred"));
 }
