@@ -52,7 +52,7 @@ TEST_CASE("reproduce: the plan holds every experiment, and its jobs are hycar co
 }
 
 TEST_CASE(
-    "reproduce --quick: every experiment's report, with paper, measured, target and pass; "
+    "reproduce --quick: every experiment's report, with paper, measured, target and pass, "
     "a second call resumes and writes the same",
     "[reproduce]") {
   hycar::test::TempDir dir;

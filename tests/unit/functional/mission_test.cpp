@@ -5,7 +5,7 @@
 using hycar::functional::MissionOptions;
 using hycar::functional::MissionOrder;
 
-TEST_CASE("mission: a tour keeps its goals in every run; one_per_run deals them out",
+TEST_CASE("mission: a tour keeps its goals in every run, one_per_run deals them out",
           "[functional]") {
   MissionOptions m;
   m.goals = {"Room 1", "0.5 0.5", "Room 3"};

@@ -111,7 +111,7 @@ TEST_CASE("plan monitor: an overlay obstacle on the plan ahead blocks it, one be
   CHECK_FALSE(m.update({2.00, 2.23, 3.14}, overlay.get(), 5).blocked);
 }
 
-TEST_CASE("plan monitor: no progress for stall_s is a stall; progress resets the clock",
+TEST_CASE("plan monitor: no progress for stall_s is a stall, progress resets the clock",
           "[functional]") {
   PlanMonitorOptions o;
   o.stall_s = 5;

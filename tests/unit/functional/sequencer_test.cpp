@@ -68,7 +68,7 @@ TEST_CASE("sequencer: told its pose, it asks for a plan on its first step", "[fu
         std::vector<BehaviourKind>{BehaviourKind::Stop});
 }
 
-TEST_CASE("sequencer: a plan found starts following; none, tried again, gives the goal up",
+TEST_CASE("sequencer: a plan found starts following, none, tried again, gives the goal up",
           "[functional]") {
   Sequencer s(options(), 2, true);
   into_following(s);

@@ -75,7 +75,7 @@ TEST_CASE("a dead sonar reads max range, only in its window and only itself",
   CHECK(after[1].range == 0.5);
 }
 
-TEST_CASE("a stuck sonar reads its value; every sensor with sensor = all", "[simulator][fault]") {
+TEST_CASE("a stuck sonar reads its value, every sensor with sensor = all", "[simulator][fault]") {
   const auto sensors = three_sonars();
   FaultInjector inj(faults_of("[fault.s]\ntype = stuck_sonar\nsensor = all\nvalue = 0.3\nstart_s "
                               "= 0\nduration_s = 1\n",
@@ -116,7 +116,7 @@ TEST_CASE("spikes replace about `probability` of the readings, the same for the 
   CHECK(differs > 0);
 }
 
-TEST_CASE("encoder dropout zeroes the odometry; slip and spinning change only the true motion",
+TEST_CASE("encoder dropout zeroes the odometry, slip and spinning change only the true motion",
           "[simulator][fault]") {
   const auto sensors = three_sonars();
   FaultInjector inj(faults_of("[fault.e]\ntype = encoder_dropout\nstart_s = 1\nduration_s = 1\n"

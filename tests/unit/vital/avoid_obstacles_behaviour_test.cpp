@@ -135,7 +135,7 @@ SensorFrame all_open(const RobotModel& robot) {
 
 }  // namespace
 
-TEST_CASE("avoid obstacles: nothing near, nothing to say; a wall close by engages it", "[vital]") {
+TEST_CASE("avoid obstacles: nothing near, nothing to say, a wall close by engages it", "[vital]") {
   const RobotModel robot = car();
   AvoidObstaclesBehaviour avoid({}, robot);
   const vital::VitalContext context{robot, {0.1, 0}, TPose2D{0, 0, 0}, TPoint2D{1, 0}};

@@ -61,7 +61,7 @@ TEST_CASE("footprint sweep: the nearest safe command keeps the speed and as much
 }
 
 TEST_CASE(
-    "footprint sweep: echoes beyond the margin do not count; a differential robot turning "
+    "footprint sweep: echoes beyond the margin do not count, a differential robot turning "
     "on the spot swings its corners",
     "[vital]") {
   RobotModel robot = hycar::test::ring_robot();

@@ -84,7 +84,7 @@ TEST_CASE("move to target: nothing to do without an estimate or a target, or onc
   CHECK_FALSE(move.propose({}, {robot, {}, TPose2D{0, 0, 0}, TPoint2D{0.01, 0}}).engaged);
 }
 
-TEST_CASE("move to target: straight ahead goes straight; to the left turns left", "[vital]") {
+TEST_CASE("move to target: straight ahead goes straight, to the left turns left", "[vital]") {
   for (const Drive d : {Drive::Ackermann, Drive::Differential}) {
     const RobotModel robot = robot_with(d);
     MoveToTargetBehaviour move({});

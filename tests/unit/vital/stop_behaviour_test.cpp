@@ -49,7 +49,7 @@ TEST_CASE("stop: the robot halts before a wall ahead, and only then", "[vital]")
   CHECK(stop.propose(wall_at(robot, 0.065), forward).engaged);  // 2.5 cm left
 }
 
-TEST_CASE("stop: what is behind forbids reversing only; walls both ways forbid any motion",
+TEST_CASE("stop: what is behind forbids reversing only, walls both ways forbid any motion",
           "[vital]") {
   const RobotModel robot = hycar::test::ring_robot();
   StopBehaviour stop({.safety_distance = 0.03});
