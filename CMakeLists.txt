@@ -14,11 +14,31 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 add_compile_options(-Wall -Wextra)
 
 # Sanitizer builds: -DHYCAR_SANITIZE=thread runs the multithreaded tests under ThreadSanitizer,
-# -DHYCAR_SANITIZE=address,undefined the rest. MRPT and OpenCV stay uninstrumented.
+# -DHYCAR_SANITIZE=address,undefined the rest. MRPT and OpenCV stay uninstrumented. At -O1 and
+# with line tables only, which is all a report's stack needs: full debug information and -O3
+# doubled the compile time of the CGAL files, and CI builds two such trees (tools/ci-sanitizers.sh,
+# where clang compiles them in half the time gcc takes).
 set(HYCAR_SANITIZE "" CACHE STRING "sanitizers to build with (thread, or address,undefined)")
 if(HYCAR_SANITIZE)
-  add_compile_options(-fsanitize=${HYCAR_SANITIZE} -fno-omit-frame-pointer -g)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    set(hycar_line_tables -gline-tables-only)
+  else()
+    set(hycar_line_tables -g1)
+  endif()
+  add_compile_options(-fsanitize=${HYCAR_SANITIZE} -fno-omit-frame-pointer -O1 ${hycar_line_tables})
   add_link_options(-fsanitize=${HYCAR_SANITIZE})
+  if(HYCAR_SANITIZE MATCHES "undefined")
+    # Without UBSan's vptr check: CGAL's arrangement handles cast list nodes to the derived face
+    # and halfedge types, which it reports on every drawing, in CGAL and in our calls through them.
+    add_compile_options(-fno-sanitize=vptr)
+    add_link_options(-fno-sanitize=vptr)
+  endif()
+  if(HYCAR_SANITIZE MATCHES "address")
+    # Every executable and plug-in gets allocation functions that throw std::bad_alloc as the
+    # standard says (tests/sanitize/throwing_new.cpp): the memory cap's refusals depend on it.
+    add_library(hycar_throwing_new OBJECT tests/sanitize/throwing_new.cpp)
+    link_libraries(hycar_throwing_new)
+  endif()
 endif()
 
 # Before CGAL, whose CMake files declare BUILD_TESTING with a default of OFF.

@@ -15,6 +15,22 @@ target_compile_definitions(hycar_tests PRIVATE
 include(Catch)
 catch_discover_tests(hycar_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
+# The multithreaded tests alone (the blackboard and the controller's schedulers and modules),
+# for a ThreadSanitizer tree (tools/ci-sanitizers.sh), which then need not compile and link the
+# other hundred test files and the command-line tools. Not a ctest entry: hycar_tests holds them.
+file(GLOB thread_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/blackboard/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/unit/controller/*.cpp)
+add_executable(hycar_thread_tests EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/unit/main.cpp
+               ${thread_sources})
+target_link_libraries(hycar_thread_tests PRIVATE hycar hycar_experiment simrob3d Catch2::Catch2
+                      ${OpenCV_LIBS} Threads::Threads)
+target_include_directories(hycar_thread_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+target_compile_definitions(hycar_thread_tests PRIVATE
+  HYCAR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  HYCAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  HYCAR_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
+add_dependencies(hycar_thread_tests hycar_controller)
+
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
 add_executable(hycar_bench ${bench_sources})
 target_link_libraries(hycar_bench PRIVATE hycar hycar_experiment simrob3d Catch2::Catch2)

@@ -15,6 +15,9 @@ packages=(
   mrpt-apps
   # assimp's own test models: the [bounded] tests import its valid and invalid ones.
   assimp-testmodels
+  # The sanitizer trees of CI (tools/ci-sanitizers.sh) and the fuzz targets: clang and its
+  # sanitizer and libFuzzer runtimes, which --no-install-recommends would leave out.
+  clang libclang-rt-14-dev
 )
 
 missing=()

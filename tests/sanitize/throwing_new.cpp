@@ -1,0 +1,143 @@
+// The global allocation functions of an AddressSanitizer build, on malloc, throwing
+// std::bad_alloc where the C++ standard says they do. ASan's own operator new reports a request
+// it cannot meet as an out-of-memory crash even with allocator_may_return_null; and in a child
+// whose address space the memory cap bounds (read_within_memory_cap), that report itself needs
+// memory and hangs in the symbolizer. Here a failed malloc (null, with allocator_may_return_null=1)
+// becomes std::bad_alloc, which the readers under the cap turn into the cap's refusal, as in a
+// build without ASan.
+//
+// HYCAR_NEW_HEAP_CAP_MIB (0: none) also refuses a request that would take the live heap past it:
+// the fuzz targets read without the cap's child process (one fork per input is too slow), and
+// model RLIMIT_AS, a cap on the sum rather than on one request, so that a file asking for a
+// billion small objects is refused there as it is under the cap. They use 256 MiB, a quarter of
+// the readers' default cap, because every input that hits it first fills it, and under ASan
+// 1 GiB took the rawlog target down to 5 exec/s and near libFuzzer's 2 GiB RSS limit.
+//
+// The cost: ASan no longer tells new/delete from malloc/free, so a mismatch between them goes
+// unreported; heap overflows, use after free and leaks are still found.
+#include <sanitizer/allocator_interface.h>
+
+#include <cstdlib>
+#include <new>
+
+namespace {
+
+#ifndef HYCAR_NEW_HEAP_CAP_MIB
+#define HYCAR_NEW_HEAP_CAP_MIB 0
+#endif
+constexpr std::size_t kCapBytes = std::size_t{HYCAR_NEW_HEAP_CAP_MIB} * 1024 * 1024;
+
+bool over_cap(std::size_t size) {
+  return kCapBytes > 0 &&
+         (size > kCapBytes || __sanitizer_get_current_allocated_bytes() > kCapBytes - size);
+}
+
+// The standard's loop: while the request cannot be met, call the new-handler if there is one
+// (read_within_memory_cap's notes that the cap was hit, then throws), else throw.
+template <typename Try>
+void* allocate_with(const Try& attempt) {
+  while (true) {
+    if (void* p = attempt())
+      return p;
+    const std::new_handler handler = std::get_new_handler();
+    if (!handler)
+      throw std::bad_alloc();
+    handler();
+  }
+}
+
+void* allocate(std::size_t size) {
+  return allocate_with(
+      [size]() -> void* { return over_cap(size) ? nullptr : std::malloc(size == 0 ? 1 : size); });
+}
+
+void* allocate(std::size_t size, std::align_val_t align) {
+  const auto a = static_cast<std::size_t>(align);
+  return allocate_with([size, a]() -> void* {
+    void* p = nullptr;
+    if (over_cap(size) ||
+        ::posix_memalign(&p, a < sizeof(void*) ? sizeof(void*) : a, size == 0 ? 1 : size) != 0)
+      return nullptr;
+    return p;
+  });
+}
+
+}  // namespace
+
+void* operator new(std::size_t size) {
+  return allocate(size);
+}
+void* operator new[](std::size_t size) {
+  return allocate(size);
+}
+void* operator new(std::size_t size, std::align_val_t align) {
+  return allocate(size, align);
+}
+void* operator new[](std::size_t size, std::align_val_t align) {
+  return allocate(size, align);
+}
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  try {
+    return allocate(size);
+  } catch (const std::bad_alloc&) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
+  try {
+    return allocate(size);
+  } catch (const std::bad_alloc&) {
+    return nullptr;
+  }
+}
+void* operator new(std::size_t size, std::align_val_t align, const std::nothrow_t&) noexcept {
+  try {
+    return allocate(size, align);
+  } catch (const std::bad_alloc&) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t size, std::align_val_t align, const std::nothrow_t&) noexcept {
+  try {
+    return allocate(size, align);
+  } catch (const std::bad_alloc&) {
+    return nullptr;
+  }
+}
+
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, const std::nothrow_t&) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, const std::nothrow_t&) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept {
+  std::free(p);
+}
