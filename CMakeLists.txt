@@ -21,6 +21,24 @@ if(HYCAR_SANITIZE)
   add_link_options(-fsanitize=${HYCAR_SANITIZE})
 endif()
 
+# Fuzzing: -DHYCAR_FUZZ=ON builds the library for libFuzzer, with ASan and UBSan, and one fuzz
+# target per file reader in tests/fuzz/ (tools/fuzz.sh runs them). MRPT, assimp and CGAL stay
+# uninstrumented: the fuzzer's coverage is HyCAR's, and their bugs show where our code hands
+# them bytes.
+option(HYCAR_FUZZ "libFuzzer targets for the file readers (clang only)" OFF)
+if(HYCAR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HYCAR_FUZZ needs clang, for libFuzzer; this is ${CMAKE_CXX_COMPILER_ID} "
+                        "(configure a fresh build directory with CC=clang CXX=clang++)")
+  endif()
+  if(HYCAR_SANITIZE)
+    message(FATAL_ERROR "HYCAR_FUZZ brings its own sanitizers (address,undefined); "
+                        "leave HYCAR_SANITIZE empty")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Before CGAL, whose CMake files declare BUILD_TESTING with a default of OFF.
 include(CTest)
 
@@ -50,4 +68,7 @@ add_subdirectory(tools)
 
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+if(HYCAR_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -187,7 +187,10 @@ BatchValues read_batch_values(const fs::path& out, int runs,
 void write_batch_summary(const BatchSummaryInput& batch, const fs::path& out) {
   // The summary reads every finished run back, in run order, so it does not depend on which
   // worker, or which shard, finished first.
-  const auto [values, finished] = read_batch_values(out, batch.runs, batch.failed);
+  // Named, not a structured binding: the lambdas below capture them, which clang 14 refuses.
+  const BatchValues read = read_batch_values(out, batch.runs, batch.failed);
+  const auto& values = read.values;
+  const int finished = read.finished;
   nlohmann::json failed = nlohmann::json::array();
   for (const auto& [run, error] : batch.failed)
     failed.push_back({{"run", run}, {"error", error}});

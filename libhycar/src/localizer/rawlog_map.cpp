@@ -80,19 +80,29 @@ mrpt::maps::COccupancyGridMap2D grid_from_simplemap(const fs::path& file,
   return built;
 }
 
-// The grid of a .gridmap or .simplemap, read in a child process under [grid] max_memory_mib (see
-// read_within_memory_cap), which hands it over in MRPT's own serialisation.
+// The grid of a .gridmap or .simplemap, read in this process.
+mrpt::maps::COccupancyGridMap2D read_grid(const fs::path& file, const std::string& format,
+                                          const maps::GridOptions& grid,
+                                          const RawlogOptions& options) {
+  mrpt::maps::COccupancyGridMap2D read;
+  if (format == "gridmap")
+    read_mrpt(file, "an MRPT occupancy grid (COccupancyGridMap2D)", read);
+  else
+    read = grid_from_simplemap(file, grid, options);
+  return read;
+}
+
+hycar::MemoryCap grid_cap(const maps::GridOptions& grid) {
+  return {.mib = static_cast<double>(grid.max_memory_mib), .setting = "[grid] max_memory_mib"};
+}
+
+// The same in a child process under [grid] max_memory_mib (see read_within_memory_cap), which
+// hands it over in MRPT's own serialisation.
 mrpt::maps::COccupancyGridMap2D bounded_grid(const fs::path& file, const std::string& format,
                                              const maps::GridOptions& grid,
                                              const RawlogOptions& options) {
-  const hycar::MemoryCap cap{.mib = static_cast<double>(grid.max_memory_mib),
-                             .setting = "[grid] max_memory_mib"};
-  const std::string bytes = read_within_memory_cap(file, cap, [&] {
-    mrpt::maps::COccupancyGridMap2D read;
-    if (format == "gridmap")
-      read_mrpt(file, "an MRPT occupancy grid (COccupancyGridMap2D)", read);
-    else
-      read = grid_from_simplemap(file, grid, options);
+  const std::string bytes = read_within_memory_cap(file, grid_cap(grid), [&] {
+    const mrpt::maps::COccupancyGridMap2D read = read_grid(file, format, grid, options);
     mrpt::io::CMemoryStream out;
     mrpt::serialization::archiveFrom(out) << read;
     return std::string(static_cast<const char*>(out.getRawBufferData()),
@@ -102,35 +112,46 @@ mrpt::maps::COccupancyGridMap2D bounded_grid(const fs::path& file, const std::st
   in.assignMemoryNotOwn(bytes.data(), bytes.size());
   mrpt::maps::COccupancyGridMap2D read;
   mrpt::serialization::archiveFrom(in) >> read;
-  // HyCAR's grid takes more per cell than MRPT's; it must fit the same cap.
+  return read;
+}
+
+// HyCAR's grid of an MRPT one, which takes more per cell and must fit the same cap.
+RawlogMap from_mrpt(const fs::path& file, const std::string& format,
+                    const mrpt::maps::COccupancyGridMap2D& read, const maps::GridOptions& grid) {
   const double mib = static_cast<double>(read.getSizeX()) * static_cast<double>(read.getSizeY()) *
                      static_cast<double>(maps::GridMap::bytes_per_cell()) / (1024.0 * 1024.0);
-  if (mib > cap.mib) {
-    throw InputError({.file = file.string()},
-                     "the grid is " + std::to_string(read.getSizeX()) + "x" +
-                         std::to_string(read.getSizeY()) + " cells and needs " +
-                         std::to_string(static_cast<long long>(std::ceil(mib))) +
-                         " MiB, more than the memory cap of " +
-                         std::to_string(grid.max_memory_mib) + " MiB set by " + cap.setting);
+  if (mib > grid.max_memory_mib) {
+    throw InputError(
+        {.file = file.string()},
+        "the grid is " + std::to_string(read.getSizeX()) + "x" + std::to_string(read.getSizeY()) +
+            " cells and needs " + std::to_string(static_cast<long long>(std::ceil(mib))) +
+            " MiB, more than the memory cap of " + std::to_string(grid.max_memory_mib) +
+            " MiB set by " + grid_cap(grid).setting);
   }
-  return read;
+  RawlogMap map;
+  map.format = format;
+  map.grid = maps::GridMap::from_mrpt(read, grid.robot_radius);
+  if (map.grid.free_cell_count() == 0)
+    throw InputError({.file = file.string()}, "the map has no free cell");
+  return map;
 }
 
 }  // namespace
 
 RawlogMap load_rawlog_map(const fs::path& file, const maps::MapsConfig& maps,
                           const RawlogOptions& options) {
-  RawlogMap map;
-  map.format = format_of(file);
-  if (map.format == "dxf") {
-    map.grid = maps::Environment::build(file, maps, false).grid;
-    return map;
-  }
-  map.grid = maps::GridMap::from_mrpt(bounded_grid(file, map.format, maps.grid, options),
-                                      maps.grid.robot_radius);
-  if (map.grid.free_cell_count() == 0)
-    throw InputError({.file = file.string()}, "the map has no free cell");
-  return map;
+  const std::string format = format_of(file);
+  if (format == "dxf")
+    return {.format = format, .grid = maps::Environment::build(file, maps, false).grid};
+  return from_mrpt(file, format, bounded_grid(file, format, maps.grid, options), maps.grid);
+}
+
+RawlogMap load_rawlog_map_unbounded(const fs::path& file, const maps::MapsConfig& maps,
+                                    const RawlogOptions& options) {
+  const std::string format = format_of(file);
+  if (format == "dxf")
+    return {.format = format, .grid = maps::Environment::build(file, maps, false).grid};
+  return from_mrpt(file, format, read_grid(file, format, maps.grid, options), maps.grid);
 }
 
 }  // namespace hycar::localizer

@@ -28,4 +28,10 @@ struct RawlogMap {
 RawlogMap load_rawlog_map(const std::filesystem::path& file, const maps::MapsConfig& maps,
                           const RawlogOptions& options);
 
+// The same with the MRPT formats read in this process, with no cap on their memory (the grid's
+// own size is still checked against [grid] max_memory_mib): for callers that bound it themselves
+// (a fuzzer's own RSS limit).
+RawlogMap load_rawlog_map_unbounded(const std::filesystem::path& file, const maps::MapsConfig& maps,
+                                    const RawlogOptions& options);
+
 }  // namespace hycar::localizer

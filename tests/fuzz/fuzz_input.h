@@ -1,0 +1,59 @@
+#pragma once
+
+// What the fuzz targets share: the input as a file, since every reader takes a path, and the
+// refusals that are a reader's correct answer to bad bytes rather than findings.
+
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <new>
+#include <string>
+
+#include "hycar/core/input_error.h"
+
+namespace hycar::fuzz {
+
+// A directory of this process's own under the temp dir (tools/fuzz.sh points TMPDIR at
+// /dev/shm, so that writing each input costs no disk), removed when the process ends.
+inline const std::filesystem::path& scratch_dir() {
+  struct Dir {
+    std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("hycar-fuzz-" + std::to_string(::getpid()));
+    Dir() { std::filesystem::create_directories(path); }
+    ~Dir() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  };
+  static const Dir dir;
+  return dir.path;
+}
+
+// Writes `size` bytes to scratch_dir()/name, whose extension is what the reader chooses by.
+inline std::filesystem::path input_file(const std::string& name, const std::uint8_t* data,
+                                        std::size_t size) {
+  const std::filesystem::path file = scratch_dir() / name;
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  return file;
+}
+
+// Runs `read` on an input. An InputError is the reader refusing it. A std::bad_alloc is the
+// memory cap refusing it: the targets call the readers without the fork of
+// read_within_memory_cap (a fork per input would cost most of the fuzzer's time), and the
+// allocation that fails here under ASan's max_allocation_size_mb fails there under RLIMIT_AS,
+// which read_within_memory_cap reports as over the cap. Every other exception escapes, and
+// libFuzzer reports it: the readers promise InputError for bad input.
+template <class Read>
+void expect_result_or_refusal(Read&& read) {
+  try {
+    read();
+  } catch (const InputError&) {
+  } catch (const std::bad_alloc&) {
+  }
+}
+
+}  // namespace hycar::fuzz

@@ -1,0 +1,108 @@
+#!/usr/bin/env bash
+# tools/fuzz.sh TARGET SECONDS: runs one libFuzzer target of tests/fuzz/ (fuzz_dxf, fuzz_ini,
+# fuzz_model, fuzz_rawlog, fuzz_grid) for SECONDS on core 1, after configuring and building
+# build-fuzz (clang, -DHYCAR_FUZZ=ON) if needed, and prints its executions per second and the
+# coverage reached. The corpus grows in build-fuzz/corpus/TARGET, outside git; the seeds are
+# the matching files of tests/data (and config/, maps/, assimp's test models) each time. A
+# finding stops the run with its input in build-fuzz/findings/TARGET/ and exit status 1.
+#
+# Memory: the targets call the readers without the capped fork (see tests/fuzz/fuzz_input.h),
+# so ASan refuses any single allocation over 512 MiB (allocator_may_return_null, the
+# std::bad_alloc the cap would have caused), and libFuzzer reports a process past 2 GiB.
+set -euo pipefail
+
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${HYCAR_FUZZ_BUILD:-$root/build-fuzz}
+targets="fuzz_dxf fuzz_ini fuzz_model fuzz_rawlog fuzz_grid"
+if [ $# -ne 2 ] || [[ " $targets " != *" $1 "* ]] || ! [[ $2 =~ ^[0-9]+$ ]]; then
+  echo "usage: tools/fuzz.sh TARGET SECONDS   (TARGET: $targets)" >&2
+  exit 2
+fi
+target=$1
+seconds=$2
+on_core1() { taskset -c 1 nice -n 5 "$@"; }
+
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$(dirname "$root")}
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  CC=clang CXX=clang++ on_core1 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DHYCAR_FUZZ=ON -DBUILD_TESTING=OFF \
+    -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache >/dev/null
+fi
+on_core1 cmake --build "$build" -j1 --target "$target" fuzz_seeds >/dev/null
+
+# Seeds, made afresh: libFuzzer reads them with the corpus and adds to the corpus only.
+seeds=$build/seeds/$target
+corpus=$build/corpus/$target
+findings=$build/findings/$target
+rm -rf "$seeds"
+mkdir -p "$seeds" "$corpus" "$findings" "$build/logs"
+# Files of these extensions under the given directories, except those of more than 64 KiB:
+# every exec would pay for the size, and the small ones reach the same code.
+seed_files() {
+  local dirs=$1
+  shift
+  local names=()
+  for ext in "$@"; do names+=(-o -iname "*.$ext"); done
+  # shellcheck disable=SC2086
+  find $dirs -type f -size -65k \( -false "${names[@]}" \) 2>/dev/null
+}
+copy_seeds() {
+  local n=0
+  while read -r f; do
+    cp "$f" "$seeds/$n-$(basename "$f")"
+    n=$((n + 1))
+  done
+}
+synthetic=$build/seeds/synthetic
+on_core1 "$build/bin/fuzz_seeds" "$synthetic"
+case $target in
+  fuzz_dxf) seed_files "$root/tests/data $root/maps" dxf | copy_seeds ;;
+  fuzz_ini) seed_files "$root/tests/data $root/config" ini | copy_seeds ;;
+  fuzz_model)
+    # fuzz_model reads its first byte as the extension (the order of kExtensions there).
+    exts=(obj stl dae off ply 3ds ase ac nff x lwo irr)
+    n=0
+    for i in "${!exts[@]}"; do
+      while read -r f; do
+        { printf "\\x$(printf %02x "$i")"; cat "$f"; } >"$seeds/$n-$(basename "$f")"
+        n=$((n + 1))
+      done < <(seed_files "$root/tests/data $root/maps /usr/share/assimp-testmodels \
+                           /usr/share/assimp/models" "${exts[$i]}")
+    done
+    ;;
+  fuzz_rawlog | fuzz_grid)
+    if [ $target = fuzz_rawlog ]; then exts=(rawlog rawlog.gz); else
+      exts=(gridmap gridmap.gz simplemap simplemap.gz); fi
+    while read -r f; do
+      case $f in
+        *.gz) gzip -dc "$f" >"$seeds/$(basename "$f" .gz)-$RANDOM" ;;
+        *) cp "$f" "$seeds/$(basename "$f")-$RANDOM" ;;
+      esac
+    done < <(seed_files "$root/tests/data $synthetic" "${exts[@]}")
+    ;;
+esac
+echo "$target: $(ls "$seeds" | wc -l) seeds, $(ls "$corpus" | wc -l) inputs in $corpus"
+
+export TMPDIR=/dev/shm
+export ASAN_OPTIONS=allocator_may_return_null=1:max_allocation_size_mb=512:detect_leaks=1
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:suppressions=$root/tests/fuzz/ubsan.supp
+log=$build/logs/$target.log
+status=0
+on_core1 "$build/bin/$target" "$corpus" "$seeds" -max_total_time="$seconds" -timeout=10 \
+  -rss_limit_mb=2048 -malloc_limit_mb=2048 -print_final_stats=1 \
+  -artifact_prefix="$findings/" >"$log" 2>&1 || status=$?
+
+# libFuzzer's last status line holds the coverage; its final stats the executions per second.
+cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
+ft=$(grep -o 'ft: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
+runs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | cut -d' ' -f2)
+rate=$(grep -o 'stat::average_exec_per_sec: [0-9]*' "$log" | cut -d' ' -f2)
+rss=$(grep -o 'stat::peak_rss_mb: [0-9]*' "$log" | cut -d' ' -f2)
+echo "$target: ${runs:-?} runs in ${seconds} s, ${rate:-?} exec/s, cov: ${cov:-?}, ft: ${ft:-?}," \
+  "corpus $(ls "$corpus" | wc -l), peak RSS ${rss:-?} MB (log: $log)"
+if [ $status -ne 0 ]; then
+  echo "$target: FINDING (libFuzzer exit $status):" >&2
+  grep -E '^(==[0-9]+==ERROR|SUMMARY|.*runtime error|.*uncaught exception|.*Test unit written)' \
+    "$log" | head -5 >&2
+  exit 1
+fi
