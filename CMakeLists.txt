@@ -35,8 +35,11 @@ if(HYCAR_FUZZ)
     message(FATAL_ERROR "HYCAR_FUZZ brings its own sanitizers (address,undefined); "
                         "leave HYCAR_SANITIZE empty")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # Without UBSan's vptr check: CGAL's arrangement handles cast list nodes to the derived face
+  # and halfedge types, which it reports on every drawing, in CGAL and in our calls through them.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
 # Before CGAL, whose CMake files declare BUILD_TESTING with a default of OFF.

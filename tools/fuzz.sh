@@ -85,20 +85,25 @@ echo "$target: $(ls "$seeds" | wc -l) seeds, $(ls "$corpus" | wc -l) inputs in $
 
 export TMPDIR=/dev/shm
 export ASAN_OPTIONS=allocator_may_return_null=1:max_allocation_size_mb=512:detect_leaks=1
-export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:suppressions=$root/tests/fuzz/ubsan.supp
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+export LSAN_OPTIONS=suppressions=$root/tests/fuzz/lsan.supp
 log=$build/logs/$target.log
 status=0
-on_core1 "$build/bin/$target" "$corpus" "$seeds" -max_total_time="$seconds" -timeout=10 \
-  -rss_limit_mb=2048 -malloc_limit_mb=2048 -print_final_stats=1 \
-  -artifact_prefix="$findings/" >"$log" 2>&1 || status=$?
+# /usr/bin/time's CPU seconds say whether the run had its core to itself.
+on_core1 /usr/bin/time -f '%U %S' -o "$log.time" "$build/bin/$target" "$corpus" "$seeds" \
+  -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
+  -print_final_stats=1 -artifact_prefix="$findings/" >"$log" 2>&1 || status=$?
 
 # libFuzzer's last status line holds the coverage; its final stats the executions per second.
-cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
-ft=$(grep -o 'ft: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
-runs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | cut -d' ' -f2)
-rate=$(grep -o 'stat::average_exec_per_sec: [0-9]*' "$log" | cut -d' ' -f2)
-rss=$(grep -o 'stat::peak_rss_mb: [0-9]*' "$log" | cut -d' ' -f2)
-echo "$target: ${runs:-?} runs in ${seconds} s, ${rate:-?} exec/s, cov: ${cov:-?}, ft: ${ft:-?}," \
+last() { grep -o "$1 *[0-9]*" "$log" | tail -1 | grep -o '[0-9]*$' || true; }
+cov=$(last 'cov:')
+ft=$(last 'ft:')
+runs=$(last 'stat::number_of_executed_units:')
+rate=$(last 'stat::average_exec_per_sec:')
+rss=$(last 'stat::peak_rss_mb:')
+cpu=$(awk 'NF == 2 { printf "%.0f", $1 + $2 }' "$log.time" 2>/dev/null || true)
+echo "$target: ${runs:-?} runs in ${seconds} s (${cpu:-?} CPU s), ${rate:-?} exec/s," \
+  "cov: ${cov:-?}, ft: ${ft:-?}," \
   "corpus $(ls "$corpus" | wc -l), peak RSS ${rss:-?} MB (log: $log)"
 if [ $status -ne 0 ]; then
   echo "$target: FINDING (libFuzzer exit $status):" >&2

@@ -1,7 +1,7 @@
 # One libFuzzer executable per file reader (-DHYCAR_FUZZ=ON; tools/fuzz.sh runs them), and the
 # tool that writes the seed files tests/data lacks: small MRPT rawlogs, grids and simple maps.
 foreach(target dxf ini model rawlog grid)
-  add_executable(fuzz_${target} fuzz_${target}.cpp)
+  add_executable(fuzz_${target} fuzz_${target}.cpp throwing_new.cpp)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
 target_link_libraries(fuzz_dxf PRIVATE hycar)

@@ -5,11 +5,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <mrpt/core/aligned_allocator.h>
 #include <nlohmann/json.hpp>
 
 #include <cerrno>
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <new>
@@ -106,6 +108,7 @@ InputError error_from_json(const std::string& text) {
   const rlimit limit{allowed, allowed};
   if (::setrlimit(RLIMIT_AS, &limit) != 0)
     ::_exit(1);
+  allocation_failed = false;  // a failure of the parent's, outside any cap, is not this read's
   std::set_new_handler(note_failed_allocation);
   Answer answer = Answer::Failure;
   std::string payload;
@@ -204,3 +207,24 @@ std::string read_within_memory_cap(const std::filesystem::path& file, const Memo
 }
 
 }  // namespace hycar
+
+// MRPT allocates its scans and matrices through mrpt::aligned_malloc, which passes a null from
+// aligned_alloc on unchecked: a rawlog that declares a 6 GB scan in a few bytes, refused by the
+// cap, crashed the reader on the null instead, and was refused as a crash, not as the cap. The
+// dynamic linker binds MRPT's calls to this definition, since the executable's symbols come
+// first, and it fails as operator new does under the cap (note_failed_allocation). It is the same call otherwise, so
+// it costs nothing.
+namespace mrpt {
+void* aligned_malloc(size_t size, size_t alignment) {
+  // As MRPT's own: aligned_alloc wants a multiple of the alignment.
+  if (alignment != 0 && size % alignment != 0)
+    size = (size / alignment + 1) * alignment;
+  void* p = std::aligned_alloc(alignment, size);
+  if (!p && size != 0) {
+    // MRPT wraps the exception in one of its own; the flag tells the cap what happened.
+    hycar::allocation_failed = true;
+    throw std::bad_alloc();
+  }
+  return p;
+}
+}  // namespace mrpt

@@ -4,11 +4,17 @@
 #include <mrpt/io/CMemoryStream.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/maps/CSimpleMap.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/obs/CObservationRange.h>
+#include <mrpt/obs/CSensoryFrame.h>
+#include <mrpt/poses/CPose3D.h>
+#include <mrpt/poses/CPose3DPDF.h>
 #include <mrpt/serialization/CArchive.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 
 #include "hycar/core/bounded_read.h"
 #include "hycar/core/input_error.h"
@@ -63,6 +69,64 @@ void read_mrpt(const fs::path& file, const std::string& what, T& object) {
   }
 }
 
+// How far from its sensor an observation reaches into the grid: MRPT grows the grid to each
+// range a scan or a sonar reports, however large, and not only up to the insertion distance.
+double reach_of(const mrpt::obs::CObservation& observation, double insert_distance) {
+  double reach = insert_distance;
+  if (const auto* scan = dynamic_cast<const mrpt::obs::CObservation2DRangeScan*>(&observation)) {
+    reach = std::max(reach, static_cast<double>(scan->maxRange));
+    for (std::size_t k = 0; k < scan->getScanSize(); ++k)
+      reach = std::max(reach, static_cast<double>(std::fabs(scan->getScanRange(k))));
+  } else if (const auto* sonar = dynamic_cast<const mrpt::obs::CObservationRange*>(&observation)) {
+    reach = std::max(reach, static_cast<double>(sonar->maxSensorDistance));
+    for (const auto& m : sonar->sensedData) {
+      reach = std::max(reach, static_cast<double>(std::fabs(m.sensedDistance)));
+      reach = std::max(reach, std::hypot(m.sensorPose.x, m.sensorPose.y));
+    }
+  }
+  return reach;
+}
+
+// The grid MRPT grows has no bound of its own: a pose or a range far out (one mutated float)
+// overflows its cell count, and it writes past the grid. So the extent the observations reach is
+// bounded first, at the cost of one pass over them: its grid must fit the cap.
+void check_simplemap_extent(const fs::path& file, const mrpt::maps::CSimpleMap& simplemap,
+                            const maps::GridOptions& grid, double insert_distance) {
+  double min_x = -10, max_x = 10, min_y = -10, max_y = 10;  // the initial extent, below
+  for (std::size_t i = 0; i < simplemap.size(); ++i) {
+    const InputLocation where{.file = file.string(), .entity = "frame " + std::to_string(i)};
+    const auto pair = simplemap.getAsPair(i);
+    if (!pair.pose || !pair.sf)
+      throw InputError(where, "has no pose or no observations");
+    const mrpt::poses::CPose3D robot = pair.pose->getMeanVal();
+    for (const auto& observation : *pair.sf) {
+      if (!observation)
+        throw InputError(where, "holds an empty observation");
+      mrpt::poses::CPose3D on_robot;
+      observation->getSensorPose(on_robot);
+      const mrpt::poses::CPose3D sensor = robot + on_robot;
+      const double reach = reach_of(*observation, insert_distance);
+      if (!std::isfinite(sensor.x()) || !std::isfinite(sensor.y()) || !std::isfinite(reach))
+        throw InputError(where, "holds a sensor position or a range that is not a number");
+      min_x = std::min(min_x, sensor.x() - reach);
+      max_x = std::max(max_x, sensor.x() + reach);
+      min_y = std::min(min_y, sensor.y() - reach);
+      max_y = std::max(max_y, sensor.y() + reach);
+    }
+  }
+  const double cells = (max_x - min_x) / grid.resolution * ((max_y - min_y) / grid.resolution);
+  const double mib =
+      cells * static_cast<double>(maps::GridMap::bytes_per_cell()) / (1024.0 * 1024.0);
+  if (!(mib <= grid.max_memory_mib)) {
+    char extent[160];
+    std::snprintf(extent, sizeof extent, "%.6g x %.6g m", max_x - min_x, max_y - min_y);
+    throw InputError({.file = file.string()},
+                     std::string("the simple map's observations span ") + extent +
+                         ", a grid needing more than the memory cap of " +
+                         std::to_string(grid.max_memory_mib) + " MiB set by [grid] max_memory_mib");
+  }
+}
+
 mrpt::maps::COccupancyGridMap2D grid_from_simplemap(const fs::path& file,
                                                     const maps::GridOptions& grid,
                                                     const RawlogOptions& options) {
@@ -70,6 +134,7 @@ mrpt::maps::COccupancyGridMap2D grid_from_simplemap(const fs::path& file,
   read_mrpt(file, "an MRPT simple map (CSimpleMap)", simplemap);
   if (simplemap.empty())
     throw InputError({.file = file.string()}, "the simple map holds no observations");
+  check_simplemap_extent(file, simplemap, grid, options.simplemap_max_insert_distance);
   // pf-localization's initial extent; the grid grows as observations land outside it.
   mrpt::maps::COccupancyGridMap2D built(-10, 10, -10, 10, static_cast<float>(grid.resolution));
   auto& insertion = built.insertionOptions;

@@ -1,0 +1,62 @@
+// Regression tests on what the fuzzers found in the MRPT readers (tests/fuzz/, tools/fuzz.sh):
+// the inputs as fuzz_rawlog and fuzz_grid wrote them, read with the real, capped readers.
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+
+#include "hycar/core/input_error.h"
+#include "hycar/localizer/rawlog_map.h"
+#include "hycar/localizer/rawlog_reader.h"
+
+namespace {
+
+const std::filesystem::path kFuzzData = std::filesystem::path(HYCAR_TEST_DATA_DIR) / "fuzz";
+
+template <class Read>
+std::string refusal_of(Read&& read) {
+  try {
+    read();
+  } catch (const hycar::InputError& e) {
+    return e.what();
+  }
+  return "not refused";
+}
+
+}  // namespace
+
+TEST_CASE("a rawlog declaring a 6 GB scan is refused by the memory cap, not by a crash",
+          "[localizer][rawlog][fuzz]") {
+  // MRPT allocates the scan with its aligned allocator, whose null it used unchecked.
+  const auto file = kFuzzData / "huge-scan.rawlog";
+  CHECK(refusal_of([&] { (void)hycar::localizer::read_rawlog(file, {}); }) ==
+        file.string() +
+            ": reading it needs more than the memory cap of 1024 MiB set by [rawlog] "
+            "max_memory_mib");
+}
+
+TEST_CASE("a rawlog declaring billions of actions is refused by the memory cap within seconds",
+          "[localizer][rawlog][fuzz]") {
+  const auto file = kFuzzData / "many-actions.rawlog";
+  const auto start = std::chrono::steady_clock::now();
+  CHECK(refusal_of([&] { (void)hycar::localizer::read_rawlog(file, {}); }) ==
+        file.string() +
+            ": reading it needs more than the memory cap of 1024 MiB set by [rawlog] "
+            "max_memory_mib");
+  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));
+}
+
+TEST_CASE("a simple map with a range of 1e37 m is refused before MRPT grows its grid",
+          "[localizer][rawlog][fuzz]") {
+  // MRPT grew the grid to the range and overflowed its cell count, writing past the grid.
+  const auto file = kFuzzData / "far-range.simplemap";
+  const std::string refusal = refusal_of([&] {
+    (void)hycar::localizer::load_rawlog_map(file, hycar::maps::MapsConfig::load({}), {});
+  });
+  CHECK_THAT(refusal,
+             Catch::Matchers::StartsWith(file.string() + ": the simple map's observations span ") &&
+                 Catch::Matchers::EndsWith(
+                     "a grid needing more than the memory cap of 2048 MiB set by [grid] "
+                     "max_memory_mib"));
+}
