@@ -212,8 +212,8 @@ std::string read_within_memory_cap(const std::filesystem::path& file, const Memo
 // aligned_alloc on unchecked: a rawlog that declares a 6 GB scan in a few bytes, refused by the
 // cap, crashed the reader on the null instead, and was refused as a crash, not as the cap. The
 // dynamic linker binds MRPT's calls to this definition, since the executable's symbols come
-// first, and it fails as operator new does under the cap (note_failed_allocation). It is the same call otherwise, so
-// it costs nothing.
+// first, and it fails as operator new does under the cap (note_failed_allocation). It is the same
+// call otherwise, so it costs nothing.
 namespace mrpt {
 void* aligned_malloc(size_t size, size_t alignment) {
   // As MRPT's own: aligned_alloc wants a multiple of the alignment.
