@@ -2,10 +2,12 @@
 // the readers, run under the memory cap, would see it (fuzz_input.h counts it as the cap's
 // refusal): ASan's own operator new reports an allocation it refuses as an out-of-memory crash
 // even with allocator_may_return_null. A request is refused when ASan refuses it (over
-// max_allocation_size_mb, see tools/fuzz.sh), and when it would take the heap past 1 GiB, the
-// default cap, which RLIMIT_AS enforces on the sum and not on one request: a file that asks for
-// a billion small objects is refused here as it is there. The cost: ASan no longer tells
-// new/delete from malloc/free, so a mismatch between them goes unreported.
+// max_allocation_size_mb, see tools/fuzz.sh), and when it would take the heap past 256 MiB:
+// the cap RLIMIT_AS enforces is on the sum, not on one request, so a file that asks for a
+// billion small objects is refused here as it is there. 256 MiB, a quarter of the readers'
+// default cap, because every input that hits it first fills it, and under ASan 1 GiB took the
+// rawlog target down to 5 exec/s and near libFuzzer's 2 GiB RSS limit. The cost: ASan no longer
+// tells new/delete from malloc/free, so a mismatch between them goes unreported.
 #include <sanitizer/allocator_interface.h>
 
 #include <cstdlib>
@@ -13,7 +15,7 @@
 
 namespace {
 
-constexpr std::size_t kCapBytes = std::size_t{1024} * 1024 * 1024;
+constexpr std::size_t kCapBytes = std::size_t{256} * 1024 * 1024;
 
 bool over_cap(std::size_t size) {
   return size > kCapBytes || __sanitizer_get_current_allocated_bytes() > kCapBytes - size;

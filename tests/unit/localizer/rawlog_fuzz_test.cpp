@@ -47,6 +47,16 @@ TEST_CASE("a rawlog declaring billions of actions is refused by the memory cap w
   CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));
 }
 
+TEST_CASE("a rawlog on which MRPT dereferences a null pointer is refused, not a crash",
+          "[localizer][rawlog][fuzz]") {
+  // MRPT's CActionRobotMovement2D::serializeFrom reads through a null pointer the file gives it;
+  // only the reader's child process dies, and the file is refused by name.
+  const auto file = kFuzzData / "null-pose-change.rawlog";
+  CHECK(refusal_of([&] { (void)hycar::localizer::read_rawlog(file, {}); }) ==
+        file.string() +
+            ": cannot be read: its reader was killed by signal 11 (Segmentation fault)");
+}
+
 TEST_CASE("a simple map with a range of 1e37 m is refused before MRPT grows its grid",
           "[localizer][rawlog][fuzz]") {
   // MRPT grew the grid to the range and overflowed its cell count, writing past the grid.
