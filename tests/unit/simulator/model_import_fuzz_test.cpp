@@ -1,0 +1,35 @@
+// Regression tests on what fuzz_model found in model import (tests/fuzz/, tools/fuzz.sh): the
+// inputs as it wrote them, less its first byte (the extension), read with the real, capped
+// import.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <string>
+
+#include "hycar/core/input_error.h"
+#include "simrob3d/model_import.h"
+
+namespace {
+
+const std::filesystem::path kFuzzData = std::filesystem::path(HYCAR_TEST_DATA_DIR) / "fuzz";
+
+std::string refusal_of(const std::filesystem::path& model) {
+  try {
+    (void)simrob3d::slice_model(model, {});
+  } catch (const hycar::InputError& e) {
+    return e.what();
+  }
+  return "not refused";
+}
+
+}  // namespace
+
+TEST_CASE("an ASE model on which assimp reads wild memory is refused, not a crash",
+          "[simulator][model][fuzz]") {
+  // assimp 5.2.5's ASE importer follows an index the file gives it; only the import's child
+  // process dies, and the model is refused by name.
+  const auto model = kFuzzData / "wild-read.ase";
+  CHECK(refusal_of(model) ==
+        model.string() +
+            ": cannot be read: its reader was killed by signal 11 (Segmentation fault)");
+}
