@@ -4,11 +4,13 @@
 # build-fuzz (clang, -DHYCAR_FUZZ=ON) if needed, and prints its executions per second and the
 # coverage reached. The corpus grows in build-fuzz/corpus/TARGET, outside git; the seeds are
 # the matching files of tests/data (and config/, maps/, assimp's test models) each time. A
-# finding stops the run with its input in build-fuzz/findings/TARGET/ and exit status 1.
+# finding stops the run with its input in build-fuzz/findings/TARGET/ and exit status 1; a crash
+# inside MRPT or assimp, which the capped readers contain, is listed and the run goes on.
 #
-# Memory: the targets call the readers without the capped fork (see tests/fuzz/fuzz_input.h),
-# so ASan refuses any single allocation over 512 MiB (allocator_may_return_null, the
-# std::bad_alloc the cap would have caused), and libFuzzer reports a process past 2 GiB.
+# Memory: the targets call the readers without the capped fork (see tests/fuzz/fuzz_input.h), so
+# they refuse an allocation as the cap would, with std::bad_alloc: over 512 MiB at once (ASan's
+# max_allocation_size_mb) or past 256 MiB of live heap (tests/fuzz/throwing_new.cpp). libFuzzer
+# reports a process past 2 GiB, and an input taking more than 10 s.
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -44,7 +46,9 @@ seed_files() {
   local names=()
   for ext in "$@"; do names+=(-o -iname "*.$ext"); done
   # shellcheck disable=SC2086
-  find $dirs -type f -size -65k \( -false "${names[@]}" \) 2>/dev/null
+  # Not tests/data/fuzz: its files crash inside the libraries or are refused at once.
+  find $dirs -path "$root/tests/data/fuzz" -prune -o -type f -size -65k \( -false "${names[@]}" \) \
+    -print 2>/dev/null
 }
 copy_seeds() {
   local n=0
@@ -87,27 +91,53 @@ export TMPDIR=/dev/shm
 export ASAN_OPTIONS=allocator_may_return_null=1:max_allocation_size_mb=512:detect_leaks=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export LSAN_OPTIONS=suppressions=$root/tests/fuzz/lsan.supp
-log=$build/logs/$target.log
-status=0
-# /usr/bin/time's CPU seconds say whether the run had its core to itself.
-on_core1 /usr/bin/time -f '%U %S' -o "$log.time" "$build/bin/$target" "$corpus" "$seeds" \
-  -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
-  -print_final_stats=1 -artifact_prefix="$findings/" >"$log" 2>&1 || status=$?
+logs=$build/logs/$target
+rm -rf "$logs"
+mkdir -p "$logs"
 
-# libFuzzer's last status line holds the coverage; its final stats the executions per second.
-last() { grep -o "$1 *[0-9]*" "$log" | tail -1 | grep -o '[0-9]*$' || true; }
-cov=$(last 'cov:')
-ft=$(last 'ft:')
-runs=$(last 'stat::number_of_executed_units:')
-rate=$(last 'stat::average_exec_per_sec:')
-rss=$(last 'stat::peak_rss_mb:')
-cpu=$(awk 'NF == 2 { printf "%.0f", $1 + $2 }' "$log.time" 2>/dev/null || true)
-echo "$target: ${runs:-?} runs in ${seconds} s (${cpu:-?} CPU s), ${rate:-?} exec/s," \
-  "cov: ${cov:-?}, ft: ${ft:-?}," \
-  "corpus $(ls "$corpus" | wc -l), peak RSS ${rss:-?} MB (log: $log)"
-if [ $status -ne 0 ]; then
-  echo "$target: FINDING (libFuzzer exit $status):" >&2
+# A crash on a signal inside MRPT or assimp is theirs, and the capped readers contain it: the
+# reader's child dies and the file is refused in one line (tests/unit/*/..._fuzz_test.cpp show it
+# for each one found). Such a crash ends a libFuzzer process, so the run goes on in a new one,
+# from the corpus, until SECONDS are spent; everything else is a finding and ends the run.
+contained_crash() {
+  grep -qE '^SUMMARY: AddressSanitizer: (SEGV|BUS|FPE|ILL) .*/lib(mrpt-[a-z0-9]+|assimp)\.so' "$1"
+}
+elapsed=0 runs=0 cpu=0 round=0 contained=0
+while [ $elapsed -lt "$seconds" ]; do
+  round=$((round + 1))
+  log=$logs/$round.log
+  status=0
+  started=$(date +%s)
+  # /usr/bin/time's CPU seconds say whether the run had its core to itself.
+  on_core1 /usr/bin/time -f '%U %S' -o "$log.time" "$build/bin/$target" "$corpus" "$seeds" \
+    -max_total_time=$((seconds - elapsed)) -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
+    -print_final_stats=1 -artifact_prefix="$findings/" >"$log" 2>&1 || status=$?
+  elapsed=$((elapsed + $(date +%s) - started))
+  last() { grep -o "$1 *[0-9]*" "$log" | tail -1 | grep -o '[0-9]*$' || true; }
+  runs=$((runs + $(last 'stat::number_of_executed_units:' | grep . || echo 0)))
+  cpu=$((cpu + $(awk 'NF == 2 { printf "%.0f", $1 + $2 }' "$log.time" 2>/dev/null | grep . || echo 0)))
+  cov=$(last 'cov:')
+  ft=$(last 'ft:')
+  rss=$(last 'stat::peak_rss_mb:')
+  [ $status -eq 0 ] && break
+  artifact=$(grep -o 'Test unit written to .*' "$log" | tail -1 | sed 's/.* to //')
+  if contained_crash "$log" && [ -n "$artifact" ] && [ "$artifact" != "${previous:-}" ]; then
+    previous=$artifact
+    contained=$((contained + 1))
+    # The next process must not start on it again: a seed (assimp's own test models have one)
+    # or a corpus file identical to it goes.
+    for f in "$seeds"/* "$corpus"/*; do
+      if cmp -s "$artifact" "$f"; then rm -f "$f"; fi
+    done
+    echo "$target: contained crash in MRPT/assimp: $artifact ($(grep -m1 '^SUMMARY' "$log" |
+      cut -c1-100))"
+    continue
+  fi
+  echo "$target: FINDING (libFuzzer exit $status, log $log):" >&2
   grep -E '^(==[0-9]+==ERROR|SUMMARY|.*runtime error|.*uncaught exception|.*Test unit written)' \
     "$log" | head -5 >&2
   exit 1
-fi
+done
+echo "$target: $runs runs in $elapsed s ($cpu CPU s, $round processes), $((runs / (elapsed > 0 ? elapsed : 1)))" \
+  "exec/s, cov: ${cov:-?}, ft: ${ft:-?}, corpus $(ls "$corpus" | wc -l), peak RSS ${rss:-?} MB," \
+  "$contained contained crashes (logs: $logs)"

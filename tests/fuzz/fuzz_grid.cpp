@@ -12,7 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }();
   for (const char* name : {"input.gridmap", "input.simplemap"}) {
     const auto file = hycar::fuzz::input_file(name, data, size);
-    hycar::fuzz::expect_result_or_refusal(
+    hycar::fuzz::expect_result_or_capped_refusal(
         [&] { (void)hycar::localizer::load_rawlog_map_unbounded(file, maps, {}); });
   }
   return 0;

@@ -41,14 +41,24 @@ inline std::filesystem::path input_file(const std::string& name, const std::uint
   return file;
 }
 
-// Runs `read` on an input. An InputError is the reader refusing it. A std::bad_alloc is the
-// memory cap refusing it: the targets call the readers without the fork of
-// read_within_memory_cap (a fork per input would cost most of the fuzzer's time), and the
-// allocation that fails here under ASan's max_allocation_size_mb fails there under RLIMIT_AS,
-// which read_within_memory_cap reports as over the cap. Every other exception escapes, and
-// libFuzzer reports it: the readers promise InputError for bad input.
+// Runs `read` on an input. An InputError is the reader refusing it; every other exception
+// escapes, and libFuzzer reports it: the readers promise InputError for bad input.
 template <class Read>
 void expect_result_or_refusal(Read&& read) {
+  try {
+    read();
+  } catch (const InputError&) {
+  }
+}
+
+// The same for the readers that run under the memory cap (models, rawlogs, MRPT grids), where a
+// std::bad_alloc is the cap refusing the input too: the targets call them without the fork of
+// read_within_memory_cap (a fork per input would cost most of the fuzzer's time), and the
+// allocation that fails here (throwing_new.cpp) fails there under RLIMIT_AS, which
+// read_within_memory_cap reports as over the cap. The DXF and INI readers have no cap, so there
+// a std::bad_alloc is a finding: a file that takes that much memory.
+template <class Read>
+void expect_result_or_capped_refusal(Read&& read) {
   try {
     read();
   } catch (const InputError&) {

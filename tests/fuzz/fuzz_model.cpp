@@ -19,7 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   const std::string name = "model" + std::string(kExtensions[data[0] % kExtensions.size()]);
   const auto model = hycar::fuzz::input_file(name, data + 1, size - 1);
-  hycar::fuzz::expect_result_or_refusal(
+  hycar::fuzz::expect_result_or_capped_refusal(
       [&] { (void)simrob3d::slice_model_unbounded(model, simrob3d::ModelImportOptions{}); });
   return 0;
 }

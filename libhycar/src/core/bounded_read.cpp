@@ -8,6 +8,7 @@
 #include <mrpt/core/aligned_allocator.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <csignal>
@@ -102,11 +103,14 @@ InputError error_from_json(const std::string& text) {
   ::close_range(static_cast<unsigned>(fd) + 1, ~0U, 0);
   // A crash handler of the parent's (a test framework's, say) would report the child's crash as
   // its own and carry on in the parent's name; the child just dies, and the parent says why.
-  for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT})
+  for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGXCPU})
     std::signal(sig, SIG_DFL);
   const rlim_t allowed = address_space_in_use() + static_cast<rlim_t>(cap.mib * 1024.0 * 1024.0);
   const rlimit limit{allowed, allowed};
-  if (::setrlimit(RLIMIT_AS, &limit) != 0)
+  // SIGXCPU at the soft limit; the hard one, a second later, kills a reader that ignores it.
+  const auto cpu = static_cast<rlim_t>(std::ceil(std::max(cap.cpu_seconds, 1.0)));
+  const rlimit cpu_limit{cpu, cpu + 1};
+  if (::setrlimit(RLIMIT_AS, &limit) != 0 || ::setrlimit(RLIMIT_CPU, &cpu_limit) != 0)
     ::_exit(1);
   allocation_failed = false;  // a failure of the parent's, outside any cap, is not this read's
   std::set_new_handler(note_failed_allocation);

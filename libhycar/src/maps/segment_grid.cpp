@@ -1,17 +1,38 @@
 #include "hycar/maps/segment_grid.h"
 
+#include "hycar/core/input_error.h"
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
+#include <string>
 
 namespace hycar::maps {
 
+// In unsigned arithmetic, which wraps: the keys of a drawing far from the origin (fuzz_dxf found
+// one at 6e12 m) overflowed the signed products.
 std::size_t SegmentGrid::KeyHash::operator()(const Key& k) const {
-  return std::hash<long>()(k.x * 73856093L ^ k.y * 19349663L);
+  return static_cast<std::size_t>(k.x) * 73856093U ^ static_cast<std::size_t>(k.y) * 19349663U;
 }
+
+// Every half cell along a segment is a bucket entry, so walls long enough (a drawing whose units
+// or coordinates are far out: fuzz_dxf found walls 6e12 m away, which took 10 GB here) would
+// take any amount of memory. 1e8 entries, some 3 GB, are 12 500 km of walls at the finest cell.
+constexpr double kMaxSteps = 1e8;
 
 SegmentGrid::SegmentGrid(std::vector<mrpt::math::TSegment2D> segments, double cell)
     : segments_(std::move(segments)), cell_(cell) {
+  double steps = 0;
+  for (const auto& s : segments_)
+    steps += 2 * std::hypot(s.point2.x - s.point1.x, s.point2.y - s.point1.y) / cell_ + 1;
+  if (!(steps <= kMaxSteps)) {
+    char km[64];
+    std::snprintf(km, sizeof km, "%.3g", steps * cell_ / 2 / 1000);
+    throw InputError({}, std::string("the walls are ") + km +
+                             " km long in all, more than any floor plan; are the drawing's units "
+                             "or coordinates far out of range?");
+  }
   for (std::size_t i = 0; i < segments_.size(); ++i) {
     along(segments_[i], [&](const Key& k) {
       auto& bucket = cells_[k];
@@ -21,8 +42,13 @@ SegmentGrid::SegmentGrid(std::vector<mrpt::math::TSegment2D> segments, double ce
   }
 }
 
+// Clamped first: a cell index past what a long holds would make the conversion undefined.
 SegmentGrid::Key SegmentGrid::key_of(double x, double y) const {
-  return {static_cast<long>(std::floor(x / cell_)), static_cast<long>(std::floor(y / cell_))};
+  constexpr double kMax = 1e18;
+  auto index = [&](double v) {
+    return static_cast<long>(std::clamp(std::floor(v / cell_), -kMax, kMax));
+  };
+  return {index(x), index(y)};
 }
 
 template <class F>

@@ -13,9 +13,10 @@ namespace {
 
 const std::filesystem::path kFuzzData = std::filesystem::path(HYCAR_TEST_DATA_DIR) / "fuzz";
 
-std::string refusal_of(const std::filesystem::path& model) {
+std::string refusal_of(const std::filesystem::path& model,
+                       const simrob3d::ModelImportOptions& options = {}) {
   try {
-    (void)simrob3d::slice_model(model, {});
+    (void)simrob3d::slice_model(model, options);
   } catch (const hycar::InputError& e) {
     return e.what();
   }
@@ -32,4 +33,17 @@ TEST_CASE("an ASE model on which assimp reads wild memory is refused, not a cras
   CHECK(refusal_of(model) ==
         model.string() +
             ": cannot be read: its reader was killed by signal 11 (Segmentation fault)");
+}
+
+TEST_CASE("a PLY model on which assimp loops is refused past the import's CPU time limit",
+          "[simulator][model][fuzz]") {
+  // assimp 5.2.5's PLY reader seeks in a loop on it (fuzz_model: over 10 s); the import's child
+  // process is killed at the limit, here 3 s.
+  const auto model = kFuzzData / "endless.ply";
+  simrob3d::ModelImportOptions options;
+  options.memory.cpu_seconds = 3;
+  CHECK(refusal_of(model, options) ==
+        model.string() +
+            ": cannot be read: its reader was killed by signal 24 (CPU time limit "
+            "exceeded)");
 }

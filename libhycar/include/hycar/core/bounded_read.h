@@ -11,6 +11,9 @@ namespace hycar {
 struct MemoryCap {
   double mib = 1024;
   std::string setting;  // e.g. "[world] model_max_memory_mib"
+  // And the CPU time it may take (RLIMIT_CPU): a reader caught in a loop, as assimp's PLY
+  // importer is on a 330-byte file fuzz_model found, is killed past it instead of hanging.
+  double cpu_seconds = 300;
 };
 
 // Reads `file` with `read` in a forked child process whose address space may grow by at most
@@ -21,9 +24,9 @@ struct MemoryCap {
 // killer takes the whole batch, and a reader that crashes takes only the child with it.
 //
 // Throws InputError naming the file when the read needs more than the cap ("... the cap set by
-// cap.setting"), when the child dies (a crash in the reader), or with the location and problem of
-// an InputError `read` threw; any other exception of `read` comes back as std::runtime_error
-// with its message.
+// cap.setting"), when the child dies (a crash in the reader, or past cap.cpu_seconds), or with the
+// location and problem of an InputError `read` threw; any other exception of `read` comes back as
+// std::runtime_error with its message.
 //
 // The cost is a fork (the page tables are copied, a few milliseconds for a process of a few
 // hundred MiB) plus the result's trip through a pipe. Only the calling thread exists in the

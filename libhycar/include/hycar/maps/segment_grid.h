@@ -10,7 +10,8 @@ namespace hycar::maps {
 
 // Segments bucketed by square cells, so that finding the segments near another costs the
 // length of that segment in cells instead of a pass over the drawing. Long segments are
-// entered in every cell along them: memory grows with total line length over the cell size.
+// entered in every cell along them: memory grows with total line length over the cell size,
+// and the constructor throws InputError past 1e8 half-cell steps (12 500 km of walls at 0.25 m).
 class SegmentGrid {
  public:
   SegmentGrid(std::vector<mrpt::math::TSegment2D> segments, double cell);
