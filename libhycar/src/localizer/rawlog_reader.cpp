@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <optional>
 #include <sstream>
@@ -43,6 +44,15 @@ namespace fs = std::filesystem;
 using mrpt::obs::CObservation;
 using mrpt::obs::CObservation2DRangeScan;
 using mrpt::obs::CObservationRange;
+
+// MRPT reads a bool as the file's byte, whatever it is (fuzz_rawlog found a scan whose
+// rightToLeft holds 9), and loading a bool that is neither 0 nor 1 is undefined: its byte is read
+// instead, any byte but 0 being true as MRPT's writer meant it.
+bool stored_bool(const bool& b) {
+  unsigned char byte = 0;
+  std::memcpy(&byte, &b, 1);
+  return byte != 0;
+}
 
 // MRPT's exception text is a multi-line report with a backtrace per nesting level; its innermost
 // "Message:" line is the one that says what went wrong.
@@ -253,7 +263,7 @@ class RunBuilder {
     const LaserGeometry g{.label = scan.sensorLabel,
                           .size = scan.getScanSize(),
                           .aperture = scan.aperture,
-                          .right_to_left = scan.rightToLeft,
+                          .right_to_left = stored_bool(scan.rightToLeft),
                           .max_range = scan.maxRange,
                           .x = scan.sensorPose.x(),
                           .y = scan.sensorPose.y(),

@@ -70,3 +70,18 @@ TEST_CASE("a simple map with a range of 1e37 m is refused before MRPT grows its 
                      "a grid needing more than the memory cap of 2048 MiB set by [grid] "
                      "max_memory_mib"));
 }
+
+TEST_CASE("a rawlog whose scan stores 9 in a bool is read as MRPT's writer meant it",
+          "[localizer][rawlog][fuzz]") {
+  // The reader loaded CObservation2DRangeScan::rightToLeft, which MRPT filled with the file's
+  // byte 9: undefined (UBSan's finding in fuzz_rawlog; a Release build shows nothing). Now its
+  // byte is read, so the file is read or refused like any other.
+  const auto file = kFuzzData / "bool-nine.rawlog";
+  std::string outcome = "read";
+  try {
+    (void)hycar::localizer::read_rawlog(file, {});
+  } catch (const hycar::InputError& e) {
+    outcome = e.what();
+  }
+  CHECK((outcome == "read" || outcome.rfind(file.string() + ": ", 0) == 0));
+}
