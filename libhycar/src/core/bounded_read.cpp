@@ -81,7 +81,8 @@ std::string error_json(const InputError& e) {
   const InputLocation& w = e.where();
   return nlohmann::json{{"file", w.file}, {"section", w.section}, {"key", w.key},
                         {"line", w.line}, {"entity", w.entity},   {"problem", e.problem()}}
-      .dump();
+      // A library's message may quote the file's bytes, which need not be UTF-8.
+      .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 InputError error_from_json(const std::string& text) {
@@ -116,18 +117,25 @@ InputError error_from_json(const std::string& text) {
   std::set_new_handler(note_failed_allocation);
   Answer answer = Answer::Failure;
   std::string payload;
+  // Nothing may leave this function but _exit: an exception escaping it would carry on in the
+  // child as if it were the caller (a test run went on in the child, under the cap, once).
   try {
-    payload = read();
-    answer = Answer::Result;
-  } catch (const InputError& e) {
-    answer = Answer::InputError;
-    payload = error_json(e);
-  } catch (const std::bad_alloc&) {
-    answer = Answer::OverCap;
-  } catch (const std::exception& e) {
-    payload = e.what();
+    try {
+      payload = read();
+      answer = Answer::Result;
+    } catch (const InputError& e) {
+      answer = Answer::InputError;
+      payload = error_json(e);
+    } catch (const std::bad_alloc&) {
+      answer = Answer::OverCap;
+    } catch (const std::exception& e) {
+      payload = e.what();
+    } catch (...) {
+      payload = "unknown exception";
+    }
   } catch (...) {
-    payload = "unknown exception";
+    answer = Answer::Failure;
+    payload = "the reader's error could not be passed on";
   }
   // A reader that caught the failed allocation may have returned a partial result or blamed the
   // file for it; either way the cap is what stopped it.

@@ -1,6 +1,7 @@
 #include "hycar/core/bounded_read.h"
 
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
 
@@ -96,4 +97,15 @@ TEST_CASE("bounded read: the reader's errors and crashes come back as errors", "
   });
   CHECK_THAT(crashed, Contains("input.bin: cannot be read: its reader was killed by signal " +
                                std::to_string(SIGSEGV)));
+}
+
+TEST_CASE("bounded read: an error whose text is not UTF-8 comes back, and the child never returns",
+          "[core][bounded]") {
+  const pid_t caller = ::getpid();
+  const std::string e = error_of([]() -> std::string {
+    throw hycar::InputError({.file = "input.bin"}, std::string("bad byte \xF0 in the header"));
+  });
+  // Before, the child's report of it threw, and the child went on running the tests.
+  REQUIRE(::getpid() == caller);
+  CHECK_THAT(e, Contains("input.bin") && Contains("bad byte") && Contains("in the header"));
 }
