@@ -13,10 +13,17 @@
 // the readers' default cap, because every input that hits it first fills it, and under ASan
 // 1 GiB took the rawlog target down to 5 exec/s and near libFuzzer's 2 GiB RSS limit.
 //
+// The memory cap's child (read_within_memory_cap) also sets a limit at run time, through
+// hycar_sanitizer_cap_heap: ASan's allocator reserves its address space when the process starts
+// and serves small blocks from that reservation, so RLIMIT_AS bounds only its large mappings, and
+// a file asking for eighty million small objects was read on past the cap until it failed as
+// corrupt. There the cap also bounds the live heap's growth.
+//
 // The cost: ASan no longer tells new/delete from malloc/free, so a mismatch between them goes
 // unreported; heap overflows, use after free and leaks are still found.
 #include <sanitizer/allocator_interface.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <new>
 
@@ -27,9 +34,15 @@ namespace {
 #endif
 constexpr std::size_t kCapBytes = std::size_t{HYCAR_NEW_HEAP_CAP_MIB} * 1024 * 1024;
 
+// The live heap the cap's child may reach (0: no limit), set once in the child, before its read.
+std::atomic<std::size_t> heap_limit{0};
+
+bool over(std::size_t limit, std::size_t size) {
+  return limit > 0 && (size > limit || __sanitizer_get_current_allocated_bytes() > limit - size);
+}
+
 bool over_cap(std::size_t size) {
-  return kCapBytes > 0 &&
-         (size > kCapBytes || __sanitizer_get_current_allocated_bytes() > kCapBytes - size);
+  return over(kCapBytes, size) || over(heap_limit.load(std::memory_order_relaxed), size);
 }
 
 // The standard's loop: while the request cannot be met, call the new-handler if there is one
@@ -63,6 +76,11 @@ void* allocate(std::size_t size, std::align_val_t align) {
 }
 
 }  // namespace
+
+extern "C" void hycar_sanitizer_cap_heap(std::size_t growth_bytes) {
+  heap_limit.store(__sanitizer_get_current_allocated_bytes() + growth_bytes,
+                   std::memory_order_relaxed);
+}
 
 void* operator new(std::size_t size) {
   return allocate(size);

@@ -21,6 +21,11 @@
 
 #include "hycar/core/input_error.h"
 
+// Defined by AddressSanitizer builds only (tests/sanitize/throwing_new.cpp), where RLIMIT_AS does
+// not bound the small blocks ASan's allocator serves from the address space it reserved at start:
+// there the cap also bounds the growth of the live heap.
+extern "C" void hycar_sanitizer_cap_heap(std::size_t growth_bytes) __attribute__((weak));
+
 namespace hycar {
 namespace {
 
@@ -113,6 +118,8 @@ InputError error_from_json(const std::string& text) {
   const rlimit cpu_limit{cpu, cpu + 1};
   if (::setrlimit(RLIMIT_AS, &limit) != 0 || ::setrlimit(RLIMIT_CPU, &cpu_limit) != 0)
     ::_exit(1);
+  if (hycar_sanitizer_cap_heap)
+    hycar_sanitizer_cap_heap(static_cast<std::size_t>(cap.mib * 1024.0 * 1024.0));
   allocation_failed = false;  // a failure of the parent's, outside any cap, is not this read's
   std::set_new_handler(note_failed_allocation);
   Answer answer = Answer::Failure;
