@@ -13,12 +13,33 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 add_compile_options(-Wall -Wextra)
 
+# Fuzzing: -DHYCAR_FUZZ=ON adds libFuzzer's coverage instrumentation to a sanitizer build
+# (address,undefined unless HYCAR_SANITIZE says otherwise) and one fuzz target per file reader in
+# tests/fuzz/ (tools/fuzz.sh runs them). CI builds the unit tests and the fuzz targets in one such
+# tree (tools/ci-sanitizers.sh): a second ASan tree only for the fuzzers would cost CI seven
+# minutes, the coverage counters cost the unit tests a few seconds. MRPT, assimp and CGAL stay
+# uninstrumented: the fuzzer's coverage is HyCAR's, and their bugs show where our code hands them
+# bytes.
+set(HYCAR_SANITIZE "" CACHE STRING "sanitizers to build with (thread, or address,undefined)")
+option(HYCAR_FUZZ "libFuzzer targets for the file readers (clang only)" OFF)
+if(HYCAR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HYCAR_FUZZ needs clang, for libFuzzer; this is ${CMAKE_CXX_COMPILER_ID} "
+                        "(configure a fresh build directory with CC=clang CXX=clang++)")
+  endif()
+  if(NOT HYCAR_SANITIZE)
+    set(HYCAR_SANITIZE address,undefined CACHE STRING "" FORCE)
+  elseif(NOT HYCAR_SANITIZE MATCHES "address")
+    message(FATAL_ERROR "HYCAR_FUZZ needs AddressSanitizer; HYCAR_SANITIZE is ${HYCAR_SANITIZE}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Sanitizer builds: -DHYCAR_SANITIZE=thread runs the multithreaded tests under ThreadSanitizer,
 # -DHYCAR_SANITIZE=address,undefined the rest. MRPT and OpenCV stay uninstrumented. At -O1 and
 # with line tables only, which is all a report's stack needs: full debug information and -O3
 # doubled the compile time of the CGAL files, and CI builds two such trees (tools/ci-sanitizers.sh,
 # where clang compiles them in half the time gcc takes).
-set(HYCAR_SANITIZE "" CACHE STRING "sanitizers to build with (thread, or address,undefined)")
 if(HYCAR_SANITIZE)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     set(hycar_line_tables -gline-tables-only)
@@ -39,26 +60,6 @@ if(HYCAR_SANITIZE)
     add_library(hycar_throwing_new OBJECT tests/sanitize/throwing_new.cpp)
     link_libraries(hycar_throwing_new)
   endif()
-endif()
-
-# Fuzzing: -DHYCAR_FUZZ=ON builds the library for libFuzzer, with ASan and UBSan, and one fuzz
-# target per file reader in tests/fuzz/ (tools/fuzz.sh runs them). MRPT, assimp and CGAL stay
-# uninstrumented: the fuzzer's coverage is HyCAR's, and their bugs show where our code hands
-# them bytes.
-option(HYCAR_FUZZ "libFuzzer targets for the file readers (clang only)" OFF)
-if(HYCAR_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "HYCAR_FUZZ needs clang, for libFuzzer; this is ${CMAKE_CXX_COMPILER_ID} "
-                        "(configure a fresh build directory with CC=clang CXX=clang++)")
-  endif()
-  if(HYCAR_SANITIZE)
-    message(FATAL_ERROR "HYCAR_FUZZ brings its own sanitizers (address,undefined); "
-                        "leave HYCAR_SANITIZE empty")
-  endif()
-  # Without UBSan's vptr check, for CGAL's handles as above.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr
-                      -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
 # Before CGAL, whose CMake files declare BUILD_TESTING with a default of OFF.

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The sanitizer half of CI (issue 14), after the README's test command: the unit tests under
-# AddressSanitizer and UndefinedBehaviorSanitizer, the multithreaded tests under
-# ThreadSanitizer. Both trees are built by clang, which compiles the CGAL-heavy files in half the
-# time gcc takes, at -O1 with line tables (CMakeLists.txt). Any report fails the run.
-#   tools/ci-sanitizers.sh [asan|tsan]...   (default: both)
+# AddressSanitizer and UndefinedBehaviorSanitizer, every fuzz target for a short time in the same
+# tree, the multithreaded tests under ThreadSanitizer. Both trees are built by clang, which
+# compiles the CGAL-heavy files in half the time gcc takes, at -O1 with line tables
+# (CMakeLists.txt). Any report or finding fails the run.
+#   tools/ci-sanitizers.sh [asan|fuzz|tsan]...   (default: all three; fuzz needs asan's tree)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -14,8 +15,10 @@ stage() { printf '== %s (%s)\n' "$1" "$(date +%T)"; }
 
 asan() {
   stage "AddressSanitizer + UndefinedBehaviorSanitizer: build"
-  cmake -S . -B build-asan -DHYCAR_SANITIZE=address,undefined >/dev/null
-  cmake --build build-asan -j"$jobs" --target hycar_tests
+  # With the fuzz targets, which the fuzz stage runs: one ASan tree for both.
+  cmake -S . -B build-asan -DHYCAR_SANITIZE=address,undefined -DHYCAR_FUZZ=ON >/dev/null
+  cmake --build build-asan -j"$jobs" --target hycar_tests fuzz_dxf fuzz_ini fuzz_model fuzz_rawlog \
+    fuzz_grid fuzz_seeds
   stage "AddressSanitizer + UndefinedBehaviorSanitizer: the unit tests"
   # In two processes of the test binary, each given every other test case by name, rather than
   # one ctest entry per case: an instrumented binary takes a second to start, which over 480
@@ -51,6 +54,11 @@ asan() {
   fi
 }
 
+fuzz() {
+  stage "fuzzing: every target for ${FUZZ_SECONDS:-20} s"
+  HYCAR_FUZZ_BUILD=$root/build-asan ./tools/fuzz-ci.sh "${FUZZ_SECONDS:-20}"
+}
+
 tsan() {
   stage "ThreadSanitizer: build"
   cmake -S . -B build-tsan -DHYCAR_SANITIZE=thread >/dev/null
@@ -61,7 +69,7 @@ tsan() {
     build-tsan/bin/hycar_thread_tests
 }
 
-for what in "${@:-asan tsan}"; do
+for what in "${@:-asan fuzz tsan}"; do
   for w in $what; do
     "$w"
   done

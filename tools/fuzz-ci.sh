@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# tools/fuzz-ci.sh SECONDS_PER_TARGET: builds build-fuzz and runs every fuzz target for the given
-# time with tools/fuzz.sh, one after another; fails if any of them finds a crash, a hang, a leak
-# or a memory blow-up (its input is then in build-fuzz/findings/TARGET/).
+# tools/fuzz-ci.sh SECONDS_PER_TARGET: runs every fuzz target for the given time with tools/fuzz.sh
+# (which builds them if needed), one after another; fails if any of them finds a crash, a hang, a
+# leak or a memory blow-up (its input is then in BUILD/findings/TARGET/).
 set -uo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # tools/fuzz.sh TARGET SECONDS: runs one libFuzzer target of tests/fuzz/ (fuzz_dxf, fuzz_ini,
 # fuzz_model, fuzz_rawlog, fuzz_grid) for SECONDS on core 1, after configuring and building
-# build-fuzz (clang, -DHYCAR_FUZZ=ON) if needed, and prints its executions per second and the
-# coverage reached. The corpus grows in build-fuzz/corpus/TARGET, outside git; the seeds are
+# build-asan (clang, -DHYCAR_FUZZ=ON: the ASan and UBSan tree of tools/ci-sanitizers.sh; another
+# with HYCAR_FUZZ_BUILD) if needed, and prints its executions per second and the
+# coverage reached. The corpus grows in BUILD/corpus/TARGET, outside git; the seeds are
 # the matching files of tests/data (and config/, maps/, assimp's test models) each time. A
-# finding stops the run with its input in build-fuzz/findings/TARGET/ and exit status 1; a crash
-# inside MRPT or assimp, which the capped readers contain, is listed and the run goes on.
+# finding stops the run with its input in BUILD/findings/TARGET/ and exit status 1; a crash
+# inside MRPT or assimp, which the capped readers contain, is listed and the run goes on, and so
+# is a timeout inside assimp, which their CPU limit contains (MemoryCap::cpu_seconds).
 #
 # Memory: the targets call the readers without the capped fork (see tests/fuzz/fuzz_input.h), so
 # they refuse an allocation as the cap would, with std::bad_alloc: over 512 MiB at once (ASan's
@@ -14,7 +16,7 @@
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
-build=${HYCAR_FUZZ_BUILD:-$root/build-fuzz}
+build=${HYCAR_FUZZ_BUILD:-$root/build-asan}
 targets="fuzz_dxf fuzz_ini fuzz_model fuzz_rawlog fuzz_grid"
 if [ $# -ne 2 ] || [[ " $targets " != *" $1 "* ]] || ! [[ $2 =~ ^[0-9]+$ ]]; then
   echo "usage: tools/fuzz.sh TARGET SECONDS   (TARGET: $targets)" >&2
@@ -22,13 +24,16 @@ if [ $# -ne 2 ] || [[ " $targets " != *" $1 "* ]] || ! [[ $2 =~ ^[0-9]+$ ]]; the
 fi
 target=$1
 seconds=$2
-on_core1() { taskset -c 1 nice -n 5 "$@"; }
+# Off core 0, where the rest of the work goes, when there is another.
+if [ "$(nproc)" -gt 1 ]; then
+  on_core1() { taskset -c 1 nice -n 5 "$@"; }
+else
+  on_core1() { nice -n 5 "$@"; }
+fi
 
-export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$(dirname "$root")}
 if [ ! -f "$build/CMakeCache.txt" ]; then
-  CC=clang CXX=clang++ on_core1 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DHYCAR_FUZZ=ON -DBUILD_TESTING=OFF \
-    -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache >/dev/null
+  CC=clang CXX=clang++ on_core1 cmake -S "$root" -B "$build" -DHYCAR_SANITIZE=address,undefined \
+    -DHYCAR_FUZZ=ON >/dev/null
 fi
 on_core1 cmake --build "$build" -j1 --target "$target" fuzz_seeds >/dev/null
 
@@ -102,6 +107,20 @@ mkdir -p "$logs"
 contained_crash() {
   grep -qE '^SUMMARY: AddressSanitizer: (SEGV|BUS|FPE|ILL) .*/lib(mrpt-[a-z0-9]+|assimp)\.so' "$1"
 }
+# And a timeout whose innermost frame of MRPT's, assimp's or ours (libFuzzer's own and libc's
+# aside) is theirs: the capped readers' child is killed at its CPU limit (MemoryCap::cpu_seconds)
+# and the file refused in one line; assimp's PLY reader loops on some files.
+contained_timeout() {
+  grep -q '^SUMMARY: libFuzzer: timeout' "$1" || return 1
+  awk -v root="$root" '
+    /ERROR: libFuzzer: timeout/ { on = 1; next }
+    on && /^ *#[0-9]+ / {
+      if ($0 ~ /fuzzer::|__sanitizer_/) next
+      if ($0 ~ /lib(mrpt-[a-z0-9]+|assimp)\.so/) { whose = "theirs"; exit }
+      if (index($0, root) || $0 ~ /bin\/fuzz_/) { whose = "ours"; exit }
+    }
+    END { exit whose == "theirs" ? 0 : 1 }' "$1"
+}
 elapsed=0 runs=0 cpu=0 round=0 contained=0
 while [ $elapsed -lt "$seconds" ]; do
   round=$((round + 1))
@@ -121,7 +140,8 @@ while [ $elapsed -lt "$seconds" ]; do
   rss=$(last 'stat::peak_rss_mb:')
   [ $status -eq 0 ] && break
   artifact=$(grep -o 'Test unit written to .*' "$log" | tail -1 | sed 's/.* to //')
-  if contained_crash "$log" && [ -n "$artifact" ] && [ "$artifact" != "${previous:-}" ]; then
+  if { contained_crash "$log" || contained_timeout "$log"; } && [ -n "$artifact" ] &&
+    [ "$artifact" != "${previous:-}" ]; then
     previous=$artifact
     contained=$((contained + 1))
     # The next process must not start on it again: a seed (assimp's own test models have one)
@@ -129,7 +149,7 @@ while [ $elapsed -lt "$seconds" ]; do
     for f in "$seeds"/* "$corpus"/*; do
       if cmp -s "$artifact" "$f"; then rm -f "$f"; fi
     done
-    echo "$target: contained crash in MRPT/assimp: $artifact ($(grep -m1 '^SUMMARY' "$log" |
+    echo "$target: contained in MRPT/assimp: $artifact ($(grep -m1 '^SUMMARY' "$log" |
       cut -c1-100))"
     continue
   fi
@@ -140,4 +160,4 @@ while [ $elapsed -lt "$seconds" ]; do
 done
 echo "$target: $runs runs in $elapsed s ($cpu CPU s, $round processes), $((runs / (elapsed > 0 ? elapsed : 1)))" \
   "exec/s, cov: ${cov:-?}, ft: ${ft:-?}, corpus $(ls "$corpus" | wc -l), peak RSS ${rss:-?} MB," \
-  "$contained contained crashes (logs: $logs)"
+  "$contained contained crashes and timeouts (logs: $logs)"

@@ -6,18 +6,12 @@
 // becomes std::bad_alloc, which the readers under the cap turn into the cap's refusal, as in a
 // build without ASan.
 //
-// HYCAR_NEW_HEAP_CAP_MIB (0: none) also refuses a request that would take the live heap past it:
-// the fuzz targets read without the cap's child process (one fork per input is too slow), and
-// model RLIMIT_AS, a cap on the sum rather than on one request, so that a file asking for a
-// billion small objects is refused there as it is under the cap. They use 256 MiB, a quarter of
-// the readers' default cap, because every input that hits it first fills it, and under ASan
-// 1 GiB took the rawlog target down to 5 exec/s and near libFuzzer's 2 GiB RSS limit.
-//
-// The memory cap's child (read_within_memory_cap) also sets a limit at run time, through
-// hycar_sanitizer_cap_heap: ASan's allocator reserves its address space when the process starts
-// and serves small blocks from that reservation, so RLIMIT_AS bounds only its large mappings, and
-// a file asking for eighty million small objects was read on past the cap until it failed as
-// corrupt. There the cap also bounds the live heap's growth.
+// hycar_sanitizer_cap_heap also sets a limit on the live heap, past which a request is refused
+// the same way. The memory cap's child (read_within_memory_cap) sets it to its heap plus the cap:
+// ASan's allocator reserves its address space when the process starts and serves small blocks
+// from that reservation, so RLIMIT_AS bounds only its large mappings, and a file asking for 77
+// million small objects was read on past the cap until it failed as corrupt. The fuzz targets,
+// which read without the cap's child, set it too (../fuzz/fuzz_heap_cap.cpp).
 //
 // The cost: ASan no longer tells new/delete from malloc/free, so a mismatch between them goes
 // unreported; heap overflows, use after free and leaks are still found.
@@ -29,20 +23,12 @@
 
 namespace {
 
-#ifndef HYCAR_NEW_HEAP_CAP_MIB
-#define HYCAR_NEW_HEAP_CAP_MIB 0
-#endif
-constexpr std::size_t kCapBytes = std::size_t{HYCAR_NEW_HEAP_CAP_MIB} * 1024 * 1024;
-
-// The live heap the cap's child may reach (0: no limit), set once in the child, before its read.
+// The live heap the process may reach (0: no limit), set once before the reading it bounds.
 std::atomic<std::size_t> heap_limit{0};
 
-bool over(std::size_t limit, std::size_t size) {
-  return limit > 0 && (size > limit || __sanitizer_get_current_allocated_bytes() > limit - size);
-}
-
 bool over_cap(std::size_t size) {
-  return over(kCapBytes, size) || over(heap_limit.load(std::memory_order_relaxed), size);
+  const std::size_t limit = heap_limit.load(std::memory_order_relaxed);
+  return limit > 0 && (size > limit || __sanitizer_get_current_allocated_bytes() > limit - size);
 }
 
 // The standard's loop: while the request cannot be met, call the new-handler if there is one
