@@ -74,14 +74,14 @@ TEST_CASE("a simple map with a range of 1e37 m is refused before MRPT grows its 
 TEST_CASE("a rawlog whose scan stores 9 in a bool is read as MRPT's writer meant it",
           "[localizer][rawlog][fuzz]") {
   // The reader loaded CObservation2DRangeScan::rightToLeft, which MRPT filled with the file's
-  // byte 9: undefined (UBSan's finding in fuzz_rawlog; a Release build shows nothing). Now its
-  // byte is read, so the file is read or refused like any other.
+  // byte 9: undefined (UBSan's finding in fuzz_rawlog). Now its byte is read, and the file is
+  // refused further on, where it is corrupt. A Release build reads 9 as true either way; the
+  // undefined load itself is what CI's UBSan run of this case reports (checked: with the load
+  // put back, "load of value 9, which is not a valid value for type 'bool'" ends the run).
   const auto file = kFuzzData / "bool-nine.rawlog";
-  std::string outcome = "read";
-  try {
-    (void)hycar::localizer::read_rawlog(file, {});
-  } catch (const hycar::InputError& e) {
-    outcome = e.what();
-  }
-  CHECK((outcome == "read" || outcome.rfind(file.string() + ": ", 0) == 0));
+  CHECK(refusal_of([&] { (void)hycar::localizer::read_rawlog(file, {}); }) ==
+        file.string() +
+            ": entry 3: the rawlog is cut short or corrupt here, after 1 complete steps (MRPT: "
+            "Stored object has class 'mrpt::poses::CPose4D' which is not registered!); nothing "
+            "was localized");
 }
