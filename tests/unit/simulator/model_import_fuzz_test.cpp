@@ -47,3 +47,13 @@ TEST_CASE("a PLY model on which assimp loops is refused past the import's CPU ti
             ": cannot be read: its reader was killed by signal 24 (CPU time limit "
             "exceeded)");
 }
+
+TEST_CASE("a compressed X model whose zlib stream assimp leaves open is refused in one line",
+          "[simulator][model][fuzz]") {
+  // assimp 5.2.5's X importer inflates MSZIP blocks and, on a corrupt one, returns without ending
+  // the zlib stream (fuzz_model: LeakSanitizer, 7160 bytes from inflateInit2_). The leak dies
+  // with the import's child process; the model is refused by name.
+  const auto model = kFuzzData / "mszip-leak.x";
+  CHECK(refusal_of(model) ==
+        model.string() + ": cannot read model: X: Failed to decompress MSZIP-compressed data");
+}
