@@ -7,6 +7,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <new>
@@ -42,12 +44,22 @@ inline std::filesystem::path input_file(const std::string& name, const std::uint
 }
 
 // Runs `read` on an input. An InputError is the reader refusing it; every other exception
-// escapes, and libFuzzer reports it: the readers promise InputError for bad input.
+// escapes, and libFuzzer reports it: the readers promise InputError for bad input. Except
+// std::bad_alloc, a finding too, which aborts here, once the heap is free again: escaping with
+// the heap still at the limit, it left libFuzzer no memory to write the input out (the first
+// DXF one was lost so).
 template <class Read>
 void expect_result_or_refusal(Read&& read) {
+  bool out_of_memory = false;
   try {
     read();
   } catch (const InputError&) {
+  } catch (const std::bad_alloc&) {
+    out_of_memory = true;
+  }
+  if (out_of_memory) {
+    std::fputs("fuzz: the reader needed more than the heap limit\n", stderr);
+    std::abort();
   }
 }
 

@@ -20,6 +20,7 @@
 #include "hycar/maps/dxf_drawing.h"
 #include "hycar/maps/dxf_options.h"
 #include "hycar/maps/polygon_map.h"
+#include "hycar/maps/segment_grid.h"
 #include "hycar/maps/wall_gaps.h"
 #include "hycar/maps/wall_style.h"
 
@@ -38,10 +39,12 @@ using mrpt::math::TPoint2D;
 constexpr int kSolid = 0;
 constexpr int kFree = 1;
 
-// Hashes a cell of the uniform grids that bucket points and segments.
+// Hashes a cell of the uniform grids that bucket points, in unsigned arithmetic, which wraps where
+// the signed products of a drawing far from the origin would overflow.
 struct PairHash {
   std::size_t operator()(const std::pair<long, long>& c) const {
-    return std::hash<long>()(c.first * 73856093L ^ c.second * 19349663L);
+    return static_cast<std::size_t>(c.first) * 73856093U ^
+           static_cast<std::size_t>(c.second) * 19349663U;
   }
 };
 
@@ -72,8 +75,7 @@ void snap_and_extend(std::vector<Path>& paths, double tol) {
     return parent[i] == i ? i : parent[i] = find(parent[i]);
   };
   auto cell_of = [&](const TPoint2D& p) {
-    return std::pair<long, long>{static_cast<long>(std::floor(p.x / tol)),
-                                 static_cast<long>(std::floor(p.y / tol))};
+    return std::pair<long, long>{grid_cell_index(p.x, tol), grid_cell_index(p.y, tol)};
   };
   std::unordered_map<std::pair<long, long>, std::vector<std::size_t>, PairHash> grid;
   for (std::size_t i = 0; i < ends.size(); ++i)
@@ -150,58 +152,44 @@ void snap_and_extend(std::vector<Path>& paths, double tol) {
 // partition drawn as the outline of its body that stops 3 mm short of the exterior wall leaves a
 // 3 mm channel joining the rooms either side into one free face (office.dxf's Office 166 and 167
 // were one room so). Every vertex of a closed outline within `tol` of another path's segment,
-// but not on it, moves onto its nearest point there. Segments are bucketed on a grid of 1 m
-// cells (`tol` when larger) by their box grown by `tol`; a vertex tests only its own cell's. A
-// vertex already within 1e-9 m stays, so that pieces drawn face to face do not move by
-// rounding noise.
+// but not on it, moves onto its nearest point there. The segments are found through a
+// SegmentGrid of 1 m cells (`tol` when larger), whose memory grows with their length: bucketing
+// each segment by its bounding box, as this did, took a stray diagonal line 56 km long to 23 GB
+// before the kernel killed the process. A vertex already within 1e-9 m stays, so that pieces
+// drawn face to face do not move by rounding noise.
 void snap_outline_vertices(std::vector<Path>& paths, double tol) {
   if (tol <= 0)
     return;
-  const double cell = std::max(1.0, tol);
-  struct Segment {
-    std::size_t path;
-    TPoint2D a, b;
-  };
-  std::vector<Segment> segments;
+  // Every edge, those of repeated points too, which a vertex may touch.
+  std::vector<mrpt::math::TSegment2D> segments;
+  std::vector<std::size_t> owner;  // the path of each segment
   for (std::size_t i = 0; i < paths.size(); ++i) {
     const auto& pts = paths[i].points;
     const std::size_t n = pts.size();
     const std::size_t edges = paths[i].closed ? n : (n > 0 ? n - 1 : 0);
-    for (std::size_t k = 0; k < edges; ++k)
-      segments.push_back({i, pts[k], pts[(k + 1) % n]});
-  }
-  const auto key = [&](double x, double y) {
-    return std::pair<long, long>{static_cast<long>(std::floor(x / cell)),
-                                 static_cast<long>(std::floor(y / cell))};
-  };
-  std::unordered_map<std::pair<long, long>, std::vector<std::size_t>, PairHash> buckets;
-  for (std::size_t s = 0; s < segments.size(); ++s) {
-    const auto& g = segments[s];
-    const auto [x0, y0] = key(std::min(g.a.x, g.b.x) - tol, std::min(g.a.y, g.b.y) - tol);
-    const auto [x1, y1] = key(std::max(g.a.x, g.b.x) + tol, std::max(g.a.y, g.b.y) + tol);
-    for (long x = x0; x <= x1; ++x) {
-      for (long y = y0; y <= y1; ++y)
-        buckets[{x, y}].push_back(s);
+    for (std::size_t k = 0; k < edges; ++k) {
+      segments.emplace_back(pts[k], pts[(k + 1) % n]);
+      owner.push_back(i);
     }
   }
+  const SegmentGrid grid(std::move(segments), std::max(1.0, tol));
   for (std::size_t i = 0; i < paths.size(); ++i) {
     if (!paths[i].closed)
       continue;
     for (TPoint2D& v : paths[i].points) {
-      const auto it = buckets.find(key(v.x, v.y));
-      if (it == buckets.end())
-        continue;
       double best = tol;
       std::optional<TPoint2D> onto;
-      for (const std::size_t s : it->second) {
-        const Segment& g = segments[s];
-        if (g.path == i)
+      for (const std::size_t s : grid.near({v, v}, tol)) {
+        if (owner[s] == i)
           continue;
-        const double vx = g.b.x - g.a.x, vy = g.b.y - g.a.y;
+        const auto& g = grid.segments()[s];
+        const double vx = g.point2.x - g.point1.x, vy = g.point2.y - g.point1.y;
         const double len2 = vx * vx + vy * vy;
         const double t =
-            len2 > 0 ? std::clamp(((v.x - g.a.x) * vx + (v.y - g.a.y) * vy) / len2, 0.0, 1.0) : 0;
-        const TPoint2D q{g.a.x + t * vx, g.a.y + t * vy};
+            len2 > 0
+                ? std::clamp(((v.x - g.point1.x) * vx + (v.y - g.point1.y) * vy) / len2, 0.0, 1.0)
+                : 0;
+        const TPoint2D q{g.point1.x + t * vx, g.point1.y + t * vy};
         const double d = std::hypot(v.x - q.x, v.y - q.y);
         if (d < 1e-9) {
           onto.reset();

@@ -42,13 +42,13 @@ SegmentGrid::SegmentGrid(std::vector<mrpt::math::TSegment2D> segments, double ce
   }
 }
 
-// Clamped first: a cell index past what a long holds would make the conversion undefined.
-SegmentGrid::Key SegmentGrid::key_of(double x, double y) const {
+long grid_cell_index(double v, double cell) {
   constexpr double kMax = 1e18;
-  auto index = [&](double v) {
-    return static_cast<long>(std::clamp(std::floor(v / cell_), -kMax, kMax));
-  };
-  return {index(x), index(y)};
+  return static_cast<long>(std::clamp(std::floor(v / cell), -kMax, kMax));
+}
+
+SegmentGrid::Key SegmentGrid::key_of(double x, double y) const {
+  return {grid_cell_index(x, cell_), grid_cell_index(y, cell_)};
 }
 
 template <class F>

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "hycar/core/bounded_read.h"
 #include "hycar/core/input_error.h"
 #include "hycar/maps/environment.h"
 
@@ -27,4 +28,26 @@ TEST_CASE("a drawing with walls 6e12 m from the origin is refused at once, in on
                Catch::Matchers::StartsWith(dxf.string() + ": the walls are ") &&
                    Catch::Matchers::Contains(" km long in all, more than any floor plan"));
   }
+}
+
+TEST_CASE("a stray diagonal line 56 km long is refused by the grid's cap, in little memory",
+          "[maps][fuzz]") {
+  // fuzz_dxf's finding in snap_outline_vertices, which bucketed every segment by its bounding box:
+  // a long diagonal line filled its 1 m cells quadratically (this file, drawn by hand after it,
+  // took 23 GB before the kernel killed the process). The conversion runs here under a 1 GiB
+  // memory cap, so that the old bucketing is refused by the cap instead of exhausting the machine.
+  const auto dxf = kFuzzData / "stray-diagonal.dxf";
+  const std::string refusal = [&] {
+    try {
+      (void)hycar::read_within_memory_cap(dxf, {.mib = 1024, .setting = "the test's cap"}, [&] {
+        (void)hycar::maps::Environment::build(dxf, hycar::maps::MapsConfig::load({}), true);
+        return std::string();
+      });
+    } catch (const hycar::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("not refused");
+  }();
+  CHECK_THAT(refusal, Catch::Matchers::StartsWith(dxf.string() + ": [grid] max_memory_mib: ") &&
+                          Catch::Matchers::Contains("more than the 2048 MiB cap"));
 }
