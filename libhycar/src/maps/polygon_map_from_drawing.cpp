@@ -20,7 +20,9 @@
 #include "hycar/maps/dxf_drawing.h"
 #include "hycar/maps/dxf_options.h"
 #include "hycar/maps/polygon_map.h"
+#include "hycar/maps/room_outlines.h"
 #include "hycar/maps/wall_gaps.h"
+#include "hycar/maps/wall_joins.h"
 #include "hycar/maps/wall_style.h"
 
 namespace hycar::maps {
@@ -339,9 +341,10 @@ WallLines wall_lines(const DxfDrawing& drawing, const std::vector<LayerWallStyle
   return w;
 }
 
-// The snapped wall lines, and the gaps between their ends.
+// The snapped wall lines (faces first, then centre-lines), and the gaps between their ends.
 struct SnappedWalls {
   std::vector<Path> lines;
+  std::size_t first_centre = 0;
   std::vector<WallGap> gaps;
 };
 
@@ -349,24 +352,26 @@ SnappedWalls snapped_walls(const WallLines& w, const DxfDrawing& drawing,
                            const DxfOptions& options) {
   SnappedWalls s;
   s.lines = w.faces;
+  s.first_centre = w.faces.size();
   s.lines.insert(s.lines.end(), w.centre_lines.begin(), w.centre_lines.end());
   snap_and_extend(s.lines, options.snap_tolerance);
   snap_outline_vertices(s.lines, options.snap_tolerance);
-  const auto split = s.lines.begin() + static_cast<long>(w.faces.size());
+  join_centre_line_ends(s.lines, s.first_centre, options);
+  const auto split = s.lines.begin() + static_cast<long>(s.first_centre);
   s.gaps = find_wall_gaps({s.lines.begin(), split}, {split, s.lines.end()}, drawing.doors, options);
   return s;
 }
 
-// The gap's closure, and the drawn door across it: the free space then ends at that door, not
-// at the closure behind it, and no sliver of threshold is left between the two.
+void add_segment(const mrpt::math::TSegment2D& s, std::vector<KSegment>& out) {
+  out.emplace_back(KPoint(s.point1.x, s.point1.y), KPoint(s.point2.x, s.point2.y));
+}
+
+// The line across the gap, and the drawn door across it: the free space then ends at that
+// door, not at the closure behind it, and no sliver of threshold is left between the two.
 void add_closure(const WallGap& g, std::vector<KSegment>& out) {
-  auto add = [&](const mrpt::math::TSegment2D& c) {
-    out.emplace_back(KPoint(c.point1.x, c.point1.y), KPoint(c.point2.x, c.point2.y));
-  };
-  for (const auto& c : g.closure)
-    add(c);
+  add_segment(g.across, out);
   if (g.drawn_door && g.drawn_door->point1 != g.drawn_door->point2)
-    add(*g.drawn_door);
+    add_segment(*g.drawn_door, out);
 }
 
 // The middle of the gap lies in the unbounded face: the outside reaches in through it.
@@ -398,7 +403,12 @@ PolygonMap PolygonMap::from_drawing(const DxfDrawing& drawing, const DxfOptions&
   // of the drawing spans are closed only where they open onto the outside: closing every one
   // moves vertices of the free space in plans that need none closed (office.dxf came out with
   // two more regions), at the cost of a second arrangement for plans with a drawn entrance.
+  // A gap a door spans keeps its caps all the same: without them the body of a double-line
+  // wall whose faces stop open (a swing drawn on the wall layer, no jamb lines) joined the
+  // rooms either side round the door (gaps-with-arcs.dxf came out one room).
   for (const auto& g : walls.gaps) {
+    for (const auto& c : g.caps)
+      add_segment(c, wall_segments);
     if (!g.drawn_door)
       add_closure(g, wall_segments);
   }
@@ -436,9 +446,9 @@ PolygonMap PolygonMap::from_drawing(const DxfDrawing& drawing, const DxfOptions&
     if (!f->is_unbounded())
       solid_polygons.push_back(polygon_of(f->outer_ccb()));
   }
-  for (const auto& p : lines.centre_lines) {
-    add_wall_body(p, options.wall_thickness, solid_polygons);
-  }
+  // The bodies of the joined lines, so that a corner closed by a lengthened end is solid too.
+  for (std::size_t i = walls.first_centre; i < walls.lines.size(); ++i)
+    add_wall_body(walls.lines[i], options.wall_thickness, solid_polygons);
   PolygonSet solids;
   solids.join(solid_polygons.begin(), solid_polygons.end());
 
@@ -474,21 +484,13 @@ PolygonMap PolygonMap::from_drawing(const DxfDrawing& drawing, const DxfOptions&
     return a.outer.front().x < b.outer.front().x;
   });
 
-  std::vector<mrpt::math::TPolygon2D> outlines;
-  for (const auto& p : drawing.region_outlines) {
-    if (!p.closed || p.points.size() < 3)
-      continue;
-    mrpt::math::TPolygon2D ring;
-    for (const auto& q : p.points)
-      ring.push_back(q);
-    outlines.push_back(std::move(ring));
-  }
-
   std::vector<Door> doors = drawing.doors;
   for (const auto& g : walls.gaps) {
     if (!g.drawn_door)
       doors.push_back(g.door);
   }
+  auto outlines =
+      cutting_outlines(drawing.region_outlines, polygons, doors, options.max_wall_thickness);
   PolygonMap map(std::move(polygons), std::move(doors), drawing.labels, std::move(outlines));
   map.wall_styles_ = styles;
   // The extent covers the walls too, so that the outer walls are part of the grid.

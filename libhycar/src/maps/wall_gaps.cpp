@@ -330,10 +330,10 @@ std::vector<WallGap> find_wall_gaps(const std::vector<Path>& faces,
     const End& a = ends[i];
     const End& b = ends[*partner[i]];
     WallGap g;
-    g.closure.emplace_back(a.at, b.at);
+    g.across = {a.at, b.at};
     for (const End* e : {&a, &b}) {
       if (e->cap)
-        g.closure.push_back(*e->cap);
+        g.caps.push_back(*e->cap);
     }
     g.door = {{a.at, b.at}, false, true};
     g.drawn_door = door_across(a, b, doors, tol);

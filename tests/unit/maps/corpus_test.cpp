@@ -114,16 +114,15 @@ TEST_CASE("corpus: double-line walls in inches with an open entrance", "[corpus]
   check_plan("inches-open-entrance.dxf");
 }
 
-// Known to fail (issue 13 open): with the single-line layers told apart and the gaps found, these
-// three still do not convert as they should. single-line and room-outlines: "the walls enclose
-// no free space"; gaps-with-arcs: the rooms are not separated at the swung doors.
-TEST_CASE("corpus: single-line walls", "[corpus][!mayfail]") {
+// Single-line walls that stop at the other wall's face, swings drawn on the wall layer with no
+// jamb lines, and room outlines along the walls (issue 13).
+TEST_CASE("corpus: single-line walls", "[corpus]") {
   check_plan("single-line.dxf");
 }
-TEST_CASE("corpus: rooms as closed polylines with single-line walls", "[corpus][!mayfail]") {
+TEST_CASE("corpus: rooms as closed polylines with single-line walls", "[corpus]") {
   check_plan("room-outlines.dxf");
 }
-TEST_CASE("corpus: doorways as gaps with swing arcs", "[corpus][!mayfail]") {
+TEST_CASE("corpus: doorways as gaps with swing arcs", "[corpus]") {
   check_plan("gaps-with-arcs.dxf");
 }
 

@@ -12,11 +12,14 @@ namespace hycar::maps {
 struct DxfOptions;
 struct Path;
 
-// An opening of door width between the ends of two walls. The closure shuts it for the
+// An opening of door width between the ends of two walls. The line across it shuts it for the
 // computation of the building's interior (so that an open entrance does not let the outside
-// in); the door is the portal across it.
+// in); the door is the portal across it. The caps shut the ends of double-line walls whose
+// faces stop without a jamb, so that the body between the faces is wall, not a channel from
+// one doorway to the next; they are needed whether or not the opening is shut.
 struct WallGap {
-  std::vector<mrpt::math::TSegment2D> closure;  // across the opening, and any open wall end
+  mrpt::math::TSegment2D across;
+  std::vector<mrpt::math::TSegment2D> caps;
   Door door;
   // The door line or swing of the drawing that already spans it, if one does.
   std::optional<mrpt::math::TSegment2D> drawn_door;
