@@ -302,3 +302,80 @@ TEST_CASE("a drawing may mix double-line and single-line wall layers", "[maps][g
   CHECK(plan.polygons.free_area() == Approx(60.0 - bodies).epsilon(0.002));
   CHECK(plan.polygons.max_corner().x - plan.polygons.min_corner().x == Approx(10.6));
 }
+
+namespace {
+
+// An 8 x 4 m house in single lines as many plans draw it: each wall's line stops at the face of
+// the 0.3 m wall it meets, half that wall short of its line. A partition at x 4 stops at the
+// faces too, with a 0.9 m doorway (y 1.5 .. 2.4).
+void write_single_lines_to_faces(const std::filesystem::path& path) {
+  DxfWriter w(6);
+  w.line("WALL", 0, 0.15, 8, 0.15);
+  w.line("WALL", 0, 3.85, 8, 3.85);
+  w.line("WALL", 0.15, 0.3, 0.15, 3.7);
+  w.line("WALL", 7.85, 0.3, 7.85, 3.7);
+  w.line("WALL", 4, 0.3, 4, 1.5);
+  w.line("WALL", 4, 2.4, 4, 3.7);
+  w.text("LABEL", 2, 2, 0.2, "West");
+  w.text("LABEL", 6, 2, 0.2, "East");
+  w.save(path);
+}
+
+}  // namespace
+
+TEST_CASE("single-line walls that stop at the face of the wall they meet close their rooms",
+          "[maps][gaps]") {
+  test::TempDir dir;
+  write_single_lines_to_faces(dir.file("faces.dxf"));
+  const Plan plan(dir.file("faces.dxf"));
+  CHECK(plan.style_of("WALL") == WallStyle::Single);
+  // Inside the 0.1 m bodies of the outer lines (7.6 x 3.6 m), less the partition's pieces,
+  // which now reach the outer lines.
+  const double partition = 0.1 * ((1.55 - 0.2) + (3.8 - 2.35));
+  CHECK(plan.polygons.free_area() == Approx(7.6 * 3.6 - partition).epsilon(0.002));
+  CHECK_FALSE(plan.polygons.is_free({0.15, 0.2}));  // the corner is wall
+  CHECK(plan.gap_doors() == 1);
+  REQUIRE(plan.topo.regions().size() == 2);
+  CHECK(plan.connected_through_doors());
+}
+
+namespace {
+
+// Two rooms west and east of a double-line partition (faces x 4 and 4.15) inside 0.3 m outer
+// walls, with two doorways whose faces stop open, no jamb lines, and a swing on the wall layer
+// in each: the south one hinged on the west face, the north one on the east face.
+void write_open_face_swings(const std::filesystem::path& path) {
+  DxfWriter w(6);
+  w.polyline("WALL", {V{0, 0}, V{8, 0}, V{8, 4}, V{0, 4}}, true);
+  w.polyline("WALL", {V{-0.3, -0.3}, V{8.3, -0.3}, V{8.3, 4.3}, V{-0.3, 4.3}}, true);
+  for (double x : {4.0, 4.15}) {
+    w.line("WALL", x, 0, x, 0.6);
+    w.line("WALL", x, 1.5, x, 2.4);
+    w.line("WALL", x, 3.3, x, 4);
+  }
+  w.arc("WALL", 4.0, 0.6, 0.9, 90, 180);
+  w.arc("WALL", 4.15, 3.3, 0.9, 270, 360);
+  w.text("LABEL", 2, 2, 0.2, "West");
+  w.text("LABEL", 6, 2, 0.2, "East");
+  w.save(path);
+}
+
+}  // namespace
+
+TEST_CASE("a swing in a gap between open wall faces keeps the wall's body shut", "[maps][gaps]") {
+  test::TempDir dir;
+  write_open_face_swings(dir.file("swings.dxf"));
+  const Plan plan(dir.file("swings.dxf"));
+  CHECK(plan.style_of("WALL") == WallStyle::Double);
+  const auto swings = std::count_if(plan.polygons.doors().begin(), plan.polygons.doors().end(),
+                                    [](const Door& d) { return d.from_swing_arc; });
+  CHECK(swings == 2);
+  // Open, the body between the doorways was a channel from the east side of the south door to
+  // the west side of the north one, and the two rooms were one.
+  CHECK_FALSE(plan.polygons.is_free({4.075, 1.95}));
+  // The partition's body, its four open ends lengthened by snap_tolerance before they are capped.
+  const double body = 0.15 * (0.6 + 0.9 + 0.7 + 4 * DxfOptions{}.snap_tolerance);
+  CHECK(plan.polygons.free_area() == Approx(32.0 - body).epsilon(1e-6));
+  REQUIRE(plan.topo.regions().size() == 2);
+  CHECK(plan.connected_through_doors());
+}
