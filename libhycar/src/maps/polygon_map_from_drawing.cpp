@@ -220,6 +220,60 @@ void snap_outline_vertices(std::vector<Path>& paths, double tol) {
   }
 }
 
+// Moves each end of a swing's door within `tol` of a corner of the free space onto that corner.
+// The door runs from the hinge to the swing's closed end, which is computed from the arc
+// (centre plus radius at an angle), and the jambs' corners move when open wall ends are
+// lengthened by snap_and_extend; in a plan drawn at any angle but a multiple of 90 degrees
+// the door's end then lies beside the wall line by rounding, not on it, the door left a crack
+// there, and the rooms either side were one. Door lines of door layers are drawn, not computed,
+// and stay where they were drawn (trinity.dxf's stop a centimetre short of the walls, and its
+// regions are what they are). Corners are bucketed in cells of tol.
+void snap_door_ends(std::vector<Door>& doors, const std::vector<PolygonWithHoles>& free,
+                    double tol) {
+  if (tol <= 0)
+    return;
+  auto cell_of = [&](const TPoint2D& p) {
+    return std::pair<long, long>{static_cast<long>(std::floor(p.x / tol)),
+                                 static_cast<long>(std::floor(p.y / tol))};
+  };
+  std::unordered_map<std::pair<long, long>, std::vector<TPoint2D>, PairHash> corners;
+  for (const auto& poly : free) {
+    for (const auto& q : poly.outer)
+      corners[cell_of(q)].push_back(q);
+    for (const auto& h : poly.holes) {
+      for (const auto& q : h)
+        corners[cell_of(q)].push_back(q);
+    }
+  }
+  auto snap = [&](TPoint2D& p) {
+    const auto [cx, cy] = cell_of(p);
+    double best = tol;
+    std::optional<TPoint2D> onto;
+    for (long dx = -1; dx <= 1; ++dx) {
+      for (long dy = -1; dy <= 1; ++dy) {
+        const auto it = corners.find({cx + dx, cy + dy});
+        if (it == corners.end())
+          continue;
+        for (const auto& q : it->second) {
+          const double d = std::hypot(p.x - q.x, p.y - q.y);
+          if (d <= best) {
+            best = d;
+            onto = q;
+          }
+        }
+      }
+    }
+    if (onto)
+      p = *onto;
+  };
+  for (Door& d : doors) {
+    if (!d.from_swing_arc)
+      continue;
+    snap(d.opening.point1);
+    snap(d.opening.point2);
+  }
+}
+
 void add_path_segments(const Path& p, std::vector<KSegment>& out) {
   for (const auto& s : p.segments())
     out.emplace_back(KPoint(s.point1.x, s.point1.y), KPoint(s.point2.x, s.point2.y));
@@ -485,6 +539,8 @@ PolygonMap PolygonMap::from_drawing(const DxfDrawing& drawing, const DxfOptions&
   });
 
   std::vector<Door> doors = drawing.doors;
+  // Twice the snapping distance: the wall ends a swing was drawn to were lengthened by it.
+  snap_door_ends(doors, polygons, 2 * options.snap_tolerance * 1.01);
   for (const auto& g : walls.gaps) {
     if (!g.drawn_door)
       doors.push_back(g.door);

@@ -343,9 +343,11 @@ namespace {
 
 // Two rooms west and east of a double-line partition (faces x 4 and 4.15) inside 0.3 m outer
 // walls, with two doorways whose faces stop open, no jamb lines, and a swing on the wall layer
-// in each: the south one hinged on the west face, the north one on the east face.
-void write_open_face_swings(const std::filesystem::path& path) {
+// in each: the south one hinged on the west face, the north one on the east face. The plan is
+// a block inserted turned by `angle_deg`.
+void write_open_face_swings(const std::filesystem::path& path, double angle_deg = 0) {
   DxfWriter w(6);
+  w.begin_block("PLAN", 0, 0);
   w.polyline("WALL", {V{0, 0}, V{8, 0}, V{8, 4}, V{0, 4}}, true);
   w.polyline("WALL", {V{-0.3, -0.3}, V{8.3, -0.3}, V{8.3, 4.3}, V{-0.3, 4.3}}, true);
   for (double x : {4.0, 4.15}) {
@@ -357,6 +359,8 @@ void write_open_face_swings(const std::filesystem::path& path) {
   w.arc("WALL", 4.15, 3.3, 0.9, 270, 360);
   w.text("LABEL", 2, 2, 0.2, "West");
   w.text("LABEL", 6, 2, 0.2, "East");
+  w.end_block();
+  w.insert("WALL", "PLAN", 0, 0, 1, 1, angle_deg);
   w.save(path);
 }
 
@@ -377,5 +381,18 @@ TEST_CASE("a swing in a gap between open wall faces keeps the wall's body shut",
   const double body = 0.15 * (0.6 + 0.9 + 0.7 + 4 * DxfOptions{}.snap_tolerance);
   CHECK(plan.polygons.free_area() == Approx(32.0 - body).epsilon(1e-6));
   REQUIRE(plan.topo.regions().size() == 2);
+  CHECK(plan.connected_through_doors());
+}
+
+TEST_CASE("swing doors in a plan drawn at an angle still part the rooms", "[maps][gaps]") {
+  test::TempDir dir;
+  write_open_face_swings(dir.file("turned.dxf"), 20);
+  const Plan plan(dir.file("turned.dxf"));
+  // Each door's ends lie beside the wall lines by rounding, unless moved onto the corners of the
+  // free space; one such crack joined the rooms.
+  REQUIRE(plan.topo.regions().size() == 2);
+  CHECK(plan.topo.regions()[0].room != plan.topo.regions()[1].room);
+  CHECK(plan.polygons.free_area() ==
+        Approx(32.0 - 0.15 * (0.6 + 0.9 + 0.7 + 4 * DxfOptions{}.snap_tolerance)).epsilon(1e-6));
   CHECK(plan.connected_through_doors());
 }
