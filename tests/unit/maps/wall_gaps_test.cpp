@@ -80,6 +80,14 @@ void write_single_line_row(const std::filesystem::path& path, double gap, bool s
   w.save(path);
 }
 
+// The plan `write` draws into a file, through all three views.
+template <class Write>
+Plan drawn(Write&& write) {
+  test::TempDir dir;
+  write(dir.file("plan.dxf"));
+  return Plan(dir.file("plan.dxf"));
+}
+
 // Rooms of a 12 x 3 m row inside 0.1 m thick single-line walls, less the two partition pieces
 // that stand in it (each 0.1 m wide, 2.1 m of it inside the rooms once the body runs 5 cm past
 // the wall ends).
@@ -325,9 +333,7 @@ void write_single_lines_to_faces(const std::filesystem::path& path) {
 
 TEST_CASE("single-line walls that stop at the face of the wall they meet close their rooms",
           "[maps][gaps]") {
-  test::TempDir dir;
-  write_single_lines_to_faces(dir.file("faces.dxf"));
-  const Plan plan(dir.file("faces.dxf"));
+  const Plan plan = drawn(write_single_lines_to_faces);
   CHECK(plan.style_of("WALL") == WallStyle::Single);
   // Inside the 0.1 m bodies of the outer lines (7.6 x 3.6 m), less the partition's pieces,
   // which now reach the outer lines.
@@ -366,33 +372,28 @@ void write_open_face_swings(const std::filesystem::path& path, double angle_deg 
 
 }  // namespace
 
-TEST_CASE("a swing in a gap between open wall faces keeps the wall's body shut", "[maps][gaps]") {
-  test::TempDir dir;
-  write_open_face_swings(dir.file("swings.dxf"));
-  const Plan plan(dir.file("swings.dxf"));
+// Open, the body between the doorways was a channel from the east side of the south door to
+// the west side of the north one, and the two rooms were one. Turned, each door's ends lay beside
+// the wall lines by rounding unless moved onto the corners of the free space, and such a crack
+// joined the rooms too.
+TEST_CASE("swings in gaps between open wall faces part the rooms, at any angle", "[maps][gaps]") {
+  const double angle = GENERATE(0.0, 20.0);
+  INFO("turned by " << angle << " degrees");
+  const Plan plan =
+      drawn([&](const std::filesystem::path& p) { write_open_face_swings(p, angle); });
   CHECK(plan.style_of("WALL") == WallStyle::Double);
-  const auto swings = std::count_if(plan.polygons.doors().begin(), plan.polygons.doors().end(),
-                                    [](const Door& d) { return d.from_swing_arc; });
-  CHECK(swings == 2);
-  // Open, the body between the doorways was a channel from the east side of the south door to
-  // the west side of the north one, and the two rooms were one.
-  CHECK_FALSE(plan.polygons.is_free({4.075, 1.95}));
+  CHECK(std::count_if(plan.polygons.doors().begin(), plan.polygons.doors().end(),
+                      [](const Door& d) { return d.from_swing_arc; }) == 2);
+  const double a = angle * 3.14159265358979323846 / 180;
+  const auto turned = [&](double x, double y) {
+    return mrpt::math::TPoint2D{x * std::cos(a) - y * std::sin(a),
+                                x * std::sin(a) + y * std::cos(a)};
+  };
+  CHECK_FALSE(plan.polygons.is_free(turned(4.075, 1.95)));  // in the body between the doorways
   // The partition's body, its four open ends lengthened by snap_tolerance before they are capped.
   const double body = 0.15 * (0.6 + 0.9 + 0.7 + 4 * DxfOptions{}.snap_tolerance);
   CHECK(plan.polygons.free_area() == Approx(32.0 - body).epsilon(1e-6));
   REQUIRE(plan.topo.regions().size() == 2);
-  CHECK(plan.connected_through_doors());
-}
-
-TEST_CASE("swing doors in a plan drawn at an angle still part the rooms", "[maps][gaps]") {
-  test::TempDir dir;
-  write_open_face_swings(dir.file("turned.dxf"), 20);
-  const Plan plan(dir.file("turned.dxf"));
-  // Each door's ends lie beside the wall lines by rounding, unless moved onto the corners of the
-  // free space; one such crack joined the rooms.
-  REQUIRE(plan.topo.regions().size() == 2);
   CHECK(plan.topo.regions()[0].room != plan.topo.regions()[1].room);
-  CHECK(plan.polygons.free_area() ==
-        Approx(32.0 - 0.15 * (0.6 + 0.9 + 0.7 + 4 * DxfOptions{}.snap_tolerance)).epsilon(1e-6));
   CHECK(plan.connected_through_doors());
 }
