@@ -36,12 +36,22 @@ std::string read_file(const std::filesystem::path& path, const InputLocation& fr
   if (std::filesystem::is_directory(path, ec)) {
     throw InputError(from, "configuration path " + path.string() + " is a directory, not a file");
   }
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in)
     throw InputError(from, "configuration file " + path.string() + " cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  // At most kMaxBytes, so that "@include /dev/zero" (or a scenario path that names a device) is
+  // refused at once instead of read until memory runs out; a pipe still works.
+  constexpr std::size_t kMaxBytes = 16 << 20;
+  std::string text;
+  char chunk[65536];
+  while (text.size() <= kMaxBytes && in.read(chunk, sizeof chunk).gcount() > 0)
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxBytes)
+    throw InputError(from, "configuration file " + path.string() +
+                               " holds more than 16 MiB, more than any configuration (a device?)");
+  if (in.bad())
+    throw InputError(from, "configuration file " + path.string() + " cannot be read");
+  return text;
 }
 
 bool is_include(const std::string& line) {

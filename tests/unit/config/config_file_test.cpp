@@ -257,6 +257,18 @@ TEST_CASE("config: @include pulls another file in through ConfigFile::load", "[c
   }
 }
 
+TEST_CASE("config: an @include of a device is refused at once, naming the line", "[config]") {
+  // It was read until memory ran out: /dev/zero never ends.
+  TempDir dir;
+  write_file(dir.file("main.ini"), "[grid]\nmargin = 0.5\n@include /dev/zero\n");
+  const auto e = error_of([&] { (void)ConfigFile::load(dir.file("main.ini")); });
+  REQUIRE(e.has_value());
+  CHECK(std::string(e->what()) ==
+        dir.file("main.ini").string() +
+            ":3: configuration file /dev/zero holds more than 16 MiB, more than any "
+            "configuration (a device?)");
+}
+
 TEST_CASE("config: a preprocessing error is one InputError line naming the file", "[config]") {
   TempDir dir;
   const fs::path path = dir.file("vars.ini");
