@@ -85,3 +85,14 @@ TEST_CASE("a rawlog whose scan stores 9 in a bool is read as MRPT's writer meant
             "Stored object has class 'mrpt::poses::CPose4D' which is not registered!); nothing "
             "was localized");
 }
+
+TEST_CASE("a rawlog on which MRPT crashes reading its action list is refused, not a crash",
+          "[localizer][rawlog][fuzz]") {
+  // Its action list holds an object of the abstract class mrpt::obs::CAction, which MRPT 2.5's
+  // CActionCollection::serializeFrom reads through a null pointer (fuzz_rawlog, this session);
+  // only the reader's child process dies, and the file is refused by name.
+  const auto file = kFuzzData / "action-list-crash.rawlog";
+  CHECK(refusal_of([&] { (void)hycar::localizer::read_rawlog(file, {}); }) ==
+        file.string() +
+            ": cannot be read: its reader was killed by signal 11 (Segmentation fault)");
+}
