@@ -96,3 +96,15 @@ TEST_CASE("a rawlog on which MRPT crashes reading its action list is refused, no
         file.string() +
             ": cannot be read: its reader was killed by signal 11 (Segmentation fault)");
 }
+
+TEST_CASE("a simple map on which MRPT crashes converting a pose PDF is refused, not a crash",
+          "[localizer][rawlog][fuzz]") {
+  // MRPT 2.5's CSimpleMap::serializeFrom hands CPose3DPDF::createFrom2D a pose PDF of a class it
+  // does not expect, and reads through a null pointer (fuzz_grid, this session); only the
+  // reader's child process dies, and the file is refused by name.
+  const auto file = kFuzzData / "pose-pdf-crash.simplemap";
+  CHECK(refusal_of([&] {
+          (void)hycar::localizer::load_rawlog_map(file, hycar::maps::MapsConfig::load({}), {});
+        }) == file.string() +
+                  ": cannot be read: its reader was killed by signal 11 (Segmentation fault)");
+}
