@@ -80,6 +80,17 @@ void print_inferences(const maps::Environment& env, const maps::MapsConfig& conf
     std::cout << line << "\n";
 }
 
+std::function<void(const maps::Environment&)> explain_on_failure(const maps::MapsConfig& config,
+                                                                 bool explain) {
+  if (!explain)
+    return {};
+  return [&config](const maps::Environment& partial) {
+    for (const auto& line : maps::explain(partial, config))
+      std::cout << line << "\n";
+    std::cout.flush();
+  };
+}
+
 maps::MapsConfig effective_config(const maps::MapsConfig& config, const maps::Environment& env) {
   maps::MapsConfig effective = config;
   effective.dxf = maps::with_inferred_roles(config.dxf, env.drawing.layer_roles);
@@ -122,7 +133,8 @@ int run_map_tool(int argc, char** argv, const std::string& name, const std::stri
     const maps::MapsConfig config = load_maps_config(options);
     maps::check_output_prefix(prefix);
     Progress progress(name, topology ? 5 : 4);
-    const auto env = maps::Environment::build(dxf, config, topology, &progress);
+    const auto env = maps::Environment::build(dxf, config, topology, &progress,
+                                              explain_on_failure(config, explain));
     progress.advance(1, "writing");
     const auto files =
         maps::write_map_outputs(env, prefix, {.grid = !topology, .topology = topology});

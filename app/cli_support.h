@@ -39,6 +39,12 @@ void add_explain_flag(CLI::App& app, bool& explain);
 // maps::explain says; otherwise one line per layer whose role was inferred, if any.
 void print_inferences(const maps::Environment& env, const maps::MapsConfig& config, bool explain);
 
+// For Environment::build: with `explain`, what maps::explain says of a conversion that failed
+// after the drawing was read, printed before the error line (which the caller prints); without,
+// nothing. `config` must outlive the returned function.
+std::function<void(const maps::Environment&)> explain_on_failure(const maps::MapsConfig& config,
+                                                                 bool explain);
+
 // The [dxf] the drawing was read with: the config's, with the inferred layer roles spelled out.
 maps::MapsConfig effective_config(const maps::MapsConfig& config, const maps::Environment& env);
 

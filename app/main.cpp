@@ -33,7 +33,8 @@ int run_maps(const std::string& dxf_arg, const std::string& out_arg, const cli::
   check_directory_creatable(out);
 
   Progress progress("maps", 5);
-  maps::Environment env = maps::Environment::build(dxf, config, true, &progress);
+  maps::Environment env = maps::Environment::build(dxf, config, true, &progress,
+                                                   cli::explain_on_failure(config, explain));
   progress.advance(1, "writing");
   ensure_writable_directory(out);
   const fs::path prefix = out / dxf.stem();

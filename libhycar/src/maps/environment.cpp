@@ -20,15 +20,18 @@ auto timed(double& seconds, F&& f) {
 }  // namespace
 
 Environment Environment::build(const std::filesystem::path& dxf, const MapsConfig& config,
-                               bool with_topology, Progress* progress) {
+                               bool with_topology, Progress* progress,
+                               const std::function<void(const Environment&)>& on_failure) {
   auto step = [&](const char* stage) {
     if (progress)
       progress->advance(1, stage);
   };
   Environment env;
+  bool drawing_read = false;
   try {
     step("reading DXF");
     env.drawing = timed(env.timings.read_s, [&] { return read_dxf(dxf, config.dxf); });
+    drawing_read = true;
     step("free space (CGAL)");
     env.polygons = timed(env.timings.polygons_s,
                          [&] { return PolygonMap::from_drawing(env.drawing, config.dxf); });
@@ -41,6 +44,9 @@ Environment Environment::build(const std::filesystem::path& dxf, const MapsConfi
                            [&] { return TopoMap::build(env.polygons, env.grid, config.topology); });
     }
   } catch (const InputError& e) {
+    // Only once the drawing was read is there anything inferred to show.
+    if (on_failure && drawing_read)
+      on_failure(env);
     // A limit hit by this blueprint (the grid's memory cap) is reported against it.
     throw e.in_file(dxf.string());
   }

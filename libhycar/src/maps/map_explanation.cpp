@@ -42,9 +42,15 @@ std::string wall_style_line(const DxfDrawing& d, const DxfOptions& o) {
 
 // Per wall layer, the style it was read in and the evidence for it, so that a user whose
 // single-line layer was taken for double lines (or the reverse) sees why and what to set.
-std::vector<std::string> layer_style_lines(const PolygonMap& polygons, const DxfOptions& o) {
+// A conversion that failed before its polygon map was made has none recorded: they are measured
+// again from the drawing, as PolygonMap::from_drawing measured them first thing.
+std::vector<std::string> layer_style_lines(const Environment& env, const DxfOptions& o) {
+  const std::vector<LayerWallStyle> styles =
+      env.polygons.wall_styles().empty()
+          ? wall_styles_of(env.drawing.walls, o.wall_style, o.max_wall_thickness)
+          : env.polygons.wall_styles();
   std::vector<std::string> lines;
-  for (const LayerWallStyle& s : polygons.wall_styles()) {
+  for (const LayerWallStyle& s : styles) {
     lines.push_back(format(
         "  layer %s: %s lines, %zu segments, %.0f %% of their length paired "
         "within %.3g m (%s)",
@@ -102,7 +108,7 @@ std::vector<std::string> explain(const Environment& env, const MapsConfig& confi
   for (const LayerRole& r : d.layer_roles)
     lines.push_back("  layer " + r.describe());
   lines.push_back(wall_style_line(d, config.dxf));
-  for (auto& line : layer_style_lines(env.polygons, config.dxf))
+  for (auto& line : layer_style_lines(env, config.dxf))
     lines.push_back(std::move(line));
   lines.push_back(rooms_line(env));
   return lines;

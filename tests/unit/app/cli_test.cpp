@@ -169,6 +169,19 @@ fs::path two_rooms(const Sandbox& box, const hycar::test::TwoRooms& spec = {}) {
   return p;
 }
 
+// Two parallel walls 1 m apart, which enclose nothing; with `door_line`, a door line across one
+// end as well.
+fs::path two_lines(const Sandbox& box, bool door_line) {
+  const fs::path p = box.in("two_lines.dxf");
+  hycar::maps::DxfWriter w(6);
+  w.line("WALLS", 0, 0, 5, 0);
+  w.line("WALLS", 0, 1, 5, 1);
+  if (door_line)
+    w.line("DOORS", 5, 0, 5, 1);
+  w.save(p);
+  return p;
+}
+
 }  // namespace
 
 TEST_CASE("cli: a missing DXF is named", "[cli]") {
@@ -212,12 +225,29 @@ TEST_CASE("cli: a DXF without usable wall geometry is named", "[cli]") {
 
 TEST_CASE("cli: walls that enclose no free space are named", "[cli]") {
   Sandbox box;
-  const fs::path dxf = box.in("two_lines.dxf");
-  hycar::maps::DxfWriter w(6);
-  w.line("WALLS", 0, 0, 5, 0);
-  w.line("WALLS", 0, 1, 5, 1);
-  w.save(dxf);
+  const fs::path dxf = two_lines(box, false);
   check_tools(kAllTools, box, dxf, "", {dxf.string()});
+}
+
+TEST_CASE("cli: --explain tells what was inferred from a plan that then fails", "[cli]") {
+  Sandbox box;
+  const fs::path dxf = two_lines(box, true);
+  for (Tool t : kAllTools) {
+    INFO(tool_name(t));
+    const Result r = box.run(command(t, dxf, box, " --explain"));
+    report(r);
+    CHECK(r.exit_code == 2);
+    CHECK(line_count(r.err) == 1);
+    CHECK_THAT(r.err, Contains(dxf.string()) && Contains("enclose no free space"));
+    CHECK_THAT(
+        r.out,
+        Contains("units: metres ($INSUNITS 6)") && Contains("  layer WALLS: walls") &&
+            Contains("  layer DOORS: doors") &&
+            Contains("wall style: 2 wall faces (outlines) on WALLS") &&
+            Contains("  layer WALLS: single lines, 2 segments, 0 % of their length paired") &&
+            Contains("doors in the drawing: 1 (0 from swing arcs, 1 door lines)"));
+    CHECK_THAT(r.out, !Contains("topology:"));
+  }
 }
 
 TEST_CASE("cli: unknown drawing units are named", "[cli]") {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -30,8 +31,12 @@ struct Environment {
   std::optional<TopoMap> topology;
   Timings timings;
 
+  // `on_failure` is called with what was built before a later stage failed on bad input (the
+  // drawing read: its units, layer roles, walls and doors), just before the error propagates,
+  // so that `--explain` can still tell a user what was inferred from the plan that failed.
   static Environment build(const std::filesystem::path& dxf, const MapsConfig& config,
-                           bool with_topology, Progress* progress = nullptr);
+                           bool with_topology, Progress* progress = nullptr,
+                           const std::function<void(const Environment&)>& on_failure = {});
 
   // "extent 2.58 x 2.58 m, 66564 cells (51234 free), 9 regions, 10 edges, 11 portals"
   std::string summary() const;
