@@ -107,13 +107,21 @@ mkdir -p "$logs"
 contained_crash() {
   grep -qE '^SUMMARY: AddressSanitizer: (SEGV|BUS|FPE|ILL) .*/lib(mrpt-[a-z0-9]+|assimp)\.so' "$1"
 }
-# And a timeout whose innermost frame of MRPT's, assimp's or ours (libFuzzer's own and libc's
-# aside) is theirs: the capped readers' child is killed at its CPU limit (MemoryCap::cpu_seconds)
-# and the file refused in one line; assimp's PLY reader loops on some files.
-contained_timeout() {
-  grep -q '^SUMMARY: libFuzzer: timeout' "$1" || return 1
+# And a timeout, or a signal libFuzzer caught (assimp calls abort() on some files), whose innermost
+# frame of MRPT's, assimp's or ours (libFuzzer's own, libc's and libstdc++'s aside) is theirs: the
+# capped readers' child dies on the signal, or is killed at its CPU limit
+# (MemoryCap::cpu_seconds), and the file is refused in one line.
+contained_in_library() {
+  grep -qE '^SUMMARY: libFuzzer: (timeout|deadly signal)' "$1" || return 1
   awk -v root="$root" '
-    /ERROR: libFuzzer: timeout/ { on = 1; next }
+    /ERROR: libFuzzer: (timeout|deadly signal)/ { on = 1; next }
+    on && /^ *#[0-9]+ / {
+      if ($0 ~ /fuzzer::|__sanitizer_/) next
+      if ($0 ~ /lib(mrpt-[a-z0-9]+|assimp)\.so/) { whose = "theirs"; exit }
+      if (index($0, root) || $0 ~ /bin\/fuzz_/) { whose = "ours"; exit }
+    }
+    END { exit whose == "theirs" ? 0 : 1 }' "$1"
+}
     on && /^ *#[0-9]+ / {
       if ($0 ~ /fuzzer::|__sanitizer_/) next
       if ($0 ~ /lib(mrpt-[a-z0-9]+|assimp)\.so/) { whose = "theirs"; exit }
@@ -140,7 +148,7 @@ while [ $elapsed -lt "$seconds" ]; do
   rss=$(last 'stat::peak_rss_mb:')
   [ $status -eq 0 ] && break
   artifact=$(grep -o 'Test unit written to .*' "$log" | tail -1 | sed 's/.* to //')
-  if { contained_crash "$log" || contained_timeout "$log"; } && [ -n "$artifact" ] &&
+  if { contained_crash "$log" || contained_in_library "$log"; } && [ -n "$artifact" ] &&
     [ "$artifact" != "${previous:-}" ]; then
     previous=$artifact
     contained=$((contained + 1))

@@ -57,3 +57,12 @@ TEST_CASE("a compressed X model whose zlib stream assimp leaves open is refused 
   CHECK(refusal_of(model) ==
         model.string() + ": cannot read model: X: Failed to decompress MSZIP-compressed data");
 }
+
+TEST_CASE("a COLLADA model on which assimp aborts is refused, not a crash",
+          "[simulator][model][fuzz]") {
+  // assimp 5.2.5 calls abort() on it, inside its COLLADA importer (fuzz_model, this session);
+  // only the import's child process dies, and the model is refused by name.
+  const auto model = kFuzzData / "abort.dae";
+  CHECK(refusal_of(model) ==
+        model.string() + ": cannot be read: its reader was killed by signal 6 (Aborted)");
+}
