@@ -10,6 +10,7 @@
 #include <mrpt/poses/CPose3D.h>
 #include <mrpt/poses/CPose3DPDF.h>
 #include <mrpt/serialization/CArchive.h>
+#include <mrpt/serialization/archiveFrom_std_vector.h>
 
 #include <algorithm>
 #include <cctype>
@@ -162,16 +163,18 @@ hycar::MemoryCap grid_cap(const maps::GridOptions& grid) {
 }
 
 // The same in a child process under [grid] max_memory_mib (see read_within_memory_cap), which
-// hands it over in MRPT's own serialisation.
+// hands it over in MRPT's own serialisation. Into a vector, whose growth goes through operator
+// new: CMemoryStream grows by realloc, whose failure at the cap MRPT reports as a failed
+// assertion rather than std::bad_alloc, so that a grid read within the cap but serialised past it
+// came back as an MRPT exception instead of the cap's refusal.
 mrpt::maps::COccupancyGridMap2D bounded_grid(const fs::path& file, const std::string& format,
                                              const maps::GridOptions& grid,
                                              const RawlogOptions& options) {
   const std::string bytes = read_within_memory_cap(file, grid_cap(grid), [&] {
     const mrpt::maps::COccupancyGridMap2D read = read_grid(file, format, grid, options);
-    mrpt::io::CMemoryStream out;
+    std::vector<std::uint8_t> out;
     mrpt::serialization::archiveFrom(out) << read;
-    return std::string(static_cast<const char*>(out.getRawBufferData()),
-                       static_cast<std::size_t>(out.getTotalBytesCount()));
+    return std::string(out.begin(), out.end());
   });
   mrpt::io::CMemoryStream in;
   in.assignMemoryNotOwn(bytes.data(), bytes.size());
