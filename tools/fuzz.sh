@@ -24,9 +24,9 @@ if [ $# -ne 2 ] || [[ " $targets " != *" $1 "* ]] || ! [[ $2 =~ ^[0-9]+$ ]]; the
 fi
 target=$1
 seconds=$2
-# Off core 0, where the rest of the work goes, when there is another.
+# Off core 0, where the rest of the work goes, when there is another (HYCAR_FUZZ_CORE picks one).
 if [ "$(nproc)" -gt 1 ]; then
-  on_core1() { taskset -c 1 nice -n 5 "$@"; }
+  on_core1() { taskset -c "${HYCAR_FUZZ_CORE:-1}" nice -n 5 "$@"; }
 else
   on_core1() { nice -n 5 "$@"; }
 fi
@@ -115,13 +115,6 @@ contained_in_library() {
   grep -qE '^SUMMARY: libFuzzer: (timeout|deadly signal)' "$1" || return 1
   awk -v root="$root" '
     /ERROR: libFuzzer: (timeout|deadly signal)/ { on = 1; next }
-    on && /^ *#[0-9]+ / {
-      if ($0 ~ /fuzzer::|__sanitizer_/) next
-      if ($0 ~ /lib(mrpt-[a-z0-9]+|assimp)\.so/) { whose = "theirs"; exit }
-      if (index($0, root) || $0 ~ /bin\/fuzz_/) { whose = "ours"; exit }
-    }
-    END { exit whose == "theirs" ? 0 : 1 }' "$1"
-}
     on && /^ *#[0-9]+ / {
       if ($0 ~ /fuzzer::|__sanitizer_/) next
       if ($0 ~ /lib(mrpt-[a-z0-9]+|assimp)\.so/) { whose = "theirs"; exit }
