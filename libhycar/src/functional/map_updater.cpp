@@ -34,6 +34,8 @@ void validate(const MapUpdater::Options& o) {
   require(o.max_range_used > 0 && o.max_reading_clear >= 0 && o.max_reading_margin >= 0 &&
               o.arc_width > 0,
           "ranges must be >= 0 (max_range_used and arc_width > 0)");
+  require(o.held_clear_margin >= 0 && o.held_clear_margin < 1,
+          "held_clear_margin must lie in [0, 1)");
 }
 
 bool met_nothing(const SonarObservation& r, const MapUpdater::Options& o) {
@@ -92,21 +94,31 @@ ConeRing MapUpdater::cone(const mrpt::math::TPose2D& pose, const SensorMount& mo
 }
 
 void MapUpdater::clear_cone(const mrpt::math::TPose2D& pose, const SonarObservation& reading) {
-  const double reach = met_nothing(reading, options_) ? options_.max_reading_clear
-                                                      : reading.range - options_.arc_width / 2;
+  const bool nothing = met_nothing(reading, options_);
+  const double reach =
+      nothing ? options_.max_reading_clear : reading.range - options_.arc_width / 2;
   const double outer = std::min(reach, options_.max_range_used);
   if (outer <= 0)
     return;
-  for_each_cell(
-      cone(pose, reading.mount, 0, outer), grid_.width(), grid_.height(), [&](int cx, int cy) {
-        Cell* cell = evidence_cell(cx, cy);
-        if (!cell)
-          return;
-        touch(*cell, grid_.index(cx, cy));
-        cell->log_odds =
-            static_cast<float>(std::max(options_.min_log_odds, cell->log_odds + options_.clear));
-        cell->cleared = update_;
-      });
+  // Held cells only short of the range noise: a "no echo" reading has no range to be wrong by.
+  const double held_reach =
+      nothing ? outer : std::clamp(reach - options_.held_clear_margin * reading.range, 0.0, outer);
+  const ConeRing ring = cone(pose, reading.mount, 0, outer);
+  const double held_reach2 = std::pow(held_reach / grid_.resolution(), 2);
+  for_each_cell(ring, grid_.width(), grid_.height(), [&](int cx, int cy) {
+    Cell* cell = evidence_cell(cx, cy);
+    if (!cell)
+      return;
+    if (cell->held) {
+      const double dx = cx + 0.5 - ring.x, dy = cy + 0.5 - ring.y;
+      if (dx * dx + dy * dy > held_reach2)
+        return;
+    }
+    touch(*cell, grid_.index(cx, cy));
+    cell->log_odds =
+        static_cast<float>(std::max(options_.min_log_odds, cell->log_odds + options_.clear));
+    cell->cleared = update_;
+  });
 }
 
 void MapUpdater::hit_arc(const mrpt::math::TPose2D& pose, const SonarObservation& reading) {

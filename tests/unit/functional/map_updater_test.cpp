@@ -150,6 +150,29 @@ TEST_CASE("map updater: once the box is gone, readings through where it stood cl
   CHECK(updates <= 5);
 }
 
+TEST_CASE("map updater: far echoes read long by the range noise leave a held obstacle in",
+          "[functional]") {
+  MapUpdater updater(room_grid(), {});
+  double time = 0;
+  for (int k = 0; k <= 30; ++k)
+    updater.update(observe({0.30 + 0.01 * k, 1.0, 0}, {kBox}, time += kCycle));
+  updater.hold_obstacles();
+  REQUIRE(updater.overlay().is_obstacle(cell_at(0.905, 1.0)));
+  // Backed off until the front sonar is 65 cm from the face, where the paper sonar's 5 % range
+  // noise is 3 cm: echoes one standard deviation long, cycle after cycle, as a robot driving
+  // away from a shut doorway sees it.
+  const TPose2D far{kBox.x0 - 0.65 - front_sonar().x, 1.0, 0};
+  for (int k = 0; k < 30; ++k) {
+    MapUpdateInput in = observe(far, {kBox}, time += kCycle);
+    for (auto& r : in.readings) {
+      if (r.unmapped)
+        r.range *= 1.05;
+    }
+    updater.update(in);
+  }
+  CHECK(updater.overlay().is_obstacle(cell_at(0.905, 1.0)));
+}
+
 TEST_CASE("map updater: forgetting empties the overlay and every cell's evidence", "[functional]") {
   MapUpdater updater(room_grid(), {});
   double time = drive_past(updater);
@@ -337,6 +360,9 @@ TEST_CASE("map updater: inconsistent options are refused", "[functional]") {
   CHECK_THROWS_AS(MapUpdater(room_grid(), o), std::invalid_argument);
   o = {};
   o.clear = 0.1;
+  CHECK_THROWS_AS(MapUpdater(room_grid(), o), std::invalid_argument);
+  o = {};
+  o.held_clear_margin = 1;
   CHECK_THROWS_AS(MapUpdater(room_grid(), o), std::invalid_argument);
   CHECK_NOTHROW(MapUpdater(room_grid(), {}));
 }

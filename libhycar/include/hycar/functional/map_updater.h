@@ -80,6 +80,15 @@ class MapUpdater {
     // pose error either side. The sonar's own noise is left to average out over cycles rather
     // than to widen every arc.
     double arc_width = 0.03;
+    // How much farther short of the arc free evidence stops for a held cell, as a fraction of
+    // the range: two standard deviations of the paper sonar's 5 % range noise. Without it, one
+    // echo in three from a held doorway block 65 cm off read long enough to see through its
+    // face, the cones of the robot driving round wore the block out of the overlay, and the
+    // next re-plan sent it back to the shut door (modified.ini runs 064 and 095, 22 re-plans
+    // and a timeout). Only held cells: a moving obstacle's trail is still seen through at
+    // once. The cost: a held obstacle that went is cleared only by readings that reach 10 %
+    // past it, from nearer or past its sides.
+    double held_clear_margin = 0.10;
   };
 
   // The grid must outlive the updater. Throws std::invalid_argument for inconsistent options
