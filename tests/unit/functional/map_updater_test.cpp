@@ -108,15 +108,19 @@ double drive_past(MapUpdater& updater, double time = 0) {
   return time;
 }
 
+// Straight at the box's west face, from 60 to 30 cm, 1 cm a cycle.
+double approach(MapUpdater& updater, double time = 0) {
+  for (int k = 0; k <= 30; ++k)
+    updater.update(observe({0.30 + 0.01 * k, 1.0, 0}, {kBox}, time += kCycle));
+  return time;
+}
+
 }  // namespace
 
 TEST_CASE("map updater: an unmapped box becomes overlay obstacles where it stands",
           "[functional]") {
   MapUpdater updater(room_grid(), {});
-  // Straight at the box's west face, from 60 to 30 cm, 1 cm a cycle.
-  double time = 0;
-  for (int k = 0; k <= 30; ++k)
-    updater.update(observe({0.30 + 0.01 * k, 1.0, 0}, {kBox}, time += kCycle));
+  approach(updater);
   const auto& overlay = updater.overlay();
   REQUIRE(overlay.obstacle_cell_count() > 0);
   // The face is found within a cell or two along the way the robot looks...
@@ -153,9 +157,7 @@ TEST_CASE("map updater: once the box is gone, readings through where it stood cl
 TEST_CASE("map updater: far echoes read long by the range noise leave a held obstacle in",
           "[functional]") {
   MapUpdater updater(room_grid(), {});
-  double time = 0;
-  for (int k = 0; k <= 30; ++k)
-    updater.update(observe({0.30 + 0.01 * k, 1.0, 0}, {kBox}, time += kCycle));
+  double time = approach(updater);
   updater.hold_obstacles();
   REQUIRE(updater.overlay().is_obstacle(cell_at(0.905, 1.0)));
   // Backed off until the front sonar is 65 cm from the face, where the paper sonar's 5 % range
