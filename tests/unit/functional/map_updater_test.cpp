@@ -108,15 +108,19 @@ double drive_past(MapUpdater& updater, double time = 0) {
   return time;
 }
 
+// Straight at the box's west face, from 60 to 30 cm, 1 cm a cycle.
+double approach(MapUpdater& updater, double time = 0) {
+  for (int k = 0; k <= 30; ++k)
+    updater.update(observe({0.30 + 0.01 * k, 1.0, 0}, {kBox}, time += kCycle));
+  return time;
+}
+
 }  // namespace
 
 TEST_CASE("map updater: an unmapped box becomes overlay obstacles where it stands",
           "[functional]") {
   MapUpdater updater(room_grid(), {});
-  // Straight at the box's west face, from 60 to 30 cm, 1 cm a cycle.
-  double time = 0;
-  for (int k = 0; k <= 30; ++k)
-    updater.update(observe({0.30 + 0.01 * k, 1.0, 0}, {kBox}, time += kCycle));
+  approach(updater);
   const auto& overlay = updater.overlay();
   REQUIRE(overlay.obstacle_cell_count() > 0);
   // The face is found within a cell or two along the way the robot looks...
@@ -148,6 +152,27 @@ TEST_CASE("map updater: once the box is gone, readings through where it stood cl
   CHECK(updater.overlay().obstacle_cell_count() == 0);
   // Four clear passes take a saturated cell out; decay alone would need 48 cycles.
   CHECK(updates <= 5);
+}
+
+TEST_CASE("map updater: far echoes read long by the range noise leave a held obstacle in",
+          "[functional]") {
+  MapUpdater updater(room_grid(), {});
+  double time = approach(updater);
+  updater.hold_obstacles();
+  REQUIRE(updater.overlay().is_obstacle(cell_at(0.905, 1.0)));
+  // Backed off until the front sonar is 65 cm from the face, where the paper sonar's 5 % range
+  // noise is 3 cm: echoes one standard deviation long, cycle after cycle, as a robot driving
+  // away from a shut doorway sees it.
+  const TPose2D far{kBox.x0 - 0.65 - front_sonar().x, 1.0, 0};
+  for (int k = 0; k < 30; ++k) {
+    MapUpdateInput in = observe(far, {kBox}, time += kCycle);
+    for (auto& r : in.readings) {
+      if (r.unmapped)
+        r.range *= 1.05;
+    }
+    updater.update(in);
+  }
+  CHECK(updater.overlay().is_obstacle(cell_at(0.905, 1.0)));
 }
 
 TEST_CASE("map updater: forgetting empties the overlay and every cell's evidence", "[functional]") {
@@ -337,6 +362,9 @@ TEST_CASE("map updater: inconsistent options are refused", "[functional]") {
   CHECK_THROWS_AS(MapUpdater(room_grid(), o), std::invalid_argument);
   o = {};
   o.clear = 0.1;
+  CHECK_THROWS_AS(MapUpdater(room_grid(), o), std::invalid_argument);
+  o = {};
+  o.held_clear_margin = 1;
   CHECK_THROWS_AS(MapUpdater(room_grid(), o), std::invalid_argument);
   CHECK_NOTHROW(MapUpdater(room_grid(), {}));
 }
