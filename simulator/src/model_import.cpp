@@ -19,6 +19,7 @@
 #include <string>
 #include <unordered_map>
 
+#include "hycar/core/cell_index.h"
 #include "hycar/core/input_error.h"
 
 namespace simrob3d {
@@ -146,8 +147,8 @@ std::vector<Triangle> load_triangles(const fs::path& model, const ModelImportOpt
 class Welder {
  public:
   std::uint32_t add(double x, double y) {
-    const auto cx = static_cast<std::int64_t>(std::floor(x / kWeld));
-    const auto cy = static_cast<std::int64_t>(std::floor(y / kWeld));
+    const std::int64_t cx = hycar::cell_index(x, kWeld);
+    const std::int64_t cy = hycar::cell_index(y, kWeld);
     for (std::int64_t dx = -1; dx <= 1; ++dx) {
       for (std::int64_t dy = -1; dy <= 1; ++dy) {
         const auto it = cells_.find(key(cx + dx, cy + dy));

@@ -16,6 +16,7 @@
 #include <optional>
 #include <unordered_map>
 
+#include "hycar/core/cell_index.h"
 #include "hycar/core/input_error.h"
 #include "hycar/maps/dxf_drawing.h"
 #include "hycar/maps/dxf_options.h"
@@ -77,7 +78,7 @@ void snap_and_extend(std::vector<Path>& paths, double tol) {
     return parent[i] == i ? i : parent[i] = find(parent[i]);
   };
   auto cell_of = [&](const TPoint2D& p) {
-    return std::pair<long, long>{grid_cell_index(p.x, tol), grid_cell_index(p.y, tol)};
+    return std::pair<long, long>{cell_index(p.x, tol), cell_index(p.y, tol)};
   };
   std::unordered_map<std::pair<long, long>, std::vector<std::size_t>, PairHash> grid;
   for (std::size_t i = 0; i < ends.size(); ++i)

@@ -1,5 +1,6 @@
 #include "hycar/maps/segment_grid.h"
 
+#include "hycar/core/cell_index.h"
 #include "hycar/core/input_error.h"
 
 #include <algorithm>
@@ -42,13 +43,8 @@ SegmentGrid::SegmentGrid(std::vector<mrpt::math::TSegment2D> segments, double ce
   }
 }
 
-long grid_cell_index(double v, double cell) {
-  constexpr double kMax = 1e18;
-  return static_cast<long>(std::clamp(std::floor(v / cell), -kMax, kMax));
-}
-
 SegmentGrid::Key SegmentGrid::key_of(double x, double y) const {
-  return {grid_cell_index(x, cell_), grid_cell_index(y, cell_)};
+  return {cell_index(x, cell_), cell_index(y, cell_)};
 }
 
 template <class F>

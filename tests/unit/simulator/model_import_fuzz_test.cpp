@@ -66,3 +66,14 @@ TEST_CASE("a COLLADA model on which assimp aborts is refused, not a crash",
   CHECK(refusal_of(model) ==
         model.string() + ": cannot be read: its reader was killed by signal 6 (Aborted)");
 }
+
+TEST_CASE("a model with a vertex 1e26 m out is sliced without an undefined conversion",
+          "[simulator][model][fuzz]") {
+  // The slicer's welding grid cast the cell index of a coordinate that far to a 64-bit integer:
+  // undefined (UBSan's finding in fuzz_model, this session; CI's UBSan run of this case reports
+  // it). Cell indices are clamped now, and the model is read or refused like any other.
+  const auto model = kFuzzData / "far-vertex.3ds";
+  CHECK(refusal_of(model) == model.string() +
+                                 ": no outline closes at 0.10 m above the floor (4 open chains): "
+                                 "is the model a closed surface?");
+}

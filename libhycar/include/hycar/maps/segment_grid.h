@@ -8,10 +8,6 @@
 
 namespace hycar::maps {
 
-// The index of the cell of size `cell` holding coordinate v, clamped to +-1e18 first: the cast
-// of a value past what a long holds (a drawing far out of range) would be undefined.
-long grid_cell_index(double v, double cell);
-
 // Segments bucketed by square cells, so that finding the segments near another costs the
 // length of that segment in cells instead of a pass over the drawing. Long segments are
 // entered in every cell along them: memory grows with total line length over the cell size,

@@ -1,0 +1,16 @@
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+namespace hycar {
+
+// The index of the cell of size `cell` holding coordinate v, for the uniform grids that bucket
+// points and segments. Clamped to +-1e18 first: the cast of a value past what a long holds (a
+// drawing or model far out of range; the fuzzers found both) would be undefined.
+inline long cell_index(double v, double cell) {
+  constexpr double kMax = 1e18;
+  return static_cast<long>(std::clamp(std::floor(v / cell), -kMax, kMax));
+}
+
+}  // namespace hycar
