@@ -47,14 +47,18 @@ TEST_CASE("a rawlog declaring billions of actions is refused by the memory cap w
   CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));
 }
 
-TEST_CASE("a rawlog on which MRPT dereferences a null pointer is refused, not a crash",
+TEST_CASE("rawlogs on which MRPT reads through a null pointer are refused, not a crash",
           "[localizer][rawlog][fuzz]") {
-  // MRPT's CActionRobotMovement2D::serializeFrom reads through a null pointer the file gives it;
-  // only the reader's child process dies, and the file is refused by name.
-  const auto file = kFuzzData / "null-pose-change.rawlog";
-  CHECK(refusal_of([&] { (void)hycar::localizer::read_rawlog(file, {}); }) ==
-        file.string() +
-            ": cannot be read: its reader was killed by signal 11 (Segmentation fault)");
+  // MRPT 2.5 reads through a null pointer the file gives it: CActionRobotMovement2D::serializeFrom
+  // on the first, CActionCollection::serializeFrom on the second, whose action list holds an
+  // object of the abstract class CAction. Only the reader's child process dies, and the file is
+  // refused by name.
+  for (const char* name : {"null-pose-change.rawlog", "action-list-crash.rawlog"}) {
+    const auto file = kFuzzData / name;
+    CHECK(refusal_of([&] { (void)hycar::localizer::read_rawlog(file, {}); }) ==
+          file.string() +
+              ": cannot be read: its reader was killed by signal 11 (Segmentation fault)");
+  }
 }
 
 TEST_CASE("a simple map with a range of 1e37 m is refused before MRPT grows its grid",
@@ -84,17 +88,6 @@ TEST_CASE("a rawlog whose scan stores 9 in a bool is read as MRPT's writer meant
             ": entry 3: the rawlog is cut short or corrupt here, after 1 complete steps (MRPT: "
             "Stored object has class 'mrpt::poses::CPose4D' which is not registered!); nothing "
             "was localized");
-}
-
-TEST_CASE("a rawlog on which MRPT crashes reading its action list is refused, not a crash",
-          "[localizer][rawlog][fuzz]") {
-  // Its action list holds an object of the abstract class mrpt::obs::CAction, which MRPT 2.5's
-  // CActionCollection::serializeFrom reads through a null pointer (fuzz_rawlog, this session);
-  // only the reader's child process dies, and the file is refused by name.
-  const auto file = kFuzzData / "action-list-crash.rawlog";
-  CHECK(refusal_of([&] { (void)hycar::localizer::read_rawlog(file, {}); }) ==
-        file.string() +
-            ": cannot be read: its reader was killed by signal 11 (Segmentation fault)");
 }
 
 TEST_CASE("a simple map on which MRPT crashes converting a pose PDF is refused, not a crash",
