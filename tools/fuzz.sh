@@ -108,15 +108,15 @@ contained_crash() {
   grep -qE '^SUMMARY: AddressSanitizer: (SEGV|BUS|FPE|ILL) .*/lib(mrpt-[a-z0-9]+|assimp)\.so' "$1"
 }
 # And a timeout, or a signal libFuzzer caught (assimp calls abort() on some files), whose innermost
-# frame of MRPT's, assimp's or ours (libFuzzer's own, libc's and libstdc++'s aside) is theirs: the
-# capped readers' child dies on the signal, or is killed at its CPU limit
-# (MemoryCap::cpu_seconds), and the file is refused in one line.
+# frame of MRPT's, assimp's or ours (libFuzzer's own, the sanitizers' interceptors, libc's and
+# libstdc++'s aside) is theirs: the capped readers' child dies on the signal, or is killed at its
+# CPU limit (MemoryCap::cpu_seconds), and the file is refused in one line.
 contained_in_library() {
   grep -qE '^SUMMARY: libFuzzer: (timeout|deadly signal)' "$1" || return 1
   awk -v root="$root" '
     /ERROR: libFuzzer: (timeout|deadly signal)/ { on = 1; next }
     on && /^ *#[0-9]+ / {
-      if ($0 ~ /fuzzer::|__sanitizer_/) next
+      if ($0 ~ /fuzzer::|__sanitizer_|__interceptor_/) next
       if ($0 ~ /lib(mrpt-[a-z0-9]+|assimp)\.so/) { whose = "theirs"; exit }
       if (index($0, root) || $0 ~ /bin\/fuzz_/) { whose = "ours"; exit }
     }
