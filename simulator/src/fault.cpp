@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -168,11 +169,16 @@ std::vector<FaultSpec> faults_from_file(const hycar::config::ConfigFile& file,
     check_values(file, section, f, sensors);
     // Cycle k runs at k * cycle_time: the fault covers the cycles whose time lies in
     // [start_s, start_s + duration_s); a kidnap is one cycle's event.
-    f.onset = static_cast<int>(std::ceil(f.options.start_s / cycle_time - 1e-9));
+    // A time past 2^31 cycles is clamped there (fuzz_ini found 2e17 cycles, undefined as an
+    // int): no run lasts that long, so the fault keeps its meaning.
+    const auto cycle_at = [&](double t) {
+      constexpr double kLast = std::numeric_limits<int>::max() - 1;
+      return static_cast<int>(std::clamp(std::ceil(t / cycle_time - 1e-9), -kLast, kLast));
+    };
+    f.onset = cycle_at(f.options.start_s);
     f.end = f.options.type == FaultType::Kidnap
                 ? f.onset + 1
-                : static_cast<int>(
-                      std::ceil((f.options.start_s + f.options.duration_s) / cycle_time - 1e-9));
+                : cycle_at(f.options.start_s + f.options.duration_s);
     faults.push_back(f);
   }
   return faults;

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 
 #include "hycar/config/config_file.h"
 #include "hycar/core/input_error.h"
@@ -37,6 +38,17 @@ std::string error_of(const std::string& text) {
 }
 
 }  // namespace
+
+TEST_CASE("a fault starting past 2^31 cycles is clamped there, never active in a run",
+          "[simulator][fault]") {
+  // fuzz_ini's finding (UBSan): start_s = 2e16 s made 2e17 cycles, cast to int out of range.
+  const auto f =
+      faults_of("[fault.late]\ntype = dead_sonar\nsensor = 1\nstart_s = 2e16\nduration_s = 5\n",
+                three_sonars());
+  REQUIRE(f.size() == 1);
+  CHECK(f[0].onset == std::numeric_limits<int>::max() - 1);
+  CHECK_FALSE(f[0].active(100000));
+}
 
 TEST_CASE("a fault's window is in cycles: start_s and duration_s over the cycle time",
           "[simulator][fault]") {

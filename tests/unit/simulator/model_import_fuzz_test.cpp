@@ -77,3 +77,13 @@ TEST_CASE("a model with a vertex 1e26 m out is sliced without an undefined conve
                                  ": no outline closes at 0.10 m above the floor (4 open chains): "
                                  "is the model a closed surface?");
 }
+
+TEST_CASE("a model with a NaN vertex is sliced without an undefined conversion",
+          "[simulator][model][fuzz]") {
+  // The welding grid's cell index of a NaN coordinate was cast to an integer: undefined (UBSan's
+  // finding in fuzz_model, this session). A NaN goes to cell 0 now; the model is refused.
+  const auto model = kFuzzData / "nan-vertex.3ds";
+  CHECK(refusal_of(model) == model.string() +
+                                 ": no outline closes at 0.10 m above the floor (2 open chains): "
+                                 "is the model a closed surface?");
+}
