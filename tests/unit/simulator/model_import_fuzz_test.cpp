@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 
 #include "hycar/core/input_error.h"
 #include "simrob3d/model_import.h"
@@ -67,23 +68,16 @@ TEST_CASE("a COLLADA model on which assimp aborts is refused, not a crash",
         model.string() + ": cannot be read: its reader was killed by signal 6 (Aborted)");
 }
 
-TEST_CASE("a model with a vertex 1e26 m out is sliced without an undefined conversion",
+TEST_CASE("models with a vertex 1e26 m out or NaN are sliced without an undefined conversion",
           "[simulator][model][fuzz]") {
-  // The slicer's welding grid cast the cell index of a coordinate that far to a 64-bit integer:
-  // undefined (UBSan's finding in fuzz_model, this session; CI's UBSan run of this case reports
-  // it). Cell indices are clamped now, and the model is read or refused like any other.
-  const auto model = kFuzzData / "far-vertex.3ds";
-  CHECK(refusal_of(model) == model.string() +
-                                 ": no outline closes at 0.10 m above the floor (4 open chains): "
-                                 "is the model a closed surface?");
-}
-
-TEST_CASE("a model with a NaN vertex is sliced without an undefined conversion",
-          "[simulator][model][fuzz]") {
-  // The welding grid's cell index of a NaN coordinate was cast to an integer: undefined (UBSan's
-  // finding in fuzz_model, this session). A NaN goes to cell 0 now; the model is refused.
-  const auto model = kFuzzData / "nan-vertex.3ds";
-  CHECK(refusal_of(model) == model.string() +
-                                 ": no outline closes at 0.10 m above the floor (2 open chains): "
-                                 "is the model a closed surface?");
+  // The slicer's welding grid cast the cell index of such a coordinate to a 64-bit integer:
+  // undefined (UBSan's findings in fuzz_model; CI's UBSan run of this case reports them). Cell
+  // indices are clamped now, a NaN's is cell 0, and the models are refused like any other.
+  for (const auto& [name, chains] :
+       {std::pair{"far-vertex.3ds", 4}, std::pair{"nan-vertex.3ds", 2}}) {
+    const auto model = kFuzzData / name;
+    CHECK(refusal_of(model) == model.string() + ": no outline closes at 0.10 m above the floor (" +
+                                   std::to_string(chains) +
+                                   " open chains): is the model a closed surface?");
+  }
 }
