@@ -6,7 +6,8 @@
 // south part, making rooms A (south-west), B (south-east) and C (north), joined by three 0.9 m
 // doorways. What changes from plan to plan is what real plans change: layer names and their
 // language, the code page and DXF version, units, single- or double-line walls, how doorways
-// are drawn, an open entrance, room outlines, and the clutter of construction drawings.
+// are drawn, an open entrance or one wider than a door, room outlines, and the clutter of
+// construction drawings.
 //
 // The output is deterministic: the same binary always writes the same bytes.
 
@@ -59,7 +60,11 @@ struct Plan {
   Walls walls = Walls::kDouble;
   Doorways doorways = Doorways::kSwing;
   bool entrance = false;  // a 1 m open entrance in the south wall of room B
-  bool windows = false;   // two windows in the north wall, on their own layer
+  // Openings wider than a door: a 2.7 m garage door in the south wall of room B and a 2.4 m
+  // patio opening in the north wall of room C.
+  bool wide_openings = false;
+  bool front_door = false;  // a 0.9 m front door in the south wall of room A, drawn as the others
+  bool windows = false;     // two windows in the north wall, on their own layer
   bool door_blocks = false;
   std::vector<std::string> labels;  // rooms A, B, C
 };
@@ -170,6 +175,12 @@ void draw_house(DxfWriter& dxf, const Plan& plan) {
     south.push_back({8.0, 9.0});
   if (plan.windows)
     north = {{2.0, 3.2}, {6.0, 7.2}};
+  if (plan.wide_openings) {
+    south.push_back({6.0, 8.7});
+    north.push_back({3.0, 5.4});
+  }
+  if (plan.front_door)
+    south.insert(south.begin(), {1.0, 1.0 + kDoor});
   const Layers& l = plan.layers;
   d.wall(l.exterior, {Axis::kX, 0, kExterior, {0, kWidth}, south, true}, true);
   d.wall(l.exterior, {Axis::kX, kHeight - kExterior, kExterior, {0, kWidth}, north, true}, true);
@@ -188,6 +199,8 @@ void draw_house(DxfWriter& dxf, const Plan& plan) {
     d.door(1.5, kPartitionY + (single ? kInterior / 2 : 0), 0, 270);
     d.door(kPartitionX + (single ? kInterior / 2 : kInterior), 1.5, 90, 0);
     d.door(7.0, kPartitionY + (single ? kInterior / 2 : kInterior), 0, 90);
+    if (plan.front_door)
+      d.door(1.0, single ? kExterior / 2 : kExterior, 0, 90);
   }
   if (plan.windows) {
     for (const Span& w : north) {
@@ -354,6 +367,18 @@ std::vector<PlanFile> plan_files() {
         .layers = {"A-WALL", "A-WALL", "A-WALL", "A-WALL", "A-ANNO", "A-WALL"},
         .entrance = true,
         .labels = english}},
+      // Double-line walls with a garage door and a patio opening wider than a door, doorways and
+      // a front door as gaps with the swing arc on the wall layer.
+      {"garage",
+       6,
+       V::R2000,
+       "",
+       {.units_per_m = 1,
+        .layers = wall,
+        .doorways = Doorways::kGapArc,
+        .wide_openings = true,
+        .front_door = true,
+        .labels = {"Living", "Garage", "Bedroom"}}},
       // Rooms as closed polylines with their label inside, single-line walls with gaps.
       {"room-outlines",
        6,

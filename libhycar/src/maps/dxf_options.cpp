@@ -93,6 +93,9 @@ const config::SectionSchema<DxfOptions>& DxfOptions::schema() {
            "smallest door-swing radius recognised as a door"},
           {"door_max_width", &DxfOptions::door_max_width, "m", Range::above(0),
            "largest door-swing radius recognised as a door"},
+          {"max_opening_width", &DxfOptions::max_opening_width, "m", Range::above(0),
+           "widest gap between wall ends closed as a door: past door_max_width, a garage or patio "
+           "door or a wide passage between rooms; at or below door_max_width, none"},
           {"snap_tolerance", &DxfOptions::snap_tolerance, "m", Range::at_least(0),
            "endpoints closer than this are joined; dangling ends are extended by it"},
           {"arc_tolerance", &DxfOptions::arc_tolerance, "m", Range::above(0),

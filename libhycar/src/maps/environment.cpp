@@ -1,7 +1,9 @@
 #include "hycar/maps/environment.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <limits>
 
 #include "hycar/core/input_error.h"
 #include "hycar/core/progress.h"
@@ -15,6 +17,23 @@ auto timed(double& seconds, F&& f) {
   auto result = f();
   seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+// The walls' bounding box is within the polygon map's extent (which covers the walls, and the
+// bodies of centre-lines besides), so a grid too large for it is too large for the map.
+void check_wall_extent(const DxfDrawing& drawing, const GridOptions& grid) {
+  const double inf = std::numeric_limits<double>::infinity();
+  mrpt::math::TPoint2D lo{inf, inf}, hi{-inf, -inf};
+  for (const auto* paths : {&drawing.walls, &drawing.centerline_walls}) {
+    for (const auto& p : *paths) {
+      for (const auto& q : p.points) {
+        lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)};
+        hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
+      }
+    }
+  }
+  if (lo.x <= hi.x && lo.y <= hi.y)
+    GridMap::check_extent(lo, hi, grid);
 }
 
 }  // namespace
@@ -32,6 +51,7 @@ Environment Environment::build(const std::filesystem::path& dxf, const MapsConfi
     step("reading DXF");
     env.drawing = timed(env.timings.read_s, [&] { return read_dxf(dxf, config.dxf); });
     drawing_read = true;
+    check_wall_extent(env.drawing, config.grid);
     step("free space (CGAL)");
     env.polygons = timed(env.timings.polygons_s,
                          [&] { return PolygonMap::from_drawing(env.drawing, config.dxf); });

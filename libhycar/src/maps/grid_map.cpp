@@ -52,10 +52,8 @@ void check_options(const GridOptions& o) {
 // The lower corner snaps to a whole number of cells from the world origin because MRPT's
 // setSize does the same: without it the MRPT copy (and every .gridmap.gz) would sit up to half a
 // cell away from this grid.
-Extent extent_of(const PolygonMap& map, const GridOptions& o) {
+Extent extent_of(const TPoint2D& lo, const TPoint2D& hi, const GridOptions& o) {
   const double res = o.resolution;
-  const TPoint2D lo = map.min_corner();
-  const TPoint2D hi = map.max_corner();
   // Tolerances absorb the rounding of corners that lie on a cell boundary, so such a corner does
   // not cost a whole extra row of margin.
   constexpr double eps = 1e-9;
@@ -235,9 +233,14 @@ int to_cell(double v) {
 
 }  // namespace
 
+void GridMap::check_extent(const TPoint2D& lo, const TPoint2D& hi, const GridOptions& options) {
+  check_options(options);
+  check_size(extent_of(lo, hi, options), options);
+}
+
 GridMap GridMap::rasterize(const PolygonMap& map, const GridOptions& options) {
   check_options(options);
-  const Extent e = extent_of(map, options);
+  const Extent e = extent_of(map.min_corner(), map.max_corner(), options);
   check_size(e, options);
 
   GridMap grid;

@@ -70,6 +70,15 @@ std::string rooms_line(const Environment& env) {
   std::string s =
       format("doors in the drawing: %zu (%zu from swing arcs, %zu door lines); %zu labels",
              d.doors.size(), swings, d.doors.size() - swings, d.labels.size());
+  std::size_t gaps = 0, wide = 0;
+  for (const Door& door : env.polygons.doors()) {
+    gaps += door.from_wall_gap ? 1 : 0;
+    wide += door.wide ? 1 : 0;
+  }
+  s += format(
+      "; %zu wall gaps with nothing drawn across taken for doors (%zu wider than "
+      "door_max_width)",
+      gaps, wide);
   if (!env.topology)
     return s;
   std::set<int> rooms;

@@ -417,17 +417,67 @@ void add_closure(const WallGap& g, std::vector<KSegment>& out) {
     add_segment(*g.drawn_door, out);
 }
 
-// The middle of the gap lies in the unbounded face: the outside reaches in through it.
-bool opens_to_outside(const Arrangement& arr, const WallGap& g) {
-  const auto& o = g.door.opening;
-  const KPoint mid((o.point1.x + o.point2.x) / 2, (o.point1.y + o.point2.y) / 2);
+bool in_unbounded_face(const Arrangement& arr, const mrpt::math::TPoint2D& p) {
   const CGAL::Arr_walk_along_line_point_location<Arrangement> locator(arr);
-  const auto where = locator.locate(mid);
+  const auto where = locator.locate(KPoint(p.x, p.y));
   if (const auto* f = boost::get<Arrangement::Face_const_handle>(&where))
     return (*f)->is_unbounded();
   if (const auto* e = boost::get<Arrangement::Halfedge_const_handle>(&where))
     return (*e)->face()->is_unbounded() || (*e)->twin()->face()->is_unbounded();
   return false;
+}
+
+// The outside lies on one side of the gap: in `closed`, where every gap is shut, a point `reach`
+// either side of its middle (past the wall and the door drawn in it) is in the unbounded face.
+// Asking with the gap's neighbours shut too keeps a doorway between two rooms from counting as
+// exterior because a doorway elsewhere, spanned by a door drawn open, joins the whole building
+// to the outside.
+bool opens_to_outside(const Arrangement& closed, const WallGap& g, double reach) {
+  const auto& o = g.across;
+  const double dx = o.point2.x - o.point1.x, dy = o.point2.y - o.point1.y;
+  const double len = std::hypot(dx, dy);
+  if (len <= 0)
+    return false;
+  const double mx = (o.point1.x + o.point2.x) / 2, my = (o.point1.y + o.point2.y) / 2;
+  const double nx = -dy / len * reach, ny = dx / len * reach;
+  return in_unbounded_face(closed, {mx + nx, my + ny}) ||
+         in_unbounded_face(closed, {mx - nx, my - ny});
+}
+
+// The wall segments of the rooms' arrangement, with the gaps closed, so that an open doorway
+// does not join a room to the outside. Gaps a door of the drawing spans are closed only where
+// they open onto the outside: closing every one moves vertices of the free space in plans that
+// need none closed (office.dxf came out with two more regions), at the cost of a second
+// arrangement, to ask, for plans with such gaps. A gap a door spans keeps its caps all the same:
+// without them the body of a double-line wall whose faces stop open (a swing drawn on the wall
+// layer, no jamb lines) joined the rooms either side round the door (gaps-with-arcs.dxf came out
+// one room).
+std::vector<KSegment> room_walls(const SnappedWalls& walls, const DxfOptions& options) {
+  std::vector<KSegment> out;
+  for (const auto& p : walls.lines)
+    add_path_segments(p, out);
+  std::vector<const WallGap*> spanned;
+  for (const auto& g : walls.gaps) {
+    for (const auto& c : g.caps)
+      add_segment(c, out);
+    if (g.drawn_door)
+      spanned.push_back(&g);
+    else
+      add_closure(g, out);
+  }
+  if (spanned.empty())
+    return out;
+  std::vector<KSegment> all = out;
+  for (const WallGap* g : spanned)
+    add_closure(*g, all);
+  Arrangement closed;
+  CGAL::insert(closed, all.begin(), all.end());
+  const double reach = std::max(options.max_wall_thickness, options.wall_thickness);
+  for (const WallGap* g : spanned) {
+    if (opens_to_outside(closed, *g, reach))
+      add_closure(*g, out);
+  }
+  return out;
 }
 
 }  // namespace
@@ -439,35 +489,9 @@ PolygonMap PolygonMap::from_drawing(const DxfDrawing& drawing, const DxfOptions&
   std::vector<Path> obstacles = drawing.obstacles;
   snap_and_extend(obstacles, options.snap_tolerance);
 
-  std::vector<KSegment> wall_segments;
-  for (const auto& p : walls.lines)
-    add_path_segments(p, wall_segments);
-  // The gaps closed, so that an open doorway does not join a room to the outside. Gaps a door
-  // of the drawing spans are closed only where they open onto the outside: closing every one
-  // moves vertices of the free space in plans that need none closed (office.dxf came out with
-  // two more regions), at the cost of a second arrangement for plans with a drawn entrance.
-  // A gap a door spans keeps its caps all the same: without them the body of a double-line
-  // wall whose faces stop open (a swing drawn on the wall layer, no jamb lines) joined the
-  // rooms either side round the door (gaps-with-arcs.dxf came out one room).
-  for (const auto& g : walls.gaps) {
-    for (const auto& c : g.caps)
-      add_segment(c, wall_segments);
-    if (!g.drawn_door)
-      add_closure(g, wall_segments);
-  }
+  const std::vector<KSegment> wall_segments = room_walls(walls, options);
   Arrangement rooms;
   CGAL::insert(rooms, wall_segments.begin(), wall_segments.end());
-  bool reopened = false;
-  for (const auto& g : walls.gaps) {
-    if (g.drawn_door && opens_to_outside(rooms, g)) {
-      add_closure(g, wall_segments);
-      reopened = true;
-    }
-  }
-  if (reopened) {
-    rooms.clear();
-    CGAL::insert(rooms, wall_segments.begin(), wall_segments.end());
-  }
   for (auto f = rooms.faces_begin(); f != rooms.faces_end(); ++f) {
     f->set_data(!f->is_unbounded() && width_measure(f) >= options.max_wall_thickness ? kFree
                                                                                      : kSolid);

@@ -57,6 +57,7 @@ class Builder {
     insert_constraints();
     mark_domain();
     find_rooms();
+    drop_degenerate_rooms();
     make_pieces();
     if (options_.decomposition == Decomposition::Convex)
       merge_convex();
@@ -170,6 +171,35 @@ class Builder {
         }
       }
     }
+  }
+
+  // A room of no area is the sliver between a door's line, exact, and the free-space boundary
+  // beside it, rounded to doubles: a wide gap closed across a wall drawn at an angle left one
+  // along the door, a region of its own that a robot could be sent to. Such rooms are taken out
+  // of the free domain (their cells go to the room beside them) and the others renumbered.
+  void drop_degenerate_rooms() {
+    constexpr double kNoArea = 1e-6;  // m², a square millimetre: far below any grid cell
+    std::vector<double> area(static_cast<std::size_t>(room_count_), 0.0);
+    for (FH f : faces_) {
+      if (inside(f))
+        area[static_cast<std::size_t>(f->info().room)] += std::abs(to_d(cdt_.triangle(f).area()));
+    }
+    std::vector<int> renumbered(area.size(), -1);
+    int kept = 0;
+    for (std::size_t r = 0; r < area.size(); ++r) {
+      if (area[r] >= kNoArea)
+        renumbered[r] = kept++;
+    }
+    if (kept == room_count_)
+      return;
+    for (FH f : faces_) {
+      if (!inside(f))
+        continue;
+      f->info().room = renumbered[static_cast<std::size_t>(f->info().room)];
+      if (f->info().room < 0)
+        f->info().nesting = 0;
+    }
+    room_count_ = kept;
   }
 
   struct Piece {

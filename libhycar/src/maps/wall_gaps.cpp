@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <optional>
 
@@ -283,6 +284,50 @@ std::optional<TSegment2D> door_across(const End& a, const End& b, const std::vec
   return it == doors.end() ? std::nullopt : std::optional<TSegment2D>(it->opening);
 }
 
+// Each end's nearest unobstructed partner whose clear width lies within [lo, hi], among the
+// ends not yet paired; `by_x` holds the ends sorted by x, so that the partners of one are
+// searched only within the widest gap's reach.
+void pair_ends(const GapFinder& finder, const std::vector<End>& ends,
+               const std::vector<std::size_t>& by_x, double lo, double hi,
+               std::vector<std::optional<std::size_t>>& partner) {
+  double max_reach = 0;
+  for (const End& e : ends)
+    max_reach = std::max(max_reach, e.reach);
+  const double span = hi + 2 * max_reach;
+  const std::vector<bool> taken = [&] {
+    std::vector<bool> t(ends.size());
+    for (std::size_t i = 0; i < ends.size(); ++i)
+      t[i] = partner[i] && partner[*partner[i]] == i;
+    return t;
+  }();
+  std::vector<std::optional<std::size_t>> found(ends.size());
+  for (std::size_t r = 0; r < by_x.size(); ++r) {
+    const std::size_t i = by_x[r];
+    if (taken[i])
+      continue;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t q = 0; q < by_x.size(); ++q) {
+      const std::size_t j = by_x[q];
+      if (ends[j].at.x < ends[i].at.x - span || taken[j])
+        continue;
+      if (ends[j].at.x > ends[i].at.x + span)
+        break;
+      const auto width = j == i ? std::nullopt : facing_width(ends[i], ends[j]);
+      if (!width || *width < lo || *width > hi)
+        continue;
+      const double d = norm(minus(ends[j].at, ends[i].at));
+      if (d >= best || finder.obstructed(ends[i], ends[j]))
+        continue;
+      best = d;
+      found[i] = j;
+    }
+  }
+  for (std::size_t i = 0; i < ends.size(); ++i) {
+    if (!taken[i])
+      partner[i] = found[i];
+  }
+}
+
 }  // namespace
 
 std::vector<WallGap> find_wall_gaps(const std::vector<Path>& faces,
@@ -290,36 +335,20 @@ std::vector<WallGap> find_wall_gaps(const std::vector<Path>& faces,
                                     const std::vector<Door>& doors, const DxfOptions& options) {
   GapFinder finder(faces, centre_lines, options);
   const std::vector<End> ends = finder.ends();
-  // Ends sorted by x, so that the partners of one are searched only within a door's reach.
   std::vector<std::size_t> by_x(ends.size());
   for (std::size_t i = 0; i < ends.size(); ++i)
     by_x[i] = i;
   std::sort(by_x.begin(), by_x.end(),
             [&](std::size_t a, std::size_t b) { return ends[a].at.x < ends[b].at.x; });
-  double max_reach = 0;
-  for (const End& e : ends)
-    max_reach = std::max(max_reach, e.reach);
-  const double span = options.door_max_width + 2 * max_reach;
 
   std::vector<std::optional<std::size_t>> partner(ends.size());
-  for (std::size_t r = 0; r < by_x.size(); ++r) {
-    const std::size_t i = by_x[r];
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t q = 0; q < by_x.size(); ++q) {
-      const std::size_t j = by_x[q];
-      if (ends[j].at.x < ends[i].at.x - span)
-        continue;
-      if (ends[j].at.x > ends[i].at.x + span)
-        break;
-      const auto width = j == i ? std::nullopt : facing_width(ends[i], ends[j]);
-      if (!width || *width < options.door_min_width || *width > options.door_max_width)
-        continue;
-      const double d = norm(minus(ends[j].at, ends[i].at));
-      if (d >= best || finder.obstructed(ends[i], ends[j]))
-        continue;
-      best = d;
-      partner[i] = j;
-    }
+  pair_ends(finder, ends, by_x, options.door_min_width, options.door_max_width, partner);
+  std::vector<bool> doorway(ends.size());
+  for (std::size_t i = 0; i < ends.size(); ++i)
+    doorway[i] = partner[i] && partner[*partner[i]] == i;
+  if (options.max_opening_width > options.door_max_width) {
+    pair_ends(finder, ends, by_x, std::nextafter(options.door_max_width, HUGE_VAL),
+              options.max_opening_width, partner);
   }
 
   std::vector<WallGap> gaps;
@@ -335,7 +364,7 @@ std::vector<WallGap> find_wall_gaps(const std::vector<Path>& faces,
       if (e->cap)
         g.caps.push_back(*e->cap);
     }
-    g.door = {{a.at, b.at}, false, true};
+    g.door = {{a.at, b.at}, false, true, !doorway[i]};
     g.drawn_door = door_across(a, b, doors, tol);
     gaps.push_back(std::move(g));
   }

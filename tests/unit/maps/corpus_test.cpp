@@ -125,11 +125,14 @@ TEST_CASE("corpus: rooms as closed polylines with single-line walls", "[corpus]"
 TEST_CASE("corpus: doorways as gaps with swing arcs", "[corpus]") {
   check_plan("gaps-with-arcs.dxf");
 }
+TEST_CASE("corpus: a garage door and a patio opening wider than a door", "[corpus]") {
+  check_plan("garage.dxf");
+}
 
 TEST_CASE("corpus: every plan in the manifest has a test case and its file", "[corpus]") {
   std::ifstream in(kPlans / "manifest.json");
   const auto manifest = nlohmann::json::parse(in);
-  CHECK(manifest.at("plans").size() == 10);
+  CHECK(manifest.at("plans").size() == 11);
   for (const auto& plan : manifest.at("plans")) {
     INFO(plan.at("file").get<std::string>());
     CHECK(fs::exists(kPlans / plan.at("file").get<std::string>()));

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "hycar/config/config_file.h"
 #include "hycar/core/bounded_read.h"
 #include "hycar/core/input_error.h"
 #include "hycar/maps/environment.h"
@@ -18,10 +19,13 @@ const std::filesystem::path kFuzzData = std::filesystem::path(HYCAR_TEST_DATA_DI
 TEST_CASE("a drawing with walls 6e12 m from the origin is refused at once, in one line",
           "[maps][fuzz]") {
   // Its walls went into SegmentGrid half a cell at a time, 10 GB of buckets before anything
-  // refused it; their keys also overflowed its signed hash (UBSan's finding).
+  // refused it; their keys also overflowed its signed hash (UBSan's finding). At the default
+  // resolution the grid's cap refuses it first now; cells 1000 km wide let it through to the walls.
   const auto dxf = kFuzzData / "far-away.dxf";
+  const auto coarse = hycar::maps::MapsConfig::load(
+      hycar::config::ConfigFile::from_text("[grid]\nresolution = 1000000\n", "coarse.ini"));
   try {
-    (void)hycar::maps::Environment::build(dxf, hycar::maps::MapsConfig::load({}), true);
+    (void)hycar::maps::Environment::build(dxf, coarse, true);
     FAIL("not refused");
   } catch (const hycar::InputError& e) {
     CHECK_THAT(e.what(),
@@ -50,4 +54,27 @@ TEST_CASE("a stray diagonal line 56 km long is refused by the grid's cap, in lit
   }();
   CHECK_THAT(refusal, Catch::Matchers::StartsWith(dxf.string() + ": [grid] max_memory_mib: ") &&
                           Catch::Matchers::Contains("more than the 2048 MiB cap"));
+}
+
+TEST_CASE("a drawing 100 km across is refused by the grid's cap before its free space is computed",
+          "[maps][fuzz]") {
+  // fuzz_dxf's input ran past its 10 s limit under ASan (2.7 s in a release build): the free space
+  // of walls 100 km apart was computed first, and then the grid refused them. The walls' extent is
+  // now checked against the grid's cap first; the free-space stage never runs.
+  const auto dxf = kFuzzData / "slow-huge-extent.dxf";
+  bool failed_after_reading = false;
+  double polygons_s = -1;
+  try {
+    (void)hycar::maps::Environment::build(dxf, hycar::maps::MapsConfig::load({}), true, nullptr,
+                                          [&](const hycar::maps::Environment& env) {
+                                            failed_after_reading = true;
+                                            polygons_s = env.timings.polygons_s;
+                                          });
+    FAIL("not refused");
+  } catch (const hycar::InputError& e) {
+    CHECK_THAT(e.what(), Catch::Matchers::StartsWith(dxf.string() + ": [grid] max_memory_mib: ") &&
+                             Catch::Matchers::Contains("more than the 2048 MiB cap"));
+  }
+  CHECK(failed_after_reading);
+  CHECK(polygons_s == 0);
 }

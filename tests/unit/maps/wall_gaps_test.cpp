@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "hycar/config/config_file.h"
 #include "hycar/core/input_error.h"
 #include "hycar/maps/dxf_drawing.h"
@@ -133,17 +135,116 @@ TEST_CASE("rooms along a corridor open onto it through gaps in one wall line", "
   CHECK(plan.connected_through_doors());
 }
 
-TEST_CASE("a gap wider than door_max_width stays an opening", "[maps][gaps]") {
+TEST_CASE("a gap wider than max_opening_width between rooms stays an opening", "[maps][gaps]") {
   test::TempDir dir;
   write_single_line_row(dir.file("wide.dxf"), 1.9);
   DxfOptions o;
   o.door_max_width = 1.5;
+  o.max_opening_width = 1.5;
   const Plan plan(dir.file("wide.dxf"), o);
   CHECK(plan.gap_doors() == 0);
   CHECK(plan.polygons.doors().empty());
   // One room: nothing separates the three parts of the row.
   CHECK(plan.topo.regions().size() == 1);
   CHECK(plan.polygons.free_space().size() == 1);
+}
+
+namespace {
+
+// The row of write_single_line_row, with 0.9 m doorways, and an opening `entrance` wide in the
+// south wall of the east room (x 8.5 .. 8.5 + entrance): a garage door. The whole drawing is
+// turned by `degrees` about the origin.
+void write_row_with_entrance(const std::filesystem::path& path, double entrance,
+                             double degrees = 0) {
+  const double c = std::cos(degrees * M_PI / 180), s = std::sin(degrees * M_PI / 180);
+  auto at = [&](double x, double y) { return V{x * c - y * s, x * s + y * c}; };
+  DxfWriter w(6);
+  w.polyline("WALL", {at(8.5 + entrance, 0), at(12, 0), at(12, 3), at(0, 3), at(0, 0), at(8.5, 0)},
+             false);
+  for (double x : {4.0, 8.0}) {
+    w.polyline("WALL", {at(x, 0), at(x, 1.0)}, false);
+    w.polyline("WALL", {at(x, 1.9), at(x, 3)}, false);
+  }
+  w.save(path);
+}
+
+}  // namespace
+
+TEST_CASE("a gap wider than door_max_width between rooms is a wide doorway", "[maps][gaps]") {
+  test::TempDir dir;
+  write_single_line_row(dir.file("wide.dxf"), 1.9);
+  DxfOptions o;
+  o.door_max_width = 1.5;
+  const Plan plan(dir.file("wide.dxf"), o);
+  REQUIRE(plan.gap_doors() == 2);
+  for (const Door& d : plan.polygons.doors())
+    CHECK(d.wide);
+  CHECK(plan.topo.regions().size() == 3);
+  CHECK(plan.connected_through_doors());
+}
+
+TEST_CASE("an opening to the outside wider than a door is closed, a door of the building",
+          "[maps][gaps]") {
+  test::TempDir dir;
+  write_row_with_entrance(dir.file("garage.dxf"), 3.0);
+  const Plan plan(dir.file("garage.dxf"));
+  CHECK_FALSE(plan.polygons.is_free({10, -0.5}));  // outside the entrance
+  CHECK(plan.polygons.is_free({10, 0.02}));        // on its inner half
+  // Closed at the wall's centre-line: the rooms, and the entrance's inner half, 2.9 m (the gap
+  // less the bodies running 5 cm past the wall ends) by 5 cm.
+  CHECK(plan.polygons.free_area() == Approx(kRowFreeArea + 2.9 * 0.05).epsilon(0.002));
+  REQUIRE(plan.topo.regions().size() == 3);
+  CHECK(plan.connected_through_doors());
+  // The two doorways and the entrance, which is the door of the east room to the outside.
+  REQUIRE(plan.gap_doors() == 3);
+  const auto wide = std::find_if(plan.polygons.doors().begin(), plan.polygons.doors().end(),
+                                 [](const Door& d) { return d.wide; });
+  REQUIRE(wide != plan.polygons.doors().end());
+  CHECK(std::count_if(plan.polygons.doors().begin(), plan.polygons.doors().end(),
+                      [](const Door& d) { return d.wide; }) == 1);
+  // Between the wall ends, each lengthened by snap_tolerance.
+  CHECK(wide->opening.length() == Approx(3.0).margin(0.011));
+  CHECK(wide->opening.point1.y == Approx(0));
+
+  // Wider than max_opening_width it is left open: the east room is part of the outside.
+  DxfOptions narrow;
+  narrow.max_opening_width = 2.5;
+  const Plan open(dir.file("garage.dxf"), narrow);
+  CHECK_FALSE(open.polygons.is_free({10, 1.5}));
+  CHECK(open.topo.regions().size() == 2);
+  CHECK(open.gap_doors() == 2);
+}
+
+TEST_CASE("a wide gap closed across a wall drawn at an angle leaves no sliver of a region",
+          "[maps][gaps]") {
+  // Turned, the line across the gap (exact) and the free space's boundary along it (rounded to
+  // doubles) no longer coincide: at most of these angles they left a region of no area along
+  // the door.
+  for (double degrees : {6.0, 12.0, 21.0, 39.0, 45.0, 75.0}) {
+    INFO(degrees << " degrees");
+    test::TempDir dir;
+    write_row_with_entrance(dir.file("turned.dxf"), 3.0, degrees);
+    const Plan plan(dir.file("turned.dxf"));
+    CHECK(plan.gap_doors() == 3);
+    CHECK(plan.topo.regions().size() == 3);
+    for (const auto& r : plan.topo.regions())
+      CHECK(r.area == Approx(kRowFreeArea / 3).epsilon(0.03));
+    CHECK(plan.connected_through_doors());
+  }
+}
+
+TEST_CASE("a front door drawn open does not make the doorways between rooms exterior",
+          "[maps][gaps]") {
+  // The garage plan of the corpus: double-line walls, the front door and the doorways swings in
+  // gaps. With the front door's gap open, the building's inside is joined to the outside. The
+  // doorways must stay doorways between rooms, not be shut as if they opened onto it.
+  const Plan plan(std::filesystem::path(HYCAR_TEST_DATA_DIR) / "plans" / "garage.dxf");
+  CHECK_FALSE(plan.polygons.is_free({1.45, -0.5}));  // outside the front door
+  CHECK_FALSE(plan.polygons.is_free({7.3, -0.5}));   // outside the garage door
+  CHECK_FALSE(plan.polygons.is_free({4.2, 8.5}));    // outside the patio opening
+  REQUIRE(plan.topo.regions().size() == 3);
+  CHECK(plan.topo.edges().size() == 3);
+  CHECK(plan.connected_through_doors());
 }
 
 TEST_CASE("a swing arc in a wall gap gives one door, not two", "[maps][gaps]") {
@@ -248,7 +349,8 @@ TEST_CASE("without the gaps closed the open entrance would leave no free space",
   test::TempDir dir;
   write_open_entrance(dir.file("shop.dxf"));
   DxfOptions o;
-  o.door_max_width = 0.5;  // the 0.91 m entrance is no door now
+  o.door_max_width = 0.5;  // the 0.91 m entrance is no door now, nor an entrance
+  o.max_opening_width = 0.5;
   CHECK_THROWS_WITH(Plan(dir.file("shop.dxf"), o),
                     Catch::Contains("the walls enclose no free space"));
 }

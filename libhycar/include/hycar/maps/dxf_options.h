@@ -32,6 +32,7 @@ struct DxfOptions {
   bool arcs_are_doors = true;
   double door_min_width = 0.3;
   double door_max_width = 2.0;
+  double max_opening_width = 6.0;
   double snap_tolerance = 0.005;
   double arc_tolerance = 0.002;
   double max_wall_thickness = 0.35;

@@ -21,6 +21,11 @@ class GridMap {
  public:
   // Throws InputError when the grid would exceed options.max_memory_mib.
   static GridMap rasterize(const PolygonMap& map, const GridOptions& options);
+  // Throws the InputError rasterize would for a map spanning at least lo..hi: a blueprint whose
+  // walls alone make the grid too large is refused before its free space is computed, which
+  // took seconds (fuzz_dxf: a 100 km drawing, 2.7 s) for a refusal that is certain.
+  static void check_extent(const mrpt::math::TPoint2D& lo, const mrpt::math::TPoint2D& hi,
+                           const GridOptions& options);
 
   int width() const { return width_; }
   int height() const { return height_; }

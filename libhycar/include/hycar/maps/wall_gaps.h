@@ -12,11 +12,13 @@ namespace hycar::maps {
 struct DxfOptions;
 struct Path;
 
-// An opening of door width between the ends of two walls. The line across it shuts it for the
-// computation of the building's interior (so that an open entrance does not let the outside
-// in); the door is the portal across it. The caps shut the ends of double-line walls whose
-// faces stop without a jamb, so that the body between the faces is wall, not a channel from
-// one doorway to the next; they are needed whether or not the opening is shut.
+// An opening of door width between the ends of two walls, or one wider (Door::wide: a garage
+// or patio door, a wide passage). The line across it shuts it for the computation of the
+// building's interior (so that an open entrance does not let the outside in, and a garage is a
+// room of the building); the door is the portal across it. The caps shut the ends of
+// double-line walls whose faces stop without a jamb, so that the body between the faces is
+// wall, not a channel from one doorway to the next; they are needed whether or not the opening
+// is shut.
 struct WallGap {
   mrpt::math::TSegment2D across;
   std::vector<mrpt::math::TSegment2D> caps;
@@ -29,7 +31,9 @@ struct WallGap {
 // (single-line walls), and ends of double-line walls, where a jamb line joins the two faces or
 // the faces stop side by side. Two ends make a gap when they point at each other within 10
 // degrees, nothing of the walls lies between them, each is the other's nearest such end, and
-// the clear width lies within [dxf] door_min_width..door_max_width. A wall end facing the
+// the clear width lies within [dxf] door_min_width..door_max_width. Ends left without a partner
+// are then paired the same way across door_max_width..max_opening_width, as wide openings;
+// pairing them in a second round keeps every doorway what it is without them. A wall end facing the
 // middle of another wall makes no gap, nor does a window drawn in the opening.
 std::vector<WallGap> find_wall_gaps(const std::vector<Path>& faces,
                                     const std::vector<Path>& centre_lines,
