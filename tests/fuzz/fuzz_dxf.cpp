@@ -8,8 +8,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const hycar::maps::MapsConfig config = [] {
     auto c = hycar::maps::MapsConfig::load(hycar::config::ConfigFile());
     // The default cap lets a drawing ask for a 2 GiB grid, which is allowed but would take the
-    // fuzzer past its RSS limit; the check that enforces the cap is the same at 256 MiB.
-    c.grid.max_memory_mib = 256;
+    // fuzzer past its heap limit (256 MiB); the check that enforces the cap is the same at
+    // 128 MiB, which leaves the rest of the heap to the free space and the topology. At 256 MiB
+    // a 248 x 8 m drawing at 1 cm, allowed, went past the heap limit.
+    c.grid.max_memory_mib = 128;
     return c;
   }();
   const auto dxf = hycar::fuzz::input_file("input.dxf", data, size);

@@ -333,10 +333,14 @@ std::size_t GridMap::bytes_per_cell() {
   constexpr std::size_t free_layer = 1;
   constexpr std::size_t cspace_layer = 1;
   constexpr std::size_t region_labels = 4;  // the topology's int32 region id per cell
+  // The int32 image the topology fills its regions' polygons into, alive with the ids: without
+  // it a 252 MiB grid (fuzz_dxf's 248 x 8 m drawing at 1 cm) peaked at 336 MB.
+  constexpr std::size_t region_fill = 4;
   constexpr std::size_t mrpt_copy = sizeof(mrpt::maps::COccupancyGridMap2D::cellType);
   constexpr std::size_t export_image = 1;   // the 8-bit image a PNG/PGM export builds
   constexpr std::size_t inflation = 1 + 4;  // padded mask + float distances while inflating
-  return free_layer + cspace_layer + region_labels + mrpt_copy + export_image + inflation;
+  return free_layer + cspace_layer + region_labels + region_fill + mrpt_copy + export_image +
+         inflation;
 }
 
 }  // namespace hycar::maps

@@ -78,3 +78,16 @@ TEST_CASE("a drawing 100 km across is refused by the grid's cap before its free 
   CHECK(failed_after_reading);
   CHECK(polygons_s == 0);
 }
+
+TEST_CASE("the grid's cap counts every array the topology keeps per cell", "[maps][fuzz]") {
+  // fuzz_dxf's input: a 248 x 8 m drawing, 24810 x 810 cells at 1 cm. Its conversion peaked at
+  // 328 MiB (/usr/bin/time) while the cap reckoned 252 MiB at 13 bytes a cell: the int32 image the
+  // topology fills its regions into was not counted. At 17 bytes a cell it needs 326 MiB, and a
+  // 300 MiB cap refuses it.
+  const auto dxf = kFuzzData / "long-building.dxf";
+  const auto capped = hycar::maps::MapsConfig::load(hycar::config::ConfigFile::from_text(
+      "[grid]\nresolution = 0.01\nmax_memory_mib = 300\n", "capped.ini"));
+  CHECK_THROWS_WITH(hycar::maps::Environment::build(dxf, capped, true),
+                    Catch::Matchers::StartsWith(dxf.string() + ": [grid] max_memory_mib: ") &&
+                        Catch::Matchers::Contains("need 326 MiB (17 bytes per cell)"));
+}
