@@ -169,7 +169,11 @@ class Collector final : public DL_CreationAdapter {
   void endEntity() override {}
 
   void addText(const DL_TextData& d) override {
-    const bool aligned = d.hJustification != 0 || d.vJustification != 0;
+    // dxflib gives NaN for an alignment point the file leaves out; the insertion point stands in
+    // for it (fuzz_dxf's finding: the NaN reached CGAL as a label's position, and its exact
+    // arithmetic raised SIGFPE).
+    const bool aligned = (d.hJustification != 0 || d.vJustification != 0) && std::isfinite(d.apx) &&
+                         std::isfinite(d.apy);
     add("TEXT", RawText{aligned ? xy(d.apx, d.apy) : xy(d.ipx, d.ipy), printable(d.text)});
   }
   void addMTextChunk(const std::string& text) override { mtext_chunks_ += text; }
@@ -619,7 +623,12 @@ class Expander {
   void emit(const RawText& txt, Role role, const std::string& layer, const Transform& t) {
     if (role != Role::Label || txt.text.empty())
       return;
-    out_.labels.push_back({txt.text, t.apply(txt.p), layer});
+    const auto at = t.apply(txt.p);
+    if (!std::isfinite(at.x) || !std::isfinite(at.y)) {
+      throw InputError({.file = out_.file, .entity = "label '" + txt.text + "' on layer " + layer},
+                       "is placed at a point that is not a finite number");
+    }
+    out_.labels.push_back({txt.text, at, layer});
   }
   void emit(const RawInsert&, Role, const std::string&, const Transform&) {}
   void emit(const RawOther&, Role, const std::string&, const Transform&) {}

@@ -2,6 +2,7 @@
 // inputs as it wrote them, through Environment::build as hycar-dxf2topo runs it.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -34,26 +35,27 @@ TEST_CASE("a drawing with walls 6e12 m from the origin is refused at once, in on
   }
 }
 
-TEST_CASE("a stray diagonal line 56 km long is refused by the grid's cap, in little memory",
-          "[maps][fuzz]") {
+TEST_CASE("a stray diagonal line 56 km long converts in little memory", "[maps][fuzz]") {
   // fuzz_dxf's finding in snap_outline_vertices, which bucketed every segment by its bounding box:
   // a long diagonal line filled its 1 m cells quadratically (this file, drawn by hand after it,
   // took 23 GB before the kernel killed the process). The conversion runs here under a 1 GiB
-  // memory cap, so that the old bucketing is refused by the cap instead of exhausting the machine.
+  // memory cap, so that the old bucketing is refused by the cap instead of exhausting the machine,
+  // and with 100 m cells, so that the grid's own cap (which refuses the drawing at the default
+  // resolution before its free space is computed) lets it through to the walls.
   const auto dxf = kFuzzData / "stray-diagonal.dxf";
-  const std::string refusal = [&] {
+  const auto coarse = hycar::maps::MapsConfig::load(
+      hycar::config::ConfigFile::from_text("[grid]\nresolution = 100\n", "coarse.ini"));
+  const std::string outcome = [&] {
     try {
-      (void)hycar::read_within_memory_cap(dxf, {.mib = 1024, .setting = "the test's cap"}, [&] {
-        (void)hycar::maps::Environment::build(dxf, hycar::maps::MapsConfig::load({}), true);
-        return std::string();
+      return hycar::read_within_memory_cap(dxf, {.mib = 1024, .setting = "the test's cap"}, [&] {
+        const auto env = hycar::maps::Environment::build(dxf, coarse, true);
+        return std::to_string(env.polygons.free_space().size()) + " free polygons";
       });
     } catch (const hycar::InputError& e) {
       return std::string(e.what());
     }
-    return std::string("not refused");
   }();
-  CHECK_THAT(refusal, Catch::Matchers::StartsWith(dxf.string() + ": [grid] max_memory_mib: ") &&
-                          Catch::Matchers::Contains("more than the 2048 MiB cap"));
+  CHECK(outcome == "1 free polygons");
 }
 
 TEST_CASE("a drawing 100 km across is refused by the grid's cap before its free space is computed",
@@ -90,4 +92,19 @@ TEST_CASE("the grid's cap counts every array the topology keeps per cell", "[map
   CHECK_THROWS_WITH(hycar::maps::Environment::build(dxf, capped, true),
                     Catch::Matchers::StartsWith(dxf.string() + ": [grid] max_memory_mib: ") &&
                         Catch::Matchers::Contains("need 326 MiB (17 bytes per cell)"));
+}
+
+TEST_CASE("a justified TEXT without its alignment point is placed at its insertion point",
+          "[maps][fuzz]") {
+  // fuzz_dxf's finding: dxflib gives NaN for the alignment point the file leaves out, the NaN
+  // became a label's position, and CGAL's exact arithmetic raised SIGFPE on it in the topology.
+  const auto dxf = kFuzzData / "text-no-alignment-point.dxf";
+  const auto env = hycar::maps::Environment::build(dxf, hycar::maps::MapsConfig::load({}), true);
+  REQUIRE_FALSE(env.drawing.labels.empty());
+  for (const auto& l : env.drawing.labels) {
+    INFO(l.text);
+    CHECK(std::isfinite(l.position.x));
+    CHECK(std::isfinite(l.position.y));
+  }
+  CHECK(env.topology);
 }
