@@ -284,6 +284,14 @@ std::optional<TSegment2D> door_across(const End& a, const End& b, const std::vec
   return it == doors.end() ? std::nullopt : std::optional<TSegment2D>(it->opening);
 }
 
+// The ends whose partner has them for its partner too: the gaps.
+std::vector<bool> paired(const std::vector<std::optional<std::size_t>>& partner) {
+  std::vector<bool> out(partner.size());
+  for (std::size_t i = 0; i < partner.size(); ++i)
+    out[i] = partner[i] && partner[*partner[i]] == i;
+  return out;
+}
+
 // Each end's nearest unobstructed partner whose clear width lies within [lo, hi], among the
 // ends not yet paired; `by_x` holds the ends sorted by x, so that the partners of one are
 // searched only within the widest gap's reach.
@@ -294,12 +302,7 @@ void pair_ends(const GapFinder& finder, const std::vector<End>& ends,
   for (const End& e : ends)
     max_reach = std::max(max_reach, e.reach);
   const double span = hi + 2 * max_reach;
-  const std::vector<bool> taken = [&] {
-    std::vector<bool> t(ends.size());
-    for (std::size_t i = 0; i < ends.size(); ++i)
-      t[i] = partner[i] && partner[*partner[i]] == i;
-    return t;
-  }();
+  const std::vector<bool> taken = paired(partner);
   std::vector<std::optional<std::size_t>> found(ends.size());
   for (std::size_t r = 0; r < by_x.size(); ++r) {
     const std::size_t i = by_x[r];
@@ -343,9 +346,7 @@ std::vector<WallGap> find_wall_gaps(const std::vector<Path>& faces,
 
   std::vector<std::optional<std::size_t>> partner(ends.size());
   pair_ends(finder, ends, by_x, options.door_min_width, options.door_max_width, partner);
-  std::vector<bool> doorway(ends.size());
-  for (std::size_t i = 0; i < ends.size(); ++i)
-    doorway[i] = partner[i] && partner[*partner[i]] == i;
+  const std::vector<bool> doorway = paired(partner);
   if (options.max_opening_width > options.door_max_width) {
     pair_ends(finder, ends, by_x, std::nextafter(options.door_max_width, HUGE_VAL),
               options.max_opening_width, partner);
@@ -353,8 +354,9 @@ std::vector<WallGap> find_wall_gaps(const std::vector<Path>& faces,
 
   std::vector<WallGap> gaps;
   const double tol = std::max(options.snap_tolerance, 0.01);
+  const std::vector<bool> gap = paired(partner);
   for (std::size_t i = 0; i < ends.size(); ++i) {
-    if (!partner[i] || *partner[i] < i || partner[*partner[i]] != i)
+    if (!gap[i] || *partner[i] < i)
       continue;
     const End& a = ends[i];
     const End& b = ends[*partner[i]];
