@@ -197,8 +197,9 @@ class GapFinder {
   }
 
   // A jamb: a short line joining the ends of two parallel faces, square to them, with nothing
-  // else meeting its corners. Both faces are longer than it, so that a short wall piece is not
-  // taken for one wide end.
+  // else meeting its corners. One face at least is longer than it, so that a short wall piece is
+  // not taken for one wide end; the other may turn a corner sooner (an entrance's jamb beside the
+  // corner of a porch, whose outer face runs on for 10 cm only).
   void add_capped_ends(std::vector<End>& out) const {
     for (std::size_t k = 0; k < grid_.segments().size(); ++k) {
       const TSegment2D& cap = grid_.segments()[k];
@@ -210,7 +211,7 @@ class GapFinder {
         continue;
       const TSegment2D& s1 = grid_.segments()[*f1];
       const TSegment2D& s2 = grid_.segments()[*f2];
-      if (s1.length() <= width || s2.length() <= width)
+      if (std::max(s1.length(), s2.length()) <= width)
         continue;
       const TPoint2D u1 = unit(minus(cap.point1, far_end(s1, cap.point1)));
       const TPoint2D u2 = unit(minus(cap.point2, far_end(s2, cap.point2)));
