@@ -13,6 +13,7 @@
 #include <variant>
 
 #include "hycar/core/input_error.h"
+#include "hycar/maps/door_symbols.h"
 #include "hycar/maps/drawing_text.h"
 #include "hycar/maps/dxf_drawing.h"
 #include "hycar/maps/dxf_options.h"
@@ -609,15 +610,21 @@ class Expander {
     if (swing_layer && quarter && t.conformal())
       quarter_arc_radii_.push_back(r_m);
     const bool door_sized = r_m >= o_.door_min_width && r_m <= o_.door_max_width;
+    const Swing swing{t.apply(a.c),
+                      t.apply({a.c.x + a.r * std::cos(a0), a.c.y + a.r * std::sin(a0)}),
+                      t.apply({a.c.x + a.r * std::cos(a1), a.c.y + a.r * std::sin(a1)}), r_m};
     if (swing_layer && quarter && door_sized && t.conformal()) {
-      swings_.push_back({t.apply(a.c),
-                         t.apply({a.c.x + a.r * std::cos(a0), a.c.y + a.r * std::sin(a0)}),
-                         t.apply({a.c.x + a.r * std::cos(a1), a.c.y + a.r * std::sin(a1)})});
+      swings_.push_back(swing);
       return;
     }
     Path p{{}, false, {}};
     for (const auto& q : arc_points(a.c, a.r, a0, a1))
       p.points.push_back(t.apply(q));
+    // A door drawn ajar (hal9k's swings open 16 degrees) is a swing only where its leaf is
+    // drawn too; until that is known, its arc is a wall line like any other.
+    const bool ajar = span >= deg2rad(3.0) && span <= kPi;
+    if (role == Role::Wall && o_.arcs_are_doors && ajar && door_sized && t.conformal())
+      ajar_swings_.push_back({swing, out_.walls.size()});
     add_path(role, layer, std::move(p));
   }
   void emit(const RawText& txt, Role role, const std::string& layer, const Transform& t) {
@@ -642,8 +649,16 @@ class Expander {
  public:
   struct Swing {
     TPoint2D hinge, end0, end1;
+    double radius;
   };
   std::vector<Swing> swings_;
+  // Arcs of door radius on wall layers that are not quarter circles, with the index of the
+  // wall path drawn for each.
+  struct AjarSwing {
+    Swing arc;
+    std::size_t wall;
+  };
+  std::vector<AjarSwing> ajar_swings_;
   // Radii of the quarter arcs where swings may be, door-sized or not, in the root transform's
   // units: the door widths a drawing without units offers to the guess of its unit.
   std::vector<double> quarter_arc_radii_;
@@ -712,6 +727,109 @@ void resolve_swings(const std::vector<Expander::Swing>& swings, DxfDrawing& d, d
     }
     d.doors.push_back({{s.hinge, *closed_end}, true, false});
   }
+}
+
+// The wall-layer line from a swing's hinge out to the open end of its arc: the leaf of a door
+// drawn ajar. Hand drawings leave it well off the arc (hal9k's leaves stop up to 11 cm from the
+// arc's end on a 1 m door, a few degrees short of it), so it needs only to start within a tenth
+// of the radius of the hinge, be as long as the radius to within 15 %, and point nearer the arc's
+// end `tip` than its other end. Returns the line's index.
+std::optional<std::size_t> leaf_of(const Expander::Swing& s, const TPoint2D& tip,
+                                   const TPoint2D& other, const std::vector<Path>& walls,
+                                   std::size_t arc, double tol) {
+  const double near2 = squared(std::max(tol, 0.1 * s.radius));
+  auto angle_to = [&](const TPoint2D& from, const TPoint2D& a, const TPoint2D& b) {
+    return std::abs(std::remainder(
+        std::atan2(b.y - from.y, b.x - from.x) - std::atan2(a.y - from.y, a.x - from.x), 2 * kPi));
+  };
+  for (std::size_t i = 0; i < walls.size(); ++i) {
+    const Path& p = walls[i];
+    if (i == arc || p.closed || p.points.size() != 2)
+      continue;
+    for (int end = 0; end < 2; ++end) {
+      const TPoint2D& root = end == 0 ? p.points.front() : p.points.back();
+      const TPoint2D& out = end == 0 ? p.points.back() : p.points.front();
+      const double len = std::sqrt(dist2(root, out));
+      if (dist2(root, s.hinge) > near2 || std::abs(len - s.radius) > 0.15 * s.radius)
+        continue;
+      if (angle_to(s.hinge, out, tip) < angle_to(s.hinge, out, other) &&
+          angle_to(s.hinge, out, tip) < deg2rad(15.0))
+        return i;
+    }
+  }
+  return std::nullopt;
+}
+
+double distance_to_segment(const TPoint2D& p, const TPoint2D& a, const TPoint2D& b) {
+  const double vx = b.x - a.x, vy = b.y - a.y, len2 = vx * vx + vy * vy;
+  const double t =
+      len2 > 0 ? std::clamp(((p.x - a.x) * vx + (p.y - a.y) * vy) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(p.x - (a.x + t * vx), p.y - (a.y + t * vy));
+}
+
+// Whether one straight piece of a wall path other than `arc` passes within `near` of both p and q.
+bool on_one_wall_line(const TPoint2D& p, const TPoint2D& q, const std::vector<Path>& walls,
+                      std::size_t arc, double near) {
+  for (std::size_t i = 0; i < walls.size(); ++i) {
+    if (i == arc)
+      continue;
+    for (const auto& s : walls[i].segments()) {
+      if (s.length() > 2 * near && distance_to_segment(p, s.point1, s.point2) <= near &&
+          distance_to_segment(q, s.point1, s.point2) <= near)
+        return true;
+    }
+  }
+  return false;
+}
+
+// A two-point wall line other than `arc` with an end within `near` of p.
+std::optional<std::size_t> line_ending_at(const TPoint2D& p, const std::vector<Path>& walls,
+                                          std::size_t arc, double near) {
+  for (std::size_t i = 0; i < walls.size(); ++i) {
+    const Path& w = walls[i];
+    if (i != arc && !w.closed && w.points.size() == 2 &&
+        (dist2(w.points.front(), p) <= near * near || dist2(w.points.back(), p) <= near * near))
+      return i;
+  }
+  return std::nullopt;
+}
+
+// A door drawn ajar: an arc of door radius that is not a quarter circle, with its leaf drawn
+// from the hinge to one end. The arc and the leaf are no walls; the doorway runs from the hinge
+// to the arc's other end, the door's closed position.
+void resolve_ajar_swings(const std::vector<Expander::AjarSwing>& ajar, DxfDrawing& d, double tol) {
+  std::vector<bool> drop(d.walls.size(), false);
+  for (const auto& [s, arc] : ajar) {
+    bool found = false;
+    for (int which = 0; which < 2 && !found; ++which) {
+      const TPoint2D& tip = which == 0 ? s.end0 : s.end1;
+      const TPoint2D& other = which == 0 ? s.end1 : s.end0;
+      const auto leaf = leaf_of(s, tip, other, d.walls, arc, tol);
+      if (!leaf || drop[*leaf])
+        continue;
+      drop[*leaf] = drop[arc] = true;
+      d.doors.push_back({{s.hinge, other}, true, false});
+      found = true;
+    }
+    // No leaf from the hinge (hal9k's narrow door has its leaf drawn from 39 cm beside it): the
+    // hinge and one end of the arc on one straight wall line still make a door closed along
+    // that wall; a line ending at the arc's other end is then its leaf.
+    for (int which = 0; which < 2 && !found; ++which) {
+      const TPoint2D& closed = which == 0 ? s.end0 : s.end1;
+      const TPoint2D& open = which == 0 ? s.end1 : s.end0;
+      if (!on_one_wall_line(s.hinge, closed, d.walls, arc, std::max(tol, 0.1 * s.radius)))
+        continue;
+      drop[arc] = true;
+      if (const auto leaf = line_ending_at(open, d.walls, arc, std::max(tol, 0.1 * s.radius)))
+        drop[*leaf] = true;
+      d.doors.push_back({{s.hinge, closed}, true, false});
+      found = true;
+    }
+  }
+  std::size_t k = 0;
+  d.walls.erase(
+      std::remove_if(d.walls.begin(), d.walls.end(), [&](const Path&) { return drop[k++]; }),
+      d.walls.end());
 }
 
 InputError no_wall_geometry(const DxfDrawing& d) {
@@ -818,7 +936,10 @@ DxfDrawing read_dxf(const std::filesystem::path& path, const DxfOptions& options
 
   Expander expander(collector, effective, d, d.metres_per_unit);
   expander.run();
-  resolve_swings(expander.swings_, d, std::max(options.snap_tolerance, 1e-6));
+  const double tol = std::max(options.snap_tolerance, 1e-6);
+  resolve_ajar_swings(expander.ajar_swings_, d, tol);
+  resolve_swings(expander.swings_, d, tol);
+  open_walls_at_doors(d, effective);
 
   if (d.walls.empty() && d.centerline_walls.empty())
     throw no_wall_geometry(d);
