@@ -137,6 +137,38 @@ class DoorOpener {
     }
   }
 
+  // A door-long line across one wall line, square to it and touching nothing else: a door
+  // marker (Estate_Connect's 1 m strokes across each room's wall). The wall is cut over the
+  // stroke's length, centred where it crosses.
+  void open_strokes() {
+    for (const SegmentRef& t : segments_) {
+      const Path& p = (*t.list)[t.path];
+      const double len = norm(minus(t.b, t.a));
+      if (p.closed || p.points.size() != 2 || len < o_.door_min_width || len > o_.door_max_width ||
+          dropped_.count(key(t)) || cuts_.count(key(t)))
+        continue;
+      std::vector<std::pair<const SegmentRef*, double>> crossed;
+      bool loose = true;
+      for (const SegmentRef& s : segments_) {
+        if (&s == &t)
+          continue;
+        if (distance_to(s, t.a) <= tol_ || distance_to(s, t.b) <= tol_) {
+          loose = false;
+          break;
+        }
+        if (const auto at = crossing(t, s))
+          crossed.push_back({&s, *at});
+      }
+      if (!loose || crossed.empty() || !one_place(crossed))
+        continue;
+      for (const auto& [s, at] : crossed) {
+        const double half = len / 2 / norm(minus(s->b, s->a));
+        add_cut(*s, std::max(0.0, at - half), std::min(1.0, at + half));
+      }
+      dropped_.insert(key(t));
+    }
+  }
+
   // Takes the cuts out of the wall lines and drops the ticks.
   void apply() {
     for (auto* list : lists_) {
@@ -181,6 +213,22 @@ class DoorOpener {
     if (on_t < 0.2 || on_t > 0.8 || on_s < margin || on_s > 1 - margin)
       return std::nullopt;
     return on_s;
+  }
+
+  static double distance_to(const SegmentRef& s, const TPoint2D& p) {
+    const TPoint2D d = minus(s.b, s.a);
+    const double t = std::clamp(dot(minus(p, s.a), d) / dot(d, d), 0.0, 1.0);
+    return norm(minus(p, lerp(s.a, s.b, t)));
+  }
+
+  // Whether the crossings are at one point: one wall line, or the coincident edges of the two
+  // rooms either side of it.
+  bool one_place(const std::vector<std::pair<const SegmentRef*, double>>& crossed) const {
+    const TPoint2D first =
+        lerp(crossed.front().first->a, crossed.front().first->b, crossed.front().second);
+    return std::all_of(crossed.begin(), crossed.end(), [&](const auto& c) {
+      return norm(minus(lerp(c.first->a, c.first->b, c.second), first)) <= tol_;
+    });
   }
 
   // The ticks across the line through `origin` along `u` near its places `t0` and `t1`.
@@ -324,6 +372,7 @@ void open_walls_at_doors(DxfDrawing& drawing, const DxfOptions& options) {
       opener.open_swing(d.opening);
   }
   opener.open_tick_pairs();
+  opener.open_strokes();
   opener.drop_leaves_at_cuts();
   opener.apply();
 }

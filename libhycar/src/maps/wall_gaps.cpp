@@ -91,7 +91,7 @@ class GapFinder {
         const std::size_t k = back ? ids.back() : ids.front();
         const TSegment2D& s = grid_.segments()[k];
         const TPoint2D tip = back ? s.point2 : s.point1, from = back ? s.point1 : s.point2;
-        if (!free_at(tip, {k}))
+        if (!free_at(tip, {k}, true))
           continue;
         End e{tip, unit(minus(tip, from)), 0, 0, {k}, {}};
         if (centre_[path]) {
@@ -156,14 +156,28 @@ class GapFinder {
     return out;
   }
 
-  // No wall line but `own` ends at or passes within snapping distance of p.
-  bool free_at(const TPoint2D& p, const std::vector<std::size_t>& own) const {
+  // No wall line but `own` ends at or passes within snapping distance of p. With
+  // `duplicates_own`, lines drawn over the first of `own`, in line with it, count as it: plans
+  // of one closed outline per room draw each shared wall twice, and a doorway cut through both
+  // (Estate_Connect's outer wall) leaves two ends at each jamb.
+  bool free_at(const TPoint2D& p, const std::vector<std::size_t>& own,
+               bool duplicates_own = false) const {
     for (std::size_t k : grid_.near({p, p}, eps_)) {
-      if (std::find(own.begin(), own.end(), k) == own.end() &&
-          distance_to(grid_.segments()[k], p) <= eps_)
-        return false;
+      if (std::find(own.begin(), own.end(), k) != own.end() ||
+          distance_to(grid_.segments()[k], p) > eps_)
+        continue;
+      if (duplicates_own && in_line(grid_.segments()[k], grid_.segments()[own.front()]))
+        continue;
+      return false;
     }
     return true;
+  }
+
+  // Whether both ends of s lie on the line through t.
+  bool in_line(const TSegment2D& s, const TSegment2D& t) const {
+    const TPoint2D u = unit(minus(t.point2, t.point1));
+    return std::abs(cross(u, minus(s.point1, t.point1))) <= eps_ &&
+           std::abs(cross(u, minus(s.point2, t.point1))) <= eps_;
   }
 
   // Two faces that stop side by side, a wall's thickness apart, without a jamb between them.
@@ -332,13 +346,38 @@ void pair_ends(const GapFinder& finder, const std::vector<End>& ends,
   }
 }
 
+// One end for the ends drawn at one point, pointing one way: a wall two rooms' outlines both
+// draw, cut by one doorway, stops twice at each jamb, and two partners at the same distance
+// would leave neither end the other's nearest.
+std::vector<End> merge_coincident(std::vector<End> ends, const DxfOptions& o) {
+  const double eps = std::max(o.snap_tolerance, 1e-6) * 1.01;
+  std::sort(ends.begin(), ends.end(), [](const End& a, const End& b) {
+    return a.at.x != b.at.x ? a.at.x < b.at.x : a.at.y < b.at.y;
+  });
+  std::vector<End> out;
+  std::vector<bool> merged(ends.size(), false);
+  for (std::size_t i = 0; i < ends.size(); ++i) {
+    if (merged[i])
+      continue;
+    End e = ends[i];
+    for (std::size_t j = i + 1; j < ends.size() && ends[j].at.x <= e.at.x + eps; ++j) {
+      if (merged[j] || norm(minus(ends[j].at, e.at)) > eps || dot(ends[j].dir, e.dir) < kAimCosine)
+        continue;
+      merged[j] = true;
+      e.own.insert(e.own.end(), ends[j].own.begin(), ends[j].own.end());
+    }
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<WallGap> find_wall_gaps(const std::vector<Path>& faces,
                                     const std::vector<Path>& centre_lines,
                                     const std::vector<Door>& doors, const DxfOptions& options) {
   GapFinder finder(faces, centre_lines, options);
-  const std::vector<End> ends = finder.ends();
+  const std::vector<End> ends = merge_coincident(finder.ends(), options);
   std::vector<std::size_t> by_x(ends.size());
   for (std::size_t i = 0; i < ends.size(); ++i)
     by_x[i] = i;

@@ -56,10 +56,10 @@ TEST_CASE("a door drawn ajar over an unbroken wall cuts the wall and joins the r
     ajar_door(w, 20);
     ticks(w);
   });
-  REQUIRE(map.free_space().size() == 1);   // one free space: the rooms are joined
-  CHECK(map.is_free({4.0, 1.4}));        // in the doorway
-  CHECK_FALSE(map.is_free({4.0, 0.5}));  // the wall below it stands
-  CHECK_FALSE(map.is_free({4.0, 2.4}));  // and above
+  REQUIRE(map.free_space().size() == 1);  // one free space: the rooms are joined
+  CHECK(map.is_free({4.0, 1.4}));         // in the doorway
+  CHECK_FALSE(map.is_free({4.0, 0.5}));   // the wall below it stands
+  CHECK_FALSE(map.is_free({4.0, 2.4}));   // and above
   // Neither the arc nor the leaf is a wall: the floor beside the hinge is free.
   CHECK(map.is_free({3.6, 1.1}));
   const auto& doors = map.doors();
@@ -106,4 +106,38 @@ TEST_CASE("a double door drawn ajar over an unbroken wall opens its full width",
   REQUIRE(map.free_space().size() == 1);
   for (double y : {0.8, 1.4, 2.0})
     CHECK(map.is_free({4.0, y}));
+}
+
+TEST_CASE("a door-long stroke across a wall, touching nothing else, marks a doorway",
+          "[maps][doors]") {
+  // Estate_Connect's door markers: a 1 m line square across the wall, its ends in the rooms.
+  const PolygonMap map = two_rooms([](DxfWriter& w) { w.line("WALL", 3.5, 1.4, 4.5, 1.4); });
+  REQUIRE(map.free_space().size() == 1);
+  CHECK(map.is_free({4.0, 1.4}));
+  CHECK_FALSE(map.is_free({4.0, 0.5}));
+}
+
+TEST_CASE(
+    "a doorway cut through a wall two room outlines both draw is one door, shut to the "
+    "outside",
+    "[maps][doors]") {
+  // One closed outline per room and one for the building, as Estate_Connect draws them: the
+  // east room's outline and the building's share the wall x = 8, and a stroke across it marks
+  // the front door. The doorway to the outside is shut, so the rooms are the building's.
+  test::TempDir dir;
+  DxfWriter w(6);
+  w.polyline("WALL", {V{0, 0}, V{8, 0}, V{8, 3}, V{0, 3}}, true);
+  w.polyline("WALL", {V{0, 0}, V{4, 0}, V{4, 3}, V{0, 3}}, true);
+  w.polyline("WALL", {V{4, 0}, V{8, 0}, V{8, 3}, V{4, 3}}, true);
+  w.line("WALL", 3.5, 1.4, 4.5, 1.4);
+  w.line("WALL", 7.5, 1.4, 8.5, 1.4);
+  w.save(dir.file("plan.dxf"));
+  const DxfOptions o;
+  const PolygonMap map = PolygonMap::from_drawing(read_dxf(dir.file("plan.dxf"), o), o);
+  REQUIRE(map.free_space().size() == 1);
+  CHECK(map.free_area() == Approx(7.9 * 2.9 - 0.1 * 2.9).epsilon(0.01));
+  const auto& doors = map.doors();
+  CHECK(std::count_if(doors.begin(), doors.end(), [](const Door& d) {
+          return d.from_wall_gap && std::abs(d.opening.point1.x - 8.0) < 0.01;
+        }) == 1);
 }
