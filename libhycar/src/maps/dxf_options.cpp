@@ -102,6 +102,10 @@ const config::SectionSchema<DxfOptions>& DxfOptions::schema() {
            "largest gap between an arc and the chords that replace it"},
           {"max_wall_thickness", &DxfOptions::max_wall_thickness, "m", Range::at_least(0),
            "closed areas narrower than this are wall bodies, not free space"},
+          {"max_pier_thickness", &DxfOptions::max_pier_thickness, "m", Range::at_least(0),
+           "a closed outline on a wall layer no thicker than this (twice its area over its "
+           "perimeter), holding no label and no other wall line, is a pier or pillar: solid, and "
+           "the gaps between piers are doorways"},
           {"max_block_depth", &DxfOptions::max_block_depth, "", Range::between(1, 64),
            "deepest nesting of block INSERTs followed"},
       }};

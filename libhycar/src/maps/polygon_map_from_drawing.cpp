@@ -23,6 +23,7 @@
 #include "hycar/maps/polygon_map.h"
 #include "hycar/maps/room_outlines.h"
 #include "hycar/maps/segment_grid.h"
+#include "hycar/maps/wall_bodies.h"
 #include "hycar/maps/wall_gaps.h"
 #include "hycar/maps/wall_joins.h"
 #include "hycar/maps/wall_style.h"
@@ -367,19 +368,30 @@ struct FreeOverlay
 
 // The drawing's walls split by style: faces of double-line layers, and centre-lines (those of
 // centerline_layers and of single-line wall layers).
+// Piers are faces whatever their layer's style: their outline is the wall's surface.
 struct WallLines {
   std::vector<Path> faces;
+  std::vector<bool> piers;  // by face
   std::vector<Path> centre_lines;
 };
 
-WallLines wall_lines(const DxfDrawing& drawing, const std::vector<LayerWallStyle>& styles) {
+WallLines wall_lines(const DxfDrawing& drawing, const std::vector<LayerWallStyle>& styles,
+                     const DxfOptions& options) {
   WallLines w;
   w.centre_lines = drawing.centerline_walls;
-  for (const Path& p : drawing.walls) {
+  const std::vector<bool> piers =
+      wall_bodies(drawing.walls, drawing.labels, options.max_pier_thickness);
+  for (std::size_t i = 0; i < drawing.walls.size(); ++i) {
+    const Path& p = drawing.walls[i];
     const auto style = std::find_if(styles.begin(), styles.end(),
                                     [&](const LayerWallStyle& s) { return s.layer == p.layer; });
     const bool single = style != styles.end() && style->style == WallStyle::Single;
-    (single ? w.centre_lines : w.faces).push_back(p);
+    if (single && !piers[i]) {
+      w.centre_lines.push_back(p);
+    } else {
+      w.faces.push_back(p);
+      w.piers.push_back(piers[i]);
+    }
   }
   return w;
 }
@@ -401,7 +413,8 @@ SnappedWalls snapped_walls(const WallLines& w, const DxfDrawing& drawing,
   snap_outline_vertices(s.lines, options.snap_tolerance);
   join_centre_line_ends(s.lines, s.first_centre, options);
   const auto split = s.lines.begin() + static_cast<long>(s.first_centre);
-  s.gaps = find_wall_gaps({s.lines.begin(), split}, {split, s.lines.end()}, drawing.doors, options);
+  s.gaps = find_wall_gaps({s.lines.begin(), split}, {split, s.lines.end()}, drawing.doors, options,
+                          w.piers);
   return s;
 }
 
@@ -484,7 +497,7 @@ std::vector<KSegment> room_walls(const SnappedWalls& walls, const DxfOptions& op
 
 PolygonMap PolygonMap::from_drawing(const DxfDrawing& drawing, const DxfOptions& options) {
   const auto styles = wall_styles_of(drawing.walls, options.wall_style, options.max_wall_thickness);
-  const WallLines lines = wall_lines(drawing, styles);
+  const WallLines lines = wall_lines(drawing, styles, options);
   const SnappedWalls walls = snapped_walls(lines, drawing, options);
   std::vector<Path> obstacles = drawing.obstacles;
   snap_and_extend(obstacles, options.snap_tolerance);
@@ -512,6 +525,20 @@ PolygonMap PolygonMap::from_drawing(const DxfDrawing& drawing, const DxfOptions&
   for (auto f = furniture.faces_begin(); f != furniture.faces_end(); ++f) {
     if (!f->is_unbounded())
       solid_polygons.push_back(polygon_of(f->outer_ccb()));
+  }
+  // Piers are solid inside, whatever width the rooms' arrangement gives them.
+  for (std::size_t i = 0; i < walls.first_centre; ++i) {
+    if (!lines.piers[i])
+      continue;
+    std::vector<KPoint> ring;
+    for (const auto& q : walls.lines[i].points)
+      ring.emplace_back(q.x, q.y);
+    KPolygon pier(ring.begin(), ring.end());
+    if (!pier.is_simple())
+      continue;
+    if (pier.is_clockwise_oriented())
+      pier.reverse_orientation();
+    solid_polygons.push_back(std::move(pier));
   }
   // The bodies of the joined lines, so that a corner closed by a lengthened end is solid too.
   for (std::size_t i = walls.first_centre; i < walls.lines.size(); ++i)

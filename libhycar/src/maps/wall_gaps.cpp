@@ -75,10 +75,10 @@ struct End {
 class GapFinder {
  public:
   GapFinder(const std::vector<Path>& faces, const std::vector<Path>& centre_lines,
-            const DxfOptions& o)
+            const DxfOptions& o, const std::vector<bool>& piers)
       : o_(o),
         eps_(std::max(o.snap_tolerance, 1e-6) * 1.01),
-        grid_(collect(faces, centre_lines), std::max({o.door_max_width / 2, 0.25})) {}
+        grid_(collect(faces, centre_lines, piers), std::max({o.door_max_width / 2, 0.25})) {}
 
   std::vector<End> ends() {
     std::vector<End> out;
@@ -135,24 +135,26 @@ class GapFinder {
 
  private:
   std::vector<TSegment2D> collect(const std::vector<Path>& faces,
-                                  const std::vector<Path>& centre_lines) {
+                                  const std::vector<Path>& centre_lines,
+                                  const std::vector<bool>& piers) {
     std::vector<TSegment2D> out;
-    auto add = [&](const Path& p, bool centre) {
+    auto add = [&](const Path& p, bool centre, bool pier) {
       const std::size_t index = paths_.size();
       paths_.push_back(&p);
       centre_.push_back(centre);
       for (const TSegment2D& s : p.segments()) {
         path_segments_[index].push_back(out.size());
         segment_centre_.push_back(centre);
+        segment_pier_.push_back(pier);
         incident_[{s.point1.x, s.point1.y}].push_back(out.size());
         incident_[{s.point2.x, s.point2.y}].push_back(out.size());
         out.push_back(s);
       }
     };
-    for (const Path& p : faces)
-      add(p, false);
+    for (std::size_t i = 0; i < faces.size(); ++i)
+      add(faces[i], false, i < piers.size() && piers[i]);
     for (const Path& p : centre_lines)
-      add(p, true);
+      add(p, true, false);
     return out;
   }
 
@@ -218,7 +220,8 @@ class GapFinder {
     for (std::size_t k = 0; k < grid_.segments().size(); ++k) {
       const TSegment2D& cap = grid_.segments()[k];
       const double width = cap.length();
-      if (segment_centre_[k] || width > o_.max_wall_thickness || width <= eps_)
+      const double widest = segment_pier_[k] ? o_.max_pier_thickness : o_.max_wall_thickness;
+      if (segment_centre_[k] || width > widest || width <= eps_)
         continue;
       const auto f1 = only_other(cap.point1, k), f2 = only_other(cap.point2, k);
       if (!f1 || !f2 || *f1 == *f2)
@@ -268,6 +271,7 @@ class GapFinder {
   std::vector<const Path*> paths_;
   std::vector<bool> centre_;          // by path
   std::vector<bool> segment_centre_;  // by segment
+  std::vector<bool> segment_pier_;    // by segment: of a pier's outline
   std::map<std::size_t, std::vector<std::size_t>> path_segments_;
   std::map<std::pair<double, double>, std::vector<std::size_t>> incident_;
   SegmentGrid grid_;
@@ -375,8 +379,9 @@ std::vector<End> merge_coincident(std::vector<End> ends, const DxfOptions& o) {
 
 std::vector<WallGap> find_wall_gaps(const std::vector<Path>& faces,
                                     const std::vector<Path>& centre_lines,
-                                    const std::vector<Door>& doors, const DxfOptions& options) {
-  GapFinder finder(faces, centre_lines, options);
+                                    const std::vector<Door>& doors, const DxfOptions& options,
+                                    const std::vector<bool>& piers) {
+  GapFinder finder(faces, centre_lines, options, piers);
   const std::vector<End> ends = merge_coincident(finder.ends(), options);
   std::vector<std::size_t> by_x(ends.size());
   for (std::size_t i = 0; i < ends.size(); ++i)

@@ -141,3 +141,26 @@ TEST_CASE(
           return d.from_wall_gap && std::abs(d.opening.point1.x - 8.0) < 0.01;
         }) == 1);
 }
+
+TEST_CASE("piers drawn as closed outlines are solid, and the gaps between them doorways",
+          "[maps][doors]") {
+  // A 12 x 6 m hall split by a row of three piers 0.8 m thick, as the Hôtel-Dieu draws its
+  // walls: one closed polyline each, with 1 m doorways between them.
+  test::TempDir dir;
+  DxfWriter w(6);
+  w.polyline("WALL", {V{0, 0}, V{12, 0}, V{12, 6}, V{0, 6}}, true);
+  for (const auto& [x0, x1] : {std::pair{0.0, 3.5}, {4.5, 7.5}, {8.5, 12.0}})
+    w.polyline("WALL", {V{x0, 2.6}, V{x1, 2.6}, V{x1, 3.4}, V{x0, 3.4}}, true);
+  w.save(dir.file("piers.dxf"));
+  const DxfOptions o;
+  const PolygonMap map = PolygonMap::from_drawing(read_dxf(dir.file("piers.dxf"), o), o);
+  CHECK_FALSE(map.is_free({2.0, 3.0}));  // inside a pier
+  CHECK_FALSE(map.is_free({6.0, 3.0}));
+  CHECK(map.is_free({4.0, 3.0}));  // a doorway
+  REQUIRE(map.free_space().size() == 1);
+  CHECK(map.free_area() == Approx(11.9 * 5.9 - 0.8 * (10 - 0.05 * 2)).epsilon(0.01));
+  const auto& doors = map.doors();
+  CHECK(std::count_if(doors.begin(), doors.end(), [](const Door& d) {
+          return d.from_wall_gap && std::abs(d.opening.length() - 1.0) < 0.02;
+        }) == 2);
+}

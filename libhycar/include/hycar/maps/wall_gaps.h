@@ -35,8 +35,11 @@ struct WallGap {
 // are then paired the same way across door_max_width..max_opening_width, as wide openings;
 // pairing them in a second round keeps every doorway what it is without them. A wall end facing the
 // middle of another wall makes no gap, nor does a window drawn in the opening.
+// `piers` tells which faces outline a pier (see wall_bodies): its ends may be as wide as
+// [dxf] max_pier_thickness.
 std::vector<WallGap> find_wall_gaps(const std::vector<Path>& faces,
                                     const std::vector<Path>& centre_lines,
-                                    const std::vector<Door>& doors, const DxfOptions& options);
+                                    const std::vector<Door>& doors, const DxfOptions& options,
+                                    const std::vector<bool>& piers = {});
 
 }  // namespace hycar::maps
