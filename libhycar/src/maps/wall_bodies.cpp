@@ -91,6 +91,18 @@ std::vector<bool> wall_bodies(const std::vector<Path>& walls, const std::vector<
     }
     body[i] = empty;
   }
+  // An outline inside another closed outline is the inner face of a wall drawn as two nested
+  // rings around a room, not a pier.
+  for (std::size_t i = 0; i < walls.size(); ++i) {
+    if (!body[i])
+      continue;
+    const TPoint2D& q = walls[i].points.front();
+    for (std::size_t j = 0; j < walls.size() && body[i]; ++j) {
+      const Path& o = walls[j];
+      if (j != i && o.closed && o.points.size() >= 3 && box_of(o).holds(q) && inside(o.points, q))
+        body[i] = false;
+    }
+  }
   return body;
 }
 

@@ -145,10 +145,11 @@ TEST_CASE(
 TEST_CASE("piers drawn as closed outlines are solid, and the gaps between them doorways",
           "[maps][doors]") {
   // A 12 x 6 m hall split by a row of three piers 0.8 m thick, as the Hôtel-Dieu draws its
-  // walls: one closed polyline each, with 1 m doorways between them.
+  // walls: one closed polyline each, with 1 m doorways between them. The hall's walls are lines:
+  // an outline drawn closed around the piers would make them the inner rings of its wall.
   test::TempDir dir;
   DxfWriter w(6);
-  w.polyline("WALL", {V{0, 0}, V{12, 0}, V{12, 6}, V{0, 6}}, true);
+  w.polyline("WALL", {V{0, 0}, V{12, 0}, V{12, 6}, V{0, 6}, V{0, 0}}, false);
   for (const auto& [x0, x1] : {std::pair{0.0, 3.5}, {4.5, 7.5}, {8.5, 12.0}})
     w.polyline("WALL", {V{x0, 2.6}, V{x1, 2.6}, V{x1, 3.4}, V{x0, 3.4}}, true);
   w.save(dir.file("piers.dxf"));
