@@ -36,7 +36,7 @@ int run_maps(const std::string& dxf_arg, const std::string& out_arg, const cli::
   maps::Environment env = maps::Environment::build(dxf, config, true, &progress,
                                                    cli::explain_on_failure(config, explain));
   progress.advance(1, "writing");
-  ensure_writable_directory(out);
+  // write_map_outputs makes the directory, and takes it away again if the outputs fail.
   const fs::path prefix = out / dxf.stem();
   const auto files = maps::write_map_outputs(
       env, prefix, {.extra = [&](const fs::path& dir) {

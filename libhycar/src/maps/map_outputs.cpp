@@ -2,6 +2,7 @@
 
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/input_error.h"
+#include "hycar/core/output_error.h"
 #include "hycar/core/staged_outputs.h"
 #include "hycar/maps/environment.h"
 #include "hycar/maps/grid_export.h"
@@ -15,28 +16,24 @@ fs::path with_suffix(const fs::path& prefix, const std::string& suffix) {
   return fs::path(prefix.string() + suffix);
 }
 
-}  // namespace
-
-void check_output_prefix(const fs::path& prefix) {
-  if (prefix.empty() || prefix.filename().empty()) {
-    throw InputError({.file = prefix.string()}, "output prefix must name a file, not a directory");
-  }
-  const fs::path dir = prefix.parent_path().empty() ? fs::path(".") : prefix.parent_path();
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) {
-    throw InputError({.file = prefix.string()},
-                     "cannot write output: directory " + dir.string() + " does not exist");
-  }
-  if (!accepts_new_files(dir)) {
-    throw InputError({.file = prefix.string()}, "cannot write output: directory " + dir.string() +
-                                                    " does not accept new files");
-  }
+fs::path directory_of(const fs::path& prefix) {
+  return prefix.parent_path().empty() ? fs::path(".") : prefix.parent_path();
 }
 
-std::vector<fs::path> write_map_outputs(const Environment& env, const fs::path& prefix,
-                                        const MapOutputs& what) {
-  const fs::path dir = prefix.parent_path().empty() ? fs::path(".") : prefix.parent_path();
-  const std::string stem = prefix.filename().string();
+// The directories on the way to `dir` that do not exist yet, innermost first.
+std::vector<fs::path> missing_directories(const fs::path& dir) {
+  std::vector<fs::path> missing;
+  std::error_code ec;
+  for (fs::path d = dir; !d.empty() && !fs::exists(d, ec); d = d.parent_path()) {
+    missing.push_back(d);
+    if (d == d.parent_path())
+      break;
+  }
+  return missing;
+}
+
+std::vector<fs::path> write_staged(const Environment& env, const fs::path& dir,
+                                   const std::string& stem, const MapOutputs& what) {
   return write_all_or_nothing(dir, [&](const fs::path& staging) {
     const fs::path p = staging / stem;
     if (what.grid) {
@@ -56,6 +53,45 @@ std::vector<fs::path> write_map_outputs(const Environment& env, const fs::path& 
     if (what.extra)
       what.extra(staging);
   });
+}
+
+}  // namespace
+
+void check_output_prefix(const fs::path& prefix) {
+  if (prefix.empty() || prefix.filename().empty()) {
+    throw InputError({.file = prefix.string()}, "output prefix must name a file, not a directory");
+  }
+  // A missing directory is made when the outputs are written, after the conversion, so that a
+  // failed conversion leaves none behind; here only whether it can be made.
+  try {
+    check_directory_creatable(directory_of(prefix));
+  } catch (const OutputError& e) {
+    throw OutputError({.file = prefix.string()}, e.problem());
+  }
+}
+
+std::vector<fs::path> write_map_outputs(const Environment& env, const fs::path& prefix,
+                                        const MapOutputs& what) {
+  const fs::path dir = directory_of(prefix);
+  const std::vector<fs::path> made = missing_directories(dir);
+  // Outputs that fail leave nothing behind, not even the directories made for them.
+  auto unmake = [&] {
+    std::error_code ec;
+    for (const auto& d : made)
+      fs::remove(d, ec);  // removes only an empty directory: nothing of anyone else's goes
+  };
+  try {
+    ensure_writable_directory(dir);
+  } catch (const OutputError& e) {
+    unmake();
+    throw OutputError({.file = prefix.string()}, e.problem());
+  }
+  try {
+    return write_staged(env, dir, prefix.filename().string(), what);
+  } catch (...) {
+    unmake();
+    throw;
+  }
 }
 
 }  // namespace hycar::maps

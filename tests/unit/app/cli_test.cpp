@@ -130,21 +130,15 @@ void report(const Result& r) {
 }
 
 // The bad-input contract: status 2, exactly one stderr line naming every one of `names`, no
-// summary, and nothing written (`hycar maps` may leave its own, empty, output directory).
-void check_bad_input(const Result& r, const Sandbox& box, Tool tool,
-                     const std::vector<std::string>& names) {
+// summary, and nothing written, not even `hycar maps`' own output directory.
+void check_bad_input(const Result& r, const Sandbox& box, const std::vector<std::string>& names) {
   report(r);
   CHECK(r.exit_code == 2);
   CHECK(line_count(r.err) == 1);
   for (const std::string& n : names)
     CHECK_THAT(r.err, Contains(n));
   CHECK(r.out.empty());
-  std::set<std::string> left = entries_of(box.out());
-  if (tool == Tool::Maps && left.count("outdir")) {
-    CHECK(entries_of(box.out("outdir")).empty());
-    left.erase("outdir");
-  }
-  CHECK(left.empty());
+  CHECK(entries_of(box.out()).empty());
   CHECK(entries_of(box.cwd()).empty());
 }
 
@@ -152,7 +146,7 @@ void check_tools(const std::vector<Tool>& tools, const Sandbox& box, const fs::p
                  const std::string& extra, const std::vector<std::string>& names) {
   for (Tool t : tools) {
     INFO(tool_name(t));
-    check_bad_input(box.run(command(t, dxf, box, extra)), box, t, names);
+    check_bad_input(box.run(command(t, dxf, box, extra)), box, names);
   }
 }
 
@@ -304,7 +298,7 @@ TEST_CASE("cli: a grid over the memory cap is refused naming the file", "[cli]")
     INFO(tool_name(t));
     const Result r = box.run(command(
         t, trinity(), box, " --config " + shell_quote(ini.string()) + " --resolution 0.001"));
-    check_bad_input(r, box, t, {"max_memory_mib"});
+    check_bad_input(r, box, {"max_memory_mib"});
     const bool names_a_file = r.err.find(trinity().string()) != std::string::npos ||
                               r.err.find(ini.string()) != std::string::npos;
     CHECK(names_a_file);
@@ -319,21 +313,56 @@ TEST_CASE("cli: a grid over the memory cap is refused before anything is written
     INFO(tool_name(t));
     const Result r = box.run(command(
         t, trinity(), box, " --config " + shell_quote(ini.string()) + " --resolution 0.001"));
-    check_bad_input(r, box, t, {"[grid] max_memory_mib"});
+    check_bad_input(r, box, {"[grid] max_memory_mib"});
   }
 }
 
-TEST_CASE("cli: an output prefix in a missing directory is refused", "[cli]") {
+TEST_CASE("cli: an output prefix in a missing directory makes it", "[cli]") {
+  for (const Tool t : kAllTools) {
+    INFO(tool_name(t));
+    Sandbox box;
+    const fs::path dir = box.out("new") / "deeper";
+    const std::string program = t == Tool::Maps ? exe("hycar") + " maps" : exe(tool_name(t));
+    const fs::path out = t == Tool::Maps ? dir : dir / "x";
+    const Result r = box.run(program + " " + shell_quote(trinity().string()) + " -o " +
+                             shell_quote(out.string()));
+    report(r);
+    CHECK(r.exit_code == 0);
+    const std::string stem = t == Tool::Maps ? "trinity" : "x";
+    CHECK(fs::exists(dir / (stem + (t == Tool::Grid ? ".gridmap.gz" : ".topo.json"))));
+    CHECK(entries_of(box.cwd()).empty());
+  }
+}
+
+TEST_CASE("cli: a missing output directory is not made when the conversion fails", "[cli]") {
+  for (const Tool t : kAllTools) {
+    INFO(tool_name(t));
+    Sandbox box;
+    const std::string program = t == Tool::Maps ? exe("hycar") + " maps" : exe(tool_name(t));
+    const fs::path out = box.out("new") / "x";
+    const Result r = box.run(program + " " + shell_quote(box.in("missing.dxf").string()) + " -o " +
+                             shell_quote(out.string()));
+    check_bad_input(r, box, {"missing.dxf"});
+    CHECK_FALSE(fs::exists(box.out("new")));
+  }
+}
+
+TEST_CASE("cli: an output directory that cannot be made is refused before the conversion",
+          "[cli]") {
   Sandbox box;
-  const fs::path dir = "/nonexistent-dir";
-  // Only meaningful, and only safe to check afterwards, if the directory really is missing.
-  REQUIRE_FALSE(fs::exists(dir));
-  for (const char* tool : {"hycar-dxf2grid", "hycar-dxf2topo"}) {
-    INFO(tool);
-    const Result r = box.run(exe(tool) + " " + shell_quote(trinity().string()) + " -o " +
-                             shell_quote((dir / "x").string()));
-    check_bad_input(r, box, Tool::Grid, {"/nonexistent-dir/x"});
-    CHECK_FALSE(fs::exists(dir));
+  // A file where a directory of the prefix should be.
+  write_text(box.out("file"), "not a directory\n");
+  const fs::path prefix = box.out("file") / "sub" / "x";
+  for (const Tool t : kConverters) {
+    INFO(tool_name(t));
+    const Result r = box.run(exe(tool_name(t)) + " " + shell_quote(trinity().string()) + " -o " +
+                             shell_quote(prefix.string()));
+    report(r);
+    CHECK(r.exit_code == 2);
+    CHECK(line_count(r.err) == 1);
+    CHECK_THAT(r.err, Contains(prefix.string()) && Contains("is not a directory"));
+    CHECK(r.out.empty());
+    CHECK(entries_of(box.out()) == std::set<std::string>{"file"});
   }
 }
 
@@ -342,12 +371,12 @@ TEST_CASE("cli: an output prefix under /proc is refused", "[cli]") {
   for (const char* tool : {"hycar-dxf2grid", "hycar-dxf2topo"}) {
     INFO(tool);
     const Result r = box.run(exe(tool) + " " + shell_quote(trinity().string()) + " -o /proc/x");
-    check_bad_input(r, box, Tool::Grid, {"/proc/x"});
+    check_bad_input(r, box, {"/proc/x"});
   }
   // `hycar maps -o` names a directory to create; /proc refuses that too.
   const Result r =
       box.run(exe("hycar") + " maps " + shell_quote(trinity().string()) + " -o /proc/x");
-  check_bad_input(r, box, Tool::Maps, {"/proc/x"});
+  check_bad_input(r, box, {"/proc/x"});
 }
 
 // The outputs are written as a set: when a later file cannot be written the earlier ones must

@@ -18,12 +18,14 @@ struct MapOutputs {
   std::function<void(const std::filesystem::path& dir)> extra = {};
 };
 
-// Writes all of them or, if any fails, none. Returns the paths written.
+// Writes all of them or, if any fails, none. PREFIX's directory is made, with its parents, when
+// missing, and what was made is removed again when the outputs fail. Returns the paths written.
 std::vector<std::filesystem::path> write_map_outputs(const Environment& env,
                                                      const std::filesystem::path& prefix,
                                                      const MapOutputs& what);
 
-// Fails early, before any work, when PREFIX's directory cannot take the outputs.
+// Fails early, before any work, when PREFIX's directory cannot take the outputs or cannot be
+// made; makes nothing.
 void check_output_prefix(const std::filesystem::path& prefix);
 
 }  // namespace hycar::maps
