@@ -73,6 +73,13 @@ find_package(mrpt-io REQUIRED)
 find_package(mrpt-slam REQUIRED)
 find_package(mrpt-nav REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+# FreeType, for the topology picture's labels, which are UTF-8 ("Fællesrum"), where the Hershey
+# fonts have ASCII only. Not a component above: OpenCV_LIBS is linked into every target, and
+# only libhycar draws labels.
+if(NOT TARGET opencv_freetype)
+  message(FATAL_ERROR "OpenCV's freetype module is missing: install libopencv-contrib-dev "
+                      "(tools/install-deps.sh)")
+endif()
 # CGAL's own build-type check warns about Release on every configure; we set the type ourselves.
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL REQUIRED)

@@ -15,7 +15,7 @@ target_include_directories(hycar PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)
 target_link_libraries(hycar
   PUBLIC mrpt::maps mrpt::slam mrpt::nav mrpt::config mrpt::io nlohmann_json::nlohmann_json Boost::headers
-  PRIVATE PkgConfig::DXFLIB CGAL::CGAL ${OpenCV_LIBS})
+  PRIVATE PkgConfig::DXFLIB CGAL::CGAL ${OpenCV_LIBS} opencv_freetype)
 target_include_directories(hycar SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 configure_file(include/hycar/core/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/hycar/core/version.h @ONLY)

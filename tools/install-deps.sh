@@ -8,6 +8,9 @@ packages=(
   libmrpt-dev libeigen3-dev libopencv-dev libbox2d-dev libassimp-dev
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   catch2 libdxflib-dev nlohmann-json3-dev libcli11-dev
+  # The topology picture's room labels are UTF-8 ("Fællesrum"), which OpenCV's Hershey fonts
+  # cannot draw: OpenCV's FreeType module and the font it draws them in (DejaVu Sans).
+  libopencv-contrib-dev fonts-dejavu-core
   # The sharded-batch recipes and their tests: GNU parallel, and a single-node Slurm cluster
   # that the [slurm] test starts itself (no service is enabled or configured here).
   parallel slurmctld slurmd slurm-client

@@ -1,12 +1,15 @@
 #include "hycar/maps/topo_export.h"
 
 #include <nlohmann/json.hpp>
+#include <opencv2/freetype.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <iomanip>
 #include <map>
+#include <stdexcept>
 
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/version.h"
@@ -37,6 +40,35 @@ cv::Scalar region_colour(int id) {
   cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
   const auto c = bgr.at<cv::Vec3b>(0, 0);
   return {static_cast<double>(c[0]), static_cast<double>(c[1]), static_cast<double>(c[2])};
+}
+
+// The labels are UTF-8 (decoded from the drawing's code page): OpenCV's Hershey fonts have ASCII
+// only and draw "Fællesrum" as "F??llesrum", so they are drawn with FreeType in DejaVu Sans, of
+// Debian's fonts-dejavu-core. HYCAR_LABEL_FONT names another TrueType file.
+constexpr const char* kLabelFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+
+std::string label_font_path() {
+  const char* chosen = std::getenv("HYCAR_LABEL_FONT");
+  return chosen && *chosen ? chosen : kLabelFont;
+}
+
+// A missing font is refused at once, in one line, rather than labels drawn as boxes or not at
+// all: a picture without its room names would pass for a drawing without labels.
+cv::Ptr<cv::freetype::FreeType2> load_label_font() {
+  const std::string path = label_font_path();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw std::runtime_error("cannot draw the region labels: no font file " + path +
+                             " (install fonts-dejavu-core, or set HYCAR_LABEL_FONT)");
+  }
+  auto font = cv::freetype::createFreeType2();
+  try {
+    font->loadFontData(path, 0);
+  } catch (const cv::Exception&) {
+    throw std::runtime_error("cannot draw the region labels: " + path +
+                             " is no font FreeType reads");
+  }
+  return font;
 }
 
 }  // namespace
@@ -119,6 +151,7 @@ void save_topo_dot(const TopoMap& topo, const std::filesystem::path& path) {
 }
 
 void save_topo_png(const TopoMap& topo, const GridMap& grid, const std::filesystem::path& path) {
+  const auto font = load_label_font();
   // Small grids are scaled up so that labels stay legible.
   const int scale =
       std::max(1, static_cast<int>(std::ceil(1000.0 / std::max(grid.width(), grid.height()))));
@@ -181,13 +214,16 @@ void save_topo_png(const TopoMap& topo, const GridMap& grid, const std::filesyst
     if (!best || r.area > best->area)
       best = &r;
   }
-  const double font = std::clamp(w / 2500.0, 0.3, 0.6);
+  // The size the Hershey labels had (scale 0.3 to 0.6, 21 px capitals at 1), in pixels of the
+  // em: DejaVu's capitals are 0.73 em high.
+  const int font_px = static_cast<int>(std::lround(std::clamp(w / 2500.0, 0.3, 0.6) * 21.0 / 0.73));
   for (const auto& r : topo.regions()) {
     cv::circle(img, px(r.centroid), thick + 2, cv::Scalar(120, 60, 0), cv::FILLED, cv::LINE_AA);
   }
   for (const auto& [name, r] : captioned) {
-    cv::putText(img, name, px(r->centroid) + cv::Point(4, -4), cv::FONT_HERSHEY_SIMPLEX, font,
-                cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    // Filled glyphs (thickness -1), anti-aliased, with the baseline at the point as before.
+    font->putText(img, name, px(r->centroid) + cv::Point(4, -4), font_px, cv::Scalar(0, 0, 0), -1,
+                  cv::LINE_AA, true);
   }
   write_atomically_via_path(path, [&](const std::filesystem::path& tmp) {
     if (!cv::imwrite(tmp.string(), img))

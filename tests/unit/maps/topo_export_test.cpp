@@ -1,13 +1,18 @@
 #include <catch2/catch.hpp>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 
+#include "hycar/maps/dxf_writer.h"
 #include "hycar/maps/environment.h"
 #include "hycar/maps/map_outputs.h"
+#include "hycar/maps/topo_export.h"
 #include "support/blueprints.h"
 #include "support/temp_dir.h"
 
@@ -120,4 +125,79 @@ TEST_CASE("the shipped maps export a schema-valid topology", "[maps][topo][expor
     write_map_outputs(env, dir.file(name), {.grid = false});
     check_schema(json::parse(slurp(dir.file(std::string(name) + ".topo.json"))));
   }
+}
+
+namespace {
+
+// The two rooms of write_two_rooms, with `label` for room A's text; its topology picture.
+cv::Mat topo_png_labelled(const test::TempDir& dir, const std::string& name,
+                          const std::string& label) {
+  const auto dxf = dir.file(name + ".dxf");
+  // write_two_rooms' walls and door, with only room A labelled.
+  DxfWriter w(6);
+  using V = DxfWriter::Vertex;
+  auto rect = [&](double x0, double y0, double x1, double y1) {
+    w.polyline("WALLS", {V{x0, y0}, V{x1, y0}, V{x1, y1}, V{x0, y1}}, true);
+  };
+  rect(0.0, 0.0, 4.3, 1.7);
+  rect(0.1, 0.1, 4.2, 1.6);
+  rect(2.1, 0.1, 2.2, 0.5);
+  rect(2.1, 1.3, 2.2, 1.6);
+  w.line("DOORS", 2.15, 0.5, 2.15, 1.3);
+  w.text("LABELS", 0.4, 0.8, 0.1, label);
+  w.save(dxf);
+  const Environment env = Environment::build(dxf, {}, true);
+  const auto& regions = env.topology->regions();
+  CHECK(std::any_of(regions.begin(), regions.end(),
+                    [&](const Region& r) { return r.label == label; }));
+  const auto png = dir.file(name + ".topo.png");
+  save_topo_png(*env.topology, env.grid, png);
+  const cv::Mat img = cv::imread(png.string(), cv::IMREAD_COLOR);
+  REQUIRE(!img.empty());
+  return img;
+}
+
+bool same_image(const cv::Mat& a, const cv::Mat& b) {
+  return a.size() == b.size() && cv::norm(a, b, cv::NORM_INF) == 0;
+}
+
+// HYCAR_LABEL_FONT set for one scope.
+class LabelFont {
+ public:
+  explicit LabelFont(const std::string& path) { ::setenv("HYCAR_LABEL_FONT", path.c_str(), 1); }
+  ~LabelFont() { ::unsetenv("HYCAR_LABEL_FONT"); }
+};
+
+}  // namespace
+
+TEST_CASE("topology picture: a non-ASCII label is drawn as its letters, not as '?'",
+          "[maps][topo][export]") {
+  test::TempDir dir;
+  const cv::Mat utf8 = topo_png_labelled(dir, "utf8", "Fællesrum");
+  // What Hershey fonts drew for it: a '?' for each byte of the æ.
+  const cv::Mat question = topo_png_labelled(dir, "question", "F??llesrum");
+  const cv::Mat ascii = topo_png_labelled(dir, "ascii", "Fallesrum");
+  CHECK_FALSE(same_image(utf8, question));
+  CHECK_FALSE(same_image(utf8, ascii));
+  // And the same picture every time.
+  CHECK(same_image(utf8, topo_png_labelled(dir, "again", "Fællesrum")));
+}
+
+TEST_CASE("topology picture: a missing label font is one clear error, and no picture",
+          "[maps][topo][export]") {
+  test::TempDir dir;
+  test::write_two_rooms(dir.file("rooms.dxf"), {});
+  const Environment env = Environment::build(dir.file("rooms.dxf"), {}, true);
+  const LabelFont missing(dir.file("no-such-font.ttf").string());
+  try {
+    write_map_outputs(env, dir.file("out") / "rooms", {});
+    FAIL("the picture was drawn without its font");
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    CHECK(what.find('\n') == std::string::npos);
+    CHECK(what.find("no-such-font.ttf") != std::string::npos);
+    CHECK(what.find("fonts-dejavu-core") != std::string::npos);
+  }
+  // The outputs are a set: none of the others is left either.
+  CHECK_FALSE(std::filesystem::exists(dir.file("out")));
 }
