@@ -18,6 +18,7 @@
 #include "localize_command.h"
 #include "plan_command.h"
 #include "reproduce_command.h"
+#include "score_command.h"
 
 namespace fs = std::filesystem;
 using namespace hycar;
@@ -226,6 +227,8 @@ int main(int argc, char** argv) {
   auto* plan_batch_cmd = cli::add_plan_batch_command(app, plan_batch_args);
   cli::ReproduceArgs reproduce_args;
   auto* reproduce_cmd = cli::add_reproduce_command(app, reproduce_args);
+  cli::ScorePlansArgs score_args;
+  auto* score_cmd = cli::add_score_plans_command(app, score_args);
 
   return cli::run(argc, argv, app, [&]() -> int {
     if (no_table_cache)
@@ -238,6 +241,8 @@ int main(int argc, char** argv) {
       return cli::run_plan_batch(plan_batch_args);
     if (*reproduce_cmd)
       return cli::run_reproduce(reproduce_args);
+    if (*score_cmd)
+      return cli::run_score_plans(score_args);
     if (*config_cmd) {
       if (reference) {
         cli::all_sections().write_reference(std::cout);
