@@ -41,3 +41,17 @@ add_dependencies(hycar_bench ${SIMROB3D_CONTROLLERS} hycar_controller)
 
 # The command-line tests run the real executables.
 add_dependencies(hycar_tests hycar_app hycar-dxf2grid hycar-dxf2topo hycar-dxf2model ${SIMROB3D_CONTROLLERS} hycar_controller)
+
+# The real floor plans beside the project (../shared/floorplans: nine DXF plans with their ground
+# truth), scored by hycar score-plans: the test passes when at least HYCAR_FLOORPLANS_MIN_PASS of
+# them pass, a figure to raise as the conversion learns more of them. A clone without the corpus
+# reports the test skipped (--skip-missing exits 77), not passed.
+set(HYCAR_FLOORPLANS_DIR "${CMAKE_SOURCE_DIR}/../shared/floorplans" CACHE PATH
+    "floor-plan corpus (manifest.json and plans/) the floorplans test scores")
+set(HYCAR_FLOORPLANS_MIN_PASS 2 CACHE STRING
+    "how many plans of the corpus must pass for the floorplans test to pass")
+add_test(NAME floorplans
+         COMMAND hycar_app score-plans ${HYCAR_FLOORPLANS_DIR}/manifest.json
+                 ${HYCAR_FLOORPLANS_DIR}/plans --min-pass ${HYCAR_FLOORPLANS_MIN_PASS}
+                 --skip-missing)
+set_tests_properties(floorplans PROPERTIES SKIP_RETURN_CODE 77 LABELS corpus)
