@@ -61,6 +61,21 @@ fs::path two_lines(const test::TempDir& dir) {
   return p;
 }
 
+// Two rooms of 3.0 and 1.5 m2, each sealed by its walls: no door joins them.
+fs::path sealed_rooms(const test::TempDir& dir) {
+  const fs::path p = dir.file("sealed.dxf");
+  maps::DxfWriter w(6);
+  using V = maps::DxfWriter::Vertex;
+  auto rect = [&](double x0, double y0, double x1, double y1) {
+    w.polyline("WALLS", {V{x0, y0}, V{x1, y0}, V{x1, y1}, V{x0, y1}}, true);
+  };
+  rect(0.0, 0.0, 3.3, 1.7);
+  rect(0.1, 0.1, 2.1, 1.6);
+  rect(2.2, 0.1, 3.2, 1.6);
+  w.save(p);
+  return p;
+}
+
 }  // namespace
 
 TEST_CASE("[floorplans] a conversion that meets every check fails none",
@@ -122,17 +137,7 @@ TEST_CASE("[floorplans] the connected share is the largest set of joined regions
     CHECK(c.free_area == Approx(test::kTwoRoomsFreeArea).epsilon(0.03));
   }
   SECTION("two sealed rooms of 3.0 and 1.5 m2: the larger one's share") {
-    const fs::path p = dir.file("sealed.dxf");
-    maps::DxfWriter w(6);
-    using V = maps::DxfWriter::Vertex;
-    auto rect = [&](double x0, double y0, double x1, double y1) {
-      w.polyline("WALLS", {V{x0, y0}, V{x1, y0}, V{x1, y1}, V{x0, y1}}, true);
-    };
-    rect(0.0, 0.0, 3.3, 1.7);
-    rect(0.1, 0.1, 2.1, 1.6);
-    rect(2.2, 0.1, 3.2, 1.6);
-    w.save(p);
-    const auto env = maps::Environment::build(p, maps::MapsConfig{}, true);
+    const auto env = maps::Environment::build(sealed_rooms(dir), maps::MapsConfig{}, true);
     const ConnectedShare c = largest_connected_share(*env.topology);
     CHECK(c.free_area == Approx(4.5).epsilon(0.03));
     CHECK(c.share == Approx(2.0 / 3.0).epsilon(0.03));
@@ -174,6 +179,18 @@ TEST_CASE("[floorplans] a plan whose check its conversion misses fails on that c
     CHECK_FALSE(s.pass);
     CHECK(s.measured.paths_ok == 2);
     CHECK(s.failed == std::vector<std::string>{"paths 2/3"});
+  }
+  SECTION("a path between two rooms no door joins") {
+    test::TempDir dir;
+    FloorplanEntry e;
+    e.file = sealed_rooms(dir).filename().string();
+    e.check = {.extent_x = 3.3, .extent_y = 1.7, .free_area_min = 4, .free_area_max = 5};
+    // Both places are free, more than the robot's radius from the walls, in the two rooms.
+    e.check.paths = {{{0.8, 0.85}, {1.6, 0.85}}, {{0.8, 0.85}, {2.7, 0.85}}};
+    const FloorplanScore s = score_floorplan(e, dir.path());
+    CHECK(s.converted);
+    CHECK(s.measured.paths_ok == 1);
+    CHECK(s.failed == std::vector<std::string>{"paths 1/2"});
   }
   SECTION("an unreasonable plan converted into a map that misses its check") {
     FloorplanEntry e = layer0();

@@ -25,9 +25,9 @@ struct FloorplanCheck {
   int min_regions = 1;
   // Share of the free area the largest set of regions joined by traversable edges must hold;
   // none where that is not meaningful for the plan.
-  std::optional<double> connected_fraction_min;
+  std::optional<double> connected_fraction_min = {};
   // Pairs of points, in metres in the drawing's coordinates, that a 0.15 m robot must join.
-  std::vector<std::pair<mrpt::math::TPoint2D, mrpt::math::TPoint2D>> paths;
+  std::vector<std::pair<mrpt::math::TPoint2D, mrpt::math::TPoint2D>> paths = {};
 };
 
 struct FloorplanEntry {
