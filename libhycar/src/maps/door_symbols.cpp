@@ -8,33 +8,19 @@
 
 #include "hycar/maps/dxf_drawing.h"
 #include "hycar/maps/dxf_options.h"
+#include "hycar/maps/plane_vector.h"
 
 namespace hycar::maps {
 namespace {
 
 using mrpt::math::TPoint2D;
+using namespace plane;
 
 constexpr double kPi = 3.14159265358979323846;
 // How far from parallel a wall line may run along a doorway and still be cut, and how far from
 // square a tick may cross it.
 const double kParallelSine = std::sin(3.0 * kPi / 180.0);
 const double kSquareCosine = std::cos(60.0 * kPi / 180.0);
-
-TPoint2D minus(const TPoint2D& a, const TPoint2D& b) {
-  return {a.x - b.x, a.y - b.y};
-}
-double dot(const TPoint2D& a, const TPoint2D& b) {
-  return a.x * b.x + a.y * b.y;
-}
-double cross(const TPoint2D& a, const TPoint2D& b) {
-  return a.x * b.y - a.y * b.x;
-}
-double norm(const TPoint2D& a) {
-  return std::hypot(a.x, a.y);
-}
-TPoint2D lerp(const TPoint2D& a, const TPoint2D& b, double t) {
-  return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t};
-}
 
 // A wall line: path `path` of one of the drawing's two wall lists, its segment `k`.
 struct SegmentRef {

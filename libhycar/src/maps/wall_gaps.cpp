@@ -8,12 +8,14 @@
 
 #include "hycar/maps/dxf_drawing.h"
 #include "hycar/maps/dxf_options.h"
+#include "hycar/maps/plane_vector.h"
 #include "hycar/maps/segment_grid.h"
 
 namespace hycar::maps {
 namespace {
 
 using mrpt::math::TPoint2D;
+using namespace plane;
 using mrpt::math::TSegment2D;
 
 constexpr double kPi = 3.14159265358979323846;
@@ -21,26 +23,6 @@ constexpr double kPi = 3.14159265358979323846;
 // from parallel the faces of a double-line wall may run.
 const double kAimCosine = std::cos(10.0 * kPi / 180.0);
 const double kSquareSine = std::sin(10.0 * kPi / 180.0);
-
-TPoint2D minus(const TPoint2D& a, const TPoint2D& b) {
-  return {a.x - b.x, a.y - b.y};
-}
-double dot(const TPoint2D& a, const TPoint2D& b) {
-  return a.x * b.x + a.y * b.y;
-}
-double cross(const TPoint2D& a, const TPoint2D& b) {
-  return a.x * b.y - a.y * b.x;
-}
-double norm(const TPoint2D& a) {
-  return std::hypot(a.x, a.y);
-}
-TPoint2D unit(const TPoint2D& a) {
-  const double n = norm(a);
-  return n > 0 ? TPoint2D{a.x / n, a.y / n} : TPoint2D{0, 0};
-}
-TPoint2D midpoint(const TPoint2D& a, const TPoint2D& b) {
-  return {(a.x + b.x) / 2, (a.y + b.y) / 2};
-}
 
 double distance_to(const TSegment2D& s, const TPoint2D& p) {
   const TPoint2D d = minus(s.point2, s.point1);
