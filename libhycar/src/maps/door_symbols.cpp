@@ -202,9 +202,7 @@ class DoorOpener {
   }
 
   static double distance_to(const SegmentRef& s, const TPoint2D& p) {
-    const TPoint2D d = minus(s.b, s.a);
-    const double t = std::clamp(dot(minus(p, s.a), d) / dot(d, d), 0.0, 1.0);
-    return norm(minus(p, lerp(s.a, s.b, t)));
+    return distance_to_segment(p, s.a, s.b);
   }
 
   // Whether the crossings are at one point: one wall line, or the coincident edges of the two

@@ -18,6 +18,7 @@
 #include "hycar/maps/dxf_drawing.h"
 #include "hycar/maps/dxf_options.h"
 #include "hycar/maps/layer_roles.h"
+#include "hycar/maps/plane_vector.h"
 #include "hycar/maps/units_guess.h"
 
 namespace hycar::maps {
@@ -760,13 +761,6 @@ std::optional<std::size_t> leaf_of(const Expander::Swing& s, const TPoint2D& tip
   return std::nullopt;
 }
 
-double distance_to_segment(const TPoint2D& p, const TPoint2D& a, const TPoint2D& b) {
-  const double vx = b.x - a.x, vy = b.y - a.y, len2 = vx * vx + vy * vy;
-  const double t =
-      len2 > 0 ? std::clamp(((p.x - a.x) * vx + (p.y - a.y) * vy) / len2, 0.0, 1.0) : 0.0;
-  return std::hypot(p.x - (a.x + t * vx), p.y - (a.y + t * vy));
-}
-
 // Whether one straight piece of a wall path other than `arc` passes within `near` of both p and q.
 bool on_one_wall_line(const TPoint2D& p, const TPoint2D& q, const std::vector<Path>& walls,
                       std::size_t arc, double near) {
@@ -774,8 +768,8 @@ bool on_one_wall_line(const TPoint2D& p, const TPoint2D& q, const std::vector<Pa
     if (i == arc)
       continue;
     for (const auto& s : walls[i].segments()) {
-      if (s.length() > 2 * near && distance_to_segment(p, s.point1, s.point2) <= near &&
-          distance_to_segment(q, s.point1, s.point2) <= near)
+      if (s.length() > 2 * near && plane::distance_to_segment(p, s.point1, s.point2) <= near &&
+          plane::distance_to_segment(q, s.point1, s.point2) <= near)
         return true;
     }
   }

@@ -25,10 +25,7 @@ const double kAimCosine = std::cos(10.0 * kPi / 180.0);
 const double kSquareSine = std::sin(10.0 * kPi / 180.0);
 
 double distance_to(const TSegment2D& s, const TPoint2D& p) {
-  const TPoint2D d = minus(s.point2, s.point1);
-  const double len2 = dot(d, d);
-  const double t = len2 > 0 ? std::clamp(dot(minus(p, s.point1), d) / len2, 0.0, 1.0) : 0.0;
-  return norm(minus(p, {s.point1.x + t * d.x, s.point1.y + t * d.y}));
+  return distance_to_segment(p, s.point1, s.point2);
 }
 
 // Whether a and b share a point; collinear segments do where their spans overlap.

@@ -1,6 +1,9 @@
 #pragma once
 
 #include <mrpt/math/TPoint2D.h>
+#include <mrpt/math/TSegment2D.h>
+
+#include <algorithm>
 
 #include <cmath>
 
@@ -30,6 +33,14 @@ inline TPoint2D lerp(const TPoint2D& a, const TPoint2D& b, double t) {
 }
 inline TPoint2D midpoint(const TPoint2D& a, const TPoint2D& b) {
   return {(a.x + b.x) / 2, (a.y + b.y) / 2};
+}
+
+// Distance from p to the nearest point of the segment a-b.
+inline double distance_to_segment(const TPoint2D& p, const TPoint2D& a, const TPoint2D& b) {
+  const TPoint2D d = minus(b, a);
+  const double len2 = dot(d, d);
+  const double t = len2 > 0 ? std::clamp(dot(minus(p, a), d) / len2, 0.0, 1.0) : 0.0;
+  return norm(minus(p, {a.x + t * d.x, a.y + t * d.y}));
 }
 
 }  // namespace hycar::maps::plane
