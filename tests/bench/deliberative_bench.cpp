@@ -33,13 +33,16 @@ void bench_scenario(const char* file) {
   auto map = std::make_shared<const deliberative::PlanningMap>(env);
   const auto tasks = sc.tasks(*map);
 
-  // What the hierarchical planner precomputes for the map: the crossing points' distance fields.
+  // Every crossing point's distance field, as the hierarchical planner computes them over its
+  // routes.
   {
     const auto t0 = std::chrono::steady_clock::now();
     const deliberative::RegionRouter router(
         *map, sc.planner.route_cost,
         sc.planner.portal_point_spacing_radii * map->grid().robot_radius());
-    const deliberative::CrossingDistances fields(*map, router);
+    deliberative::CrossingDistances fields(*map, router);
+    for (std::size_t k = 0; k < router.points().size(); ++k)
+      fields.ensure(static_cast<int>(k));
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("\n%s: %zu crossing points, distance fields %.1f MiB, built in %.3f s\n",
                 sc.name.c_str(), router.points().size(), fields.bytes() / 1048576.0, s);

@@ -108,6 +108,10 @@ void HierarchicalPlanner::mark_route(const RegionRoute& route, const TPoint2D& g
   stage_rest_.assign(stages, 0);
   stage_point_.assign(stages, -1);
   to_cells(goal, stage_x_[stages - 1], stage_y_[stages - 1]);
+  for (std::size_t i = 0; i + 1 < stages; ++i) {
+    if (route.hops[i].point >= 0)
+      distances_.ensure(route.hops[i].point);
+  }
   for (std::size_t i = stages - 1; i-- > 0;) {
     stage_point_[i] = route.hops[i].point;
     to_cells(route.hops[i].crossing, stage_x_[i], stage_y_[i]);

@@ -18,12 +18,13 @@ TEST_CASE("crossing distances: each field is the grid distance within its portal
       std::filesystem::path(HYCAR_SOURCE_DIR) / "maps/trinity.dxf", maps::MapsConfig{}, true));
   const deliberative::PlanningMap map(env);
   const deliberative::RegionRouter router(map, deliberative::RouteCost::Portals, 0.1);
-  const deliberative::CrossingDistances distances(map, router);
+  deliberative::CrossingDistances distances(map, router);
   deliberative::GridAstar astar(map.grid().width(), map.grid().height());
   std::mt19937 rng(4);
   int compared = 0, unreached = 0;
   for (std::size_t k = 0; k < router.points().size(); k += 3) {
     const int point = static_cast<int>(k);
+    distances.ensure(point);
     const auto& portal = map.portals()[static_cast<std::size_t>(router.portal_of_point(point))];
     const std::int64_t source = map.cell_at(router.points()[k]);
     REQUIRE(source >= 0);

@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -13,8 +14,10 @@ class RegionRouter;
 
 // For every crossing point of the router, the configuration-space grid distance from each cell
 // of the two regions its portal joins to the point's cell (8-connected, the search's integer
-// costs, walls of the map only). Precomputed once per map: one Dijkstra per point over two
-// regions, one uint32 per cell and point of an adjacent portal.
+// costs, walls of the map only). Computed once per map and point, when a route first passes the
+// point (ensure): one Dijkstra per point over two regions, one uint32 per cell and point of an
+// adjacent portal. Computing every point's field up front took 77 s on the 282 x 121 m
+// Hôtel-Dieu floor at 5 cm (726 portals, courtyards of 400 000 cells), for a plan that uses ten.
 //
 // It lets the hierarchical planner's guided search know how far a cell really is from the next
 // crossing of its route when a wall end stands in between; a straight-line estimate is then off
@@ -23,7 +26,12 @@ class CrossingDistances {
  public:
   static constexpr std::uint32_t kUnreached = std::numeric_limits<std::uint32_t>::max();
 
+  // `map` and `router` must outlive this (the planner holds all three).
   CrossingDistances(const PlanningMap& map, const RegionRouter& router);
+
+  // Computes `point`'s field if no call has yet; distance, field and between read only the
+  // fields so computed (a point not ensured reads as unreached everywhere).
+  void ensure(int point);
 
   // In GridAstar units (kStraight per straight step); kUnreached outside the point's two
   // regions, where walls cut the cell off, or when the point's own cell is not passable.
@@ -64,10 +72,15 @@ class CrossingDistances {
     std::vector<std::pair<int, std::uint32_t>> beyond;
   };
 
+  const PlanningMap* map_;
+  const RegionRouter* router_;
   std::vector<std::int32_t> region_of_;  // the topology's, kept beside rank_ for locality
   std::vector<std::uint32_t> rank_;      // position of each cell in its region's cell list
   std::vector<Field> fields_;
+  std::vector<bool> computed_;             // by point: its field was computed
   std::vector<std::uint32_t> point_cell_;  // each point's cell, or kUnreached off the grid
+  // The points whose cell each cell is, for recording the crossings just outside a field.
+  std::unordered_map<std::uint32_t, std::vector<int>> points_at_;
 };
 
 }  // namespace hycar::deliberative
