@@ -13,6 +13,7 @@
 #include <variant>
 
 #include "hycar/core/input_error.h"
+#include "hycar/maps/building_outline.h"
 #include "hycar/maps/door_symbols.h"
 #include "hycar/maps/drawing_text.h"
 #include "hycar/maps/dxf_drawing.h"
@@ -471,6 +472,12 @@ class Expander {
       return;
     if (role == Role::Unassigned) {
       ++unassigned_[layer];
+      const auto* pl = std::get_if<RawPolyline>(&e.geometry);
+      if (pl && pl->closed && pl->vertices.size() >= 3) {
+        Path outline = polyline_path(*pl, t);
+        outline.layer = layer;
+        out_.unassigned_outlines.push_back(std::move(outline));
+      }
       return;
     }
     std::visit([&](const auto& g) { emit(g, role, layer, t); }, e.geometry);
@@ -934,6 +941,7 @@ DxfDrawing read_dxf(const std::filesystem::path& path, const DxfOptions& options
   resolve_ajar_swings(expander.ajar_swings_, d, tol);
   resolve_swings(expander.swings_, d, tol);
   open_walls_at_doors(d, effective);
+  adopt_building_outline(d, options.max_wall_thickness);
 
   if (d.walls.empty() && d.centerline_walls.empty())
     throw no_wall_geometry(d);

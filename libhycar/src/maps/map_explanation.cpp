@@ -116,6 +116,8 @@ std::vector<std::string> explain(const Environment& env, const MapsConfig& confi
       layer_role_mode_choices().at(static_cast<std::size_t>(config.dxf.layer_roles)).c_str()));
   for (const LayerRole& r : d.layer_roles)
     lines.push_back("  layer " + r.describe());
+  if (!d.building_outline.empty())
+    lines.push_back("building outline: " + d.building_outline);
   lines.push_back(wall_style_line(d, config.dxf));
   for (auto& line : layer_style_lines(env, config.dxf))
     lines.push_back(std::move(line));

@@ -379,8 +379,8 @@ WallLines wall_lines(const DxfDrawing& drawing, const std::vector<LayerWallStyle
                      const DxfOptions& options) {
   WallLines w;
   w.centre_lines = drawing.centerline_walls;
-  const std::vector<bool> piers =
-      wall_bodies(drawing.walls, drawing.labels, options.max_pier_thickness);
+  const std::vector<bool> piers = wall_bodies(
+      drawing.walls, drawing.labels, options.max_pier_thickness, options.max_wall_thickness);
   for (std::size_t i = 0; i < drawing.walls.size(); ++i) {
     const Path& p = drawing.walls[i];
     const auto style = std::find_if(styles.begin(), styles.end(),

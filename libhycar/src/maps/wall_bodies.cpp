@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "hycar/maps/dxf_drawing.h"
+#include "hycar/maps/ring.h"
 #include "hycar/maps/segment_grid.h"
 
 namespace hycar::maps {
@@ -15,55 +16,46 @@ using mrpt::math::TPoint2D;
 struct Box {
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
   bool holds(const TPoint2D& p) const { return p.x > x0 && p.x < x1 && p.y > y0 && p.y < y1; }
+  void add(const TPoint2D& p) {
+    x0 = std::min(x0, p.x);
+    x1 = std::max(x1, p.x);
+    y0 = std::min(y0, p.y);
+    y1 = std::max(y1, p.y);
+  }
 };
 
 Box box_of(const Path& p) {
   Box b;
-  for (const auto& q : p.points) {
-    b.x0 = std::min(b.x0, q.x);
-    b.x1 = std::max(b.x1, q.x);
-    b.y0 = std::min(b.y0, q.y);
-    b.y1 = std::max(b.y1, q.y);
-  }
+  for (const auto& q : p.points)
+    b.add(q);
   return b;
 }
 
-// Strictly inside the ring (even-odd rule); a point on it counts as outside.
-bool inside(const std::vector<TPoint2D>& ring, const TPoint2D& p) {
-  bool in = false;
-  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-    const TPoint2D& a = ring[i];
-    const TPoint2D& b = ring[j];
-    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x)
-      in = !in;
-  }
-  return in;
+// Twice the area over the perimeter: the width of a long strip.
+double thickness(const Path& p) {
+  const double length = ring_perimeter(p.points);
+  return length > 0 ? 2 * ring_area(p.points) / length : 0.0;
 }
 
-double thickness(const Path& p) {
-  double area2 = 0, perimeter = 0;
-  const std::size_t n = p.points.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const TPoint2D& a = p.points[i];
-    const TPoint2D& b = p.points[(i + 1) % n];
-    area2 += a.x * b.y - b.x * a.y;
-    perimeter += std::hypot(b.x - a.x, b.y - a.y);
-  }
-  return perimeter > 0 ? std::abs(area2) / perimeter : 0.0;
+// Strictly inside the outline: a point on it (a pier touching another) is not.
+bool inside(const Path& p, const TPoint2D& q) {
+  return side_of(p.points, q, 0.01) == RingSide::Inside;
 }
 
 }  // namespace
 
 std::vector<bool> wall_bodies(const std::vector<Path>& walls, const std::vector<MapLabel>& labels,
-                              double max_thickness) {
+                              double max_thickness, double max_wall_thickness) {
   std::vector<bool> body(walls.size(), false);
-  // Every vertex of the walls, bucketed, to ask what lies inside an outline.
+  // The vertices of the open wall lines, bucketed, to ask what lies inside an outline; piers
+  // drawn overlapping or touching do not disqualify each other.
   std::vector<mrpt::math::TSegment2D> points;
-  std::vector<std::size_t> owner;
-  for (std::size_t i = 0; i < walls.size(); ++i) {
-    for (const auto& q : walls[i].points) {
-      points.emplace_back(q, q);
-      owner.push_back(i);
+  Box all;
+  for (const Path& w : walls) {
+    for (const auto& q : w.points) {
+      all.add(q);
+      if (!w.closed)
+        points.emplace_back(q, q);
     }
   }
   const SegmentGrid grid(std::move(points), std::max(1.0, max_thickness));
@@ -72,14 +64,16 @@ std::vector<bool> wall_bodies(const std::vector<Path>& walls, const std::vector<
     if (!p.closed || p.points.size() < 3)
       continue;
     const double t = thickness(p);
-    if (t <= 0 || t > max_thickness)
-      continue;
     const Box b = box_of(p);
+    // An outline spanning half the drawing is the drawing's room or building, however thin.
+    if (t <= 0 || t > max_thickness ||
+        (b.x1 - b.x0 >= 0.5 * (all.x1 - all.x0) && b.y1 - b.y0 >= 0.5 * (all.y1 - all.y0)))
+      continue;
     const mrpt::math::TSegment2D diagonal{{b.x0, b.y0}, {b.x1, b.y1}};
     bool empty = true;
     for (const std::size_t k : grid.near(diagonal, std::max(b.x1 - b.x0, b.y1 - b.y0))) {
       const TPoint2D& q = grid.segments()[k].point1;
-      if (owner[k] != i && b.holds(q) && inside(p.points, q)) {
+      if (b.holds(q) && inside(p, q)) {
         empty = false;
         break;
       }
@@ -87,20 +81,27 @@ std::vector<bool> wall_bodies(const std::vector<Path>& walls, const std::vector<
     for (const MapLabel& l : labels) {
       if (!empty)
         break;
-      empty = !(b.holds(l.position) && inside(p.points, l.position));
+      empty = !(b.holds(l.position) && inside(p, l.position));
     }
     body[i] = empty;
   }
-  // An outline inside another closed outline is the inner face of a wall drawn as two nested
-  // rings around a room, not a pier.
+  // Two outlines nested a wall's thickness apart are the faces of one wall drawn as two rings
+  // around a room, not piers. Piers inside a building outline far wider than they are stay piers.
+  const std::vector<bool> candidate = body;
   for (std::size_t i = 0; i < walls.size(); ++i) {
-    if (!body[i])
+    if (!walls[i].closed || walls[i].points.size() < 3)
       continue;
     const TPoint2D& q = walls[i].points.front();
-    for (std::size_t j = 0; j < walls.size() && body[i]; ++j) {
+    for (std::size_t j = 0; j < walls.size(); ++j) {
       const Path& o = walls[j];
-      if (j != i && o.closed && o.points.size() >= 3 && box_of(o).holds(q) && inside(o.points, q))
-        body[i] = false;
+      if (j == i || !(candidate[i] || candidate[j]) || !o.closed || o.points.size() < 3 ||
+          !box_of(o).holds(q) || !inside(o, q))
+        continue;
+      // The band's area over its mean length: its width.
+      const double band = 2 * (ring_area(o.points) - ring_area(walls[i].points)) /
+                          (ring_perimeter(o.points) + ring_perimeter(walls[i].points));
+      if (band <= max_wall_thickness)
+        body[i] = body[j] = false;
     }
   }
   return body;

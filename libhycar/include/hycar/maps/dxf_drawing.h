@@ -43,6 +43,10 @@ struct DxfDrawing {
   std::vector<Path> region_outlines;   // room outlines
   std::vector<Door> doors;
   std::vector<MapLabel> labels;
+  // Closed outlines on layers of no role, kept for find_building_outline; and what it took, if
+  // anything ("layer Floor: ...").
+  std::vector<Path> unassigned_outlines;
+  std::string building_outline;
 
   std::map<std::string, int> entities_read;      // by DXF entity type
   std::map<std::string, int> entities_by_layer;  // every layer seen, used or not

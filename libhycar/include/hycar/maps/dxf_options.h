@@ -36,7 +36,7 @@ struct DxfOptions {
   double snap_tolerance = 0.005;
   double arc_tolerance = 0.002;
   double max_wall_thickness = 0.35;
-  double max_pier_thickness = 1.0;
+  double max_pier_thickness = 1.6;
   int max_block_depth = 16;
 
   static const config::SectionSchema<DxfOptions>& schema();
