@@ -66,6 +66,10 @@ void add_map_options(CLI::App& app, MapOptions& options, const std::string& conf
   app.add_option("--robot-radius", options.robot_radius,
                  "robot radius in m for the configuration space and portal widths")
       ->check(positive_length(true));
+  app.add_option("--view", options.view,
+                 "which of the file's separate drawings to convert, from 1 (overrides [dxf] view; "
+                 "hycar maps --views lists them)")
+      ->check(CLI::Range(1, 1000));
 }
 
 void add_explain_flag(CLI::App& app, bool& explain) {
@@ -114,6 +118,8 @@ maps::MapsConfig load_maps_config(const MapOptions& options, config::ConfigFile*
     c.grid.resolution = *options.resolution;
   if (options.robot_radius)
     c.grid.robot_radius = *options.robot_radius;
+  if (options.view)
+    c.dxf.view = *options.view;
   if (file_out)
     *file_out = file;
   return c;

@@ -21,12 +21,13 @@ namespace hycar::cli {
 // input or usage (one line on stderr), 1 internal failure.
 int run(int argc, char** argv, CLI::App& app, const std::function<int()>& body);
 
-// The options every map tool shares: --config, --resolution, --robot-radius. `config_help` says
-// which sections the command reads from the config file.
+// The options every map tool shares: --config, --resolution, --robot-radius, --view. `config_help`
+// says which sections the command reads from the config file.
 struct MapOptions {
   std::string config;
   std::optional<double> resolution;
   std::optional<double> robot_radius;
+  std::optional<int> view;  // [dxf] view
 };
 void add_map_options(
     CLI::App& app, MapOptions& options,

@@ -13,6 +13,7 @@
 #include "hycar/experiment/experiment_scenario.h"
 #include "hycar/experiment/scenario_run.h"
 #include "hycar/functional/sequencer.h"
+#include "hycar/maps/drawing_views.h"
 #include "hycar/maps/environment.h"
 #include "hycar/maps/map_outputs.h"
 #include "localize_command.h"
@@ -58,6 +59,20 @@ int run_maps(const std::string& dxf_arg, const std::string& out_arg, const cli::
   }
   std::cout << "wrote " << files.size() << " files to " << out.string() << " (see "
             << (prefix.string() + ".topo.png") << ")\n";
+  return 0;
+}
+
+// `hycar maps --views`: the separate drawings of a file, as [dxf] view numbers them.
+int list_drawing_views(const std::string& dxf_arg, const cli::MapOptions& mo) {
+  const fs::path dxf = cli::shipped_file(dxf_arg);
+  maps::MapsConfig config = cli::load_maps_config(mo);
+  config.dxf.view = 0;
+  const auto views = maps::find_views(maps::read_dxf(dxf, config.dxf, false));
+  std::cout << dxf.string() << ": " << views.size() << " separate drawings\n";
+  for (std::size_t k = 0; k < views.size(); ++k) {
+    std::printf("  view %zu  %s, %.0f m of walls\n", k + 1, views[k].describe().c_str(),
+                views[k].wall_length);
+  }
   return 0;
 }
 
@@ -158,8 +173,11 @@ int main(int argc, char** argv) {
   maps_cmd->add_option("dxf", dxf, "DXF blueprint")->capture_default_str();
   maps_cmd->add_option("-o,--out", out, "output directory (default results/maps/<name>)");
   cli::add_map_options(*maps_cmd, map_options);
-  bool explain = false;
+  bool explain = false, list_views = false;
   cli::add_explain_flag(*maps_cmd, explain);
+  maps_cmd->add_flag("--views", list_views,
+                     "list the separate drawings (floors, views) the file holds, largest first, "
+                     "with their extents, and convert nothing");
 
   auto* run_cmd = app.add_subcommand("run", "Run a scenario once and record it");
   std::string scenario_file, run_out;
@@ -264,6 +282,8 @@ int main(int argc, char** argv) {
     if (*merge_cmd)
       return run_merge(merge_dirs, merge_out, allow_gaps, link);
     // With no subcommand the main job runs on the shipped arena.
+    if (list_views)
+      return list_drawing_views(dxf, map_options);
     return run_maps(dxf, out, map_options, explain);
   });
 }

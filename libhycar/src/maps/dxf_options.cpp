@@ -106,6 +106,10 @@ const config::SectionSchema<DxfOptions>& DxfOptions::schema() {
            "a closed outline on a wall layer no thicker than this (twice its area over its "
            "perimeter), holding no label and no other wall line, is a pier or pillar: solid, and "
            "the gaps between piers are doorways"},
+          {"view", &DxfOptions::view, "", Range::between(0, 1000),
+           "which of the separate drawings of a file to convert (from 1, largest first; hycar "
+           "maps --views lists them); 0: the only one, or the largest when it is twice the area "
+           "of the next, else the file is refused"},
           {"max_block_depth", &DxfOptions::max_block_depth, "", Range::between(1, 64),
            "deepest nesting of block INSERTs followed"},
       }};

@@ -13,9 +13,11 @@
 #include <variant>
 
 #include "hycar/core/input_error.h"
+#include "hycar/maps/axis_grids.h"
 #include "hycar/maps/building_outline.h"
 #include "hycar/maps/door_symbols.h"
 #include "hycar/maps/drawing_text.h"
+#include "hycar/maps/drawing_views.h"
 #include "hycar/maps/dxf_drawing.h"
 #include "hycar/maps/dxf_options.h"
 #include "hycar/maps/layer_roles.h"
@@ -908,7 +910,7 @@ DrawingUnit drawing_unit(const Collector& c, const DxfOptions& o, DxfDrawing& d)
 
 }  // namespace
 
-DxfDrawing read_dxf(const std::filesystem::path& path, const DxfOptions& options) {
+DxfDrawing read_dxf(const std::filesystem::path& path, const DxfOptions& options, bool one_view) {
   const std::string file = path.string();
   check_framing(path);
 
@@ -937,11 +939,14 @@ DxfDrawing read_dxf(const std::filesystem::path& path, const DxfOptions& options
 
   Expander expander(collector, effective, d, d.metres_per_unit);
   expander.run();
+  drop_axis_grids(d);
   const double tol = std::max(options.snap_tolerance, 1e-6);
   resolve_ajar_swings(expander.ajar_swings_, d, tol);
   resolve_swings(expander.swings_, d, tol);
   open_walls_at_doors(d, effective);
   adopt_building_outline(d, options.max_wall_thickness);
+  if (one_view)
+    choose_view(d, options);
 
   if (d.walls.empty() && d.centerline_walls.empty())
     throw no_wall_geometry(d);

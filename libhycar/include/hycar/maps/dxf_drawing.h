@@ -47,6 +47,7 @@ struct DxfDrawing {
   // anything ("layer Floor: ...").
   std::vector<Path> unassigned_outlines;
   std::string building_outline;
+  int view = 0;  // the view of several kept (from 1), or 0 when the file holds one
 
   std::map<std::string, int> entities_read;      // by DXF entity type
   std::map<std::string, int> entities_by_layer;  // every layer seen, used or not
@@ -57,6 +58,8 @@ struct DxfDrawing {
 // Reads an ASCII DXF with dxflib. Throws InputError (naming the file, and the entity or line
 // where known) for a missing, empty, truncated or non-DXF file, unsupported units, undeclared
 // units no guess can make a building of, recursive blocks, or a drawing with no wall geometry.
-DxfDrawing read_dxf(const std::filesystem::path& path, const DxfOptions& options);
+// With `choose_view` false every view of the file is kept (for listing them, see find_views).
+DxfDrawing read_dxf(const std::filesystem::path& path, const DxfOptions& options,
+                    bool choose_view = true);
 
 }  // namespace hycar::maps

@@ -38,6 +38,7 @@ struct DxfOptions {
   double max_wall_thickness = 0.35;
   double max_pier_thickness = 1.6;
   int max_block_depth = 16;
+  int view = 0;
 
   static const config::SectionSchema<DxfOptions>& schema();
 };
