@@ -5,7 +5,7 @@
 namespace hycar::maps {
 
 const std::vector<std::string>& drawing_unit_choices() {
-  static const std::vector<std::string> choices{"auto", "mm", "cm", "m", "inch", "foot"};
+  static const std::vector<std::string> choices{"auto", "mm", "cm", "m", "inch", "foot", "dm"};
   return choices;
 }
 
@@ -25,6 +25,8 @@ const char* plural_name_of(DrawingUnit unit) {
       return "inches";
     case DrawingUnit::Foot:
       return "feet";
+    case DrawingUnit::Dm:
+      return "decimetres";
     case DrawingUnit::Auto:
       break;
   }
@@ -43,6 +45,8 @@ double metres_per(DrawingUnit unit) {
       return 0.0254;
     case DrawingUnit::Foot:
       return 0.3048;
+    case DrawingUnit::Dm:
+      return 0.1;
     case DrawingUnit::Auto:
       break;
   }
@@ -61,6 +65,8 @@ std::optional<DrawingUnit> unit_for_insunits(int code) {
       return DrawingUnit::Cm;
     case 6:
       return DrawingUnit::M;
+    case 14:
+      return DrawingUnit::Dm;
     default:
       return std::nullopt;
   }

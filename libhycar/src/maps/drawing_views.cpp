@@ -19,6 +19,9 @@ using mrpt::math::TPoint2D;
 // house's plan and framing layouts by 1.7 m); the walls of one building meet.
 constexpr double kViewGap = 1.0;
 constexpr double kBuildingAcross = 3.0;
+// A drawing encloses something: a lone line, however long (a stray diagonal 56 km across), is
+// none.
+constexpr std::size_t kMinSegments = 4;
 
 struct Box {
   TPoint2D min{1e300, 1e300}, max{-1e300, -1e300};
@@ -85,12 +88,15 @@ std::vector<DrawingView> find_views(const DxfDrawing& drawing) {
   }
   std::vector<Box> boxes(paths.size());
   std::vector<double> length(paths.size(), 0.0);
+  std::vector<std::size_t> count(paths.size(), 0);
   for (std::size_t i = 0; i < paths.size(); ++i) {
     const std::size_t r = find(parent, i);
     for (const auto& q : paths[i]->points)
       boxes[r].add(q);
-    for (const auto& s : paths[i]->segments())
+    for (const auto& s : paths[i]->segments()) {
       length[r] += s.length();
+      ++count[r];
+    }
   }
   // Clusters whose extents overlap are one drawing: the walls of one building need not meet
   // (a free-standing partition, piers across an open hall), the views of a sheet stand apart.
@@ -111,6 +117,7 @@ std::vector<DrawingView> find_views(const DxfDrawing& drawing) {
         x.add(y.min);
         x.add(y.max);
         length[roots[a]] += length[roots[b]];
+        count[roots[a]] += count[roots[b]];
         roots.erase(roots.begin() + static_cast<long>(b));
         merged = true;
         --b;
@@ -120,7 +127,8 @@ std::vector<DrawingView> find_views(const DxfDrawing& drawing) {
   std::vector<DrawingView> views;
   for (const std::size_t i : roots) {
     const Box& b = boxes[i];
-    if (std::max(b.max.x - b.min.x, b.max.y - b.min.y) >= kBuildingAcross)
+    if (std::max(b.max.x - b.min.x, b.max.y - b.min.y) >= kBuildingAcross &&
+        count[i] >= kMinSegments)
       views.push_back({b.min, b.max, length[i]});
   }
   // In reading order, as a sheet is read: by rows from the top (views whose top edges lie in

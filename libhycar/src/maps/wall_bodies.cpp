@@ -7,6 +7,7 @@
 #include "hycar/maps/dxf_drawing.h"
 #include "hycar/maps/ring.h"
 #include "hycar/maps/segment_grid.h"
+#include "hycar/maps/wall_pairing.h"
 
 namespace hycar::maps {
 namespace {
@@ -85,24 +86,29 @@ std::vector<bool> wall_bodies(const std::vector<Path>& walls, const std::vector<
     }
     body[i] = empty;
   }
-  // Two outlines nested a wall's thickness apart are the faces of one wall drawn as two rings
-  // around a room, not piers. Piers inside a building outline far wider than they are stay piers.
-  const std::vector<bool> candidate = body;
+  // An outline beside other wall lines a wall's thickness away along most of its length is the
+  // inner face of a room's walls drawn as nested outlines (a ring, or rooms side by side inside
+  // the building's outline), not a pier: piers stand apart, across doorways.
+  std::vector<mrpt::math::TSegment2D> segments;
+  std::vector<std::size_t> path_of;
   for (std::size_t i = 0; i < walls.size(); ++i) {
-    if (!walls[i].closed || walls[i].points.size() < 3)
-      continue;
-    const TPoint2D& q = walls[i].points.front();
-    for (std::size_t j = 0; j < walls.size(); ++j) {
-      const Path& o = walls[j];
-      if (j == i || !(candidate[i] || candidate[j]) || !o.closed || o.points.size() < 3 ||
-          !box_of(o).holds(q) || !inside(o, q))
-        continue;
-      // The band's area over its mean length: its width.
-      const double band = 2 * (ring_area(o.points) - ring_area(walls[i].points)) /
-                          (ring_perimeter(o.points) + ring_perimeter(walls[i].points));
-      if (band <= max_wall_thickness)
-        body[i] = body[j] = false;
+    for (const auto& seg : walls[i].segments()) {
+      segments.push_back(seg);
+      path_of.push_back(i);
     }
+  }
+  const SegmentGrid lines(std::move(segments), std::max(1.0, max_wall_thickness));
+  std::vector<double> paired(walls.size(), 0.0);
+  for (std::size_t k = 0; k < lines.segments().size(); ++k) {
+    const std::size_t i = path_of[k];
+    if (body[i]) {
+      paired[i] += paired_length(lines, k, max_wall_thickness,
+                                 [&](std::size_t j) { return path_of[j] != i; });
+    }
+  }
+  for (std::size_t i = 0; i < walls.size(); ++i) {
+    if (body[i] && paired[i] >= 0.5 * ring_perimeter(walls[i].points))
+      body[i] = false;
   }
   return body;
 }

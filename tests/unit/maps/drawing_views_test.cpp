@@ -130,7 +130,7 @@ TEST_CASE("an axis grid drawn over the plan on a layer of unknown name is no wal
                     [](const std::string& s) { return s.find("axis grid") != std::string::npos; }));
 }
 
-TEST_CASE("hycar maps --views lists the views and converts nothing; --view picks one",
+TEST_CASE("hycar maps --views lists the views and converts nothing, --view picks one",
           "[maps][views][cli]") {
   test::TempDir dir;
   DxfWriter w(6);

@@ -8,7 +8,7 @@ namespace hycar::maps {
 
 // The length unit of a drawing's coordinates. Auto is no unit: it asks the reader to find one
 // ($INSUNITS, then [dxf] unitless_as, then a guess from the drawing's size).
-enum class DrawingUnit { Auto, Mm, Cm, M, Inch, Foot };
+enum class DrawingUnit { Auto, Mm, Cm, M, Inch, Foot, Dm };
 
 // The spellings of [dxf] units and unitless_as, in the enum's order.
 const std::vector<std::string>& drawing_unit_choices();
