@@ -55,10 +55,11 @@ class DoorOpener {
   }
 
   // Cuts the walls a swing's doorway runs along, and drops its jamb ticks.
-  void open_swing(const mrpt::math::TSegment2D& door) {
+  // Whether it cut a wall.
+  bool open_swing(const mrpt::math::TSegment2D& door) {
     const double len = door.length();
     if (len <= tol_)
-      return;
+      return false;
     const TPoint2D u{(door.point2.x - door.point1.x) / len, (door.point2.y - door.point1.y) / len};
     bool cut = false;
     for (const SegmentRef& s : segments_) {
@@ -87,10 +88,13 @@ class DoorOpener {
     // The jambs of a doorway drawn as a gap are walls; only ticks across a cut wall are not.
     if (cut)
       drop_ticks_at(door.point1, u, 0.0, len);
+    return cut;
   }
 
   // Two ticks across one wall line a door's width apart, with no swing between them: a doorway.
-  void open_tick_pairs() {
+  // Returns how many doorways the ticks opened.
+  int open_tick_pairs() {
+    int opened = 0;
     std::map<const SegmentRef*, std::vector<std::pair<double, std::size_t>>> across;
     for (std::size_t t = 0; t < segments_.size(); ++t) {
       // The ticks a swing's doorway took stay candidates: a swing drawn short of its doorway
@@ -118,15 +122,19 @@ class DoorOpener {
         add_cut(*s, ticks[i].first, ticks[i + 1].first);
         dropped_.insert(key(segments_[ticks[i].second]));
         dropped_.insert(key(segments_[ticks[i + 1].second]));
+        ++opened;
         ++i;
       }
     }
+    return opened;
   }
 
   // A door-long line across one wall line, square to it and touching nothing else: a door
   // marker (Estate_Connect's 1 m strokes across each room's wall). The wall is cut over the
   // stroke's length, centred where it crosses.
-  void open_strokes() {
+  // Returns how many strokes opened a doorway.
+  int open_strokes() {
+    int opened = 0;
     for (const SegmentRef& t : segments_) {
       const Path& p = (*t.list)[t.path];
       const double len = norm(minus(t.b, t.a));
@@ -152,7 +160,9 @@ class DoorOpener {
         add_cut(*s, std::max(0.0, at - half), std::min(1.0, at + half));
       }
       dropped_.insert(key(t));
+      ++opened;
     }
+    return opened;
   }
 
   // Takes the cuts out of the wall lines and drops the ticks.
@@ -352,11 +362,11 @@ class DoorOpener {
 void open_walls_at_doors(DxfDrawing& drawing, const DxfOptions& options) {
   DoorOpener opener(drawing, options);
   for (const Door& d : drawing.doors) {
-    if (d.from_swing_arc)
-      opener.open_swing(d.opening);
+    if (d.from_swing_arc && opener.open_swing(d.opening))
+      ++drawing.door_symbols.swings_over_walls;
   }
-  opener.open_tick_pairs();
-  opener.open_strokes();
+  drawing.door_symbols.tick_pairs = opener.open_tick_pairs();
+  drawing.door_symbols.strokes = opener.open_strokes();
   opener.drop_leaves_at_cuts();
   opener.apply();
 }

@@ -812,6 +812,7 @@ void resolve_ajar_swings(const std::vector<Expander::AjarSwing>& ajar, DxfDrawin
         continue;
       drop[*leaf] = drop[arc] = true;
       d.doors.push_back({{s.hinge, other}, true, false});
+      ++d.door_symbols.ajar_swings;
       found = true;
     }
     // No leaf from the hinge (hal9k's narrow door has its leaf drawn from 39 cm beside it): the
@@ -826,6 +827,7 @@ void resolve_ajar_swings(const std::vector<Expander::AjarSwing>& ajar, DxfDrawin
       if (const auto leaf = line_ending_at(open, d.walls, arc, std::max(tol, 0.1 * s.radius)))
         drop[*leaf] = true;
       d.doors.push_back({{s.hinge, closed}, true, false});
+      ++d.door_symbols.ajar_swings;
       found = true;
     }
   }
@@ -881,11 +883,18 @@ DrawingUnit drawing_unit(const Collector& c, const DxfOptions& o, DxfDrawing& d)
   }
   if (c.insunits && *c.insunits != 0) {
     d.units_source = "$INSUNITS " + std::to_string(*c.insunits);
-    if (const auto unit = unit_for_insunits(*c.insunits))
-      return *unit;
+    if (const auto unit = unit_for_insunits(*c.insunits)) {
+      const auto overruled = overrule_header(*unit, units_evidence(c, o, d.file));
+      if (!overruled)
+        return *unit;
+      d.warnings.push_back(overruled->reason + "; set [dxf] units if wrong");
+      d.units_source =
+          "$INSUNITS " + std::to_string(*c.insunits) + " overruled: " + overruled->reason;
+      return overruled->unit;
+    }
     throw InputError({.file = d.file, .entity = "$INSUNITS"},
                      "unsupported drawing units code " + std::to_string(*c.insunits) +
-                         " (supported: 1 inch, 2 foot, 4 mm, 5 cm, 6 m); set [dxf] units");
+                         " (supported: 1 inch, 2 foot, 4 mm, 5 cm, 6 m, 14 dm); set [dxf] units");
   }
   if (o.unitless_as != DrawingUnit::Auto) {
     d.warnings.push_back("the drawing declares no units ($INSUNITS); read as " +

@@ -121,6 +121,14 @@ std::vector<std::string> explain(const Environment& env, const MapsConfig& confi
   lines.push_back(wall_style_line(d, config.dxf));
   for (auto& line : layer_style_lines(env, config.dxf))
     lines.push_back(std::move(line));
+  const DoorSymbols& sym = d.door_symbols;
+  lines.push_back(format(
+      "door symbols: %d swings drawn ajar; %d swings, %d jamb-tick pairs and %d door strokes cut "
+      "a wall drawn on through their doorway",
+      sym.ajar_swings, sym.swings_over_walls, sym.tick_pairs, sym.strokes));
+  if (d.view > 0)
+    lines.push_back(
+        format("view: %d of the file's separate drawings (hycar maps --views)", d.view));
   lines.push_back(rooms_line(env));
   return lines;
 }

@@ -18,6 +18,14 @@ namespace hycar::maps {
 
 struct DxfOptions;
 
+// How the doors drawn as symbols were read (see door_symbols.h), for --explain.
+struct DoorSymbols {
+  int ajar_swings = 0;        // arcs of door radius other than quarter circles taken for swings
+  int swings_over_walls = 0;  // swings whose doorway was cut through a wall drawn on through it
+  int tick_pairs = 0;         // doorways marked by two jamb ticks
+  int strokes = 0;            // doorways marked by a stroke across the wall
+};
+
 // A chain of points in metres; arcs and bulges are already replaced by chords.
 struct Path {
   std::vector<mrpt::math::TPoint2D> points;
@@ -47,6 +55,7 @@ struct DxfDrawing {
   // anything ("layer Floor: ...").
   std::vector<Path> unassigned_outlines;
   std::string building_outline;
+  DoorSymbols door_symbols;
   int view = 0;  // the view of several kept (from 1), or 0 when the file holds one
 
   std::map<std::string, int> entities_read;      // by DXF entity type
