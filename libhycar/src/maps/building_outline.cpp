@@ -14,17 +14,8 @@ namespace hycar::maps {
 namespace {
 
 using mrpt::math::TPoint2D;
-
-struct Box {
-  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
-  void add(const TPoint2D& p) {
-    x0 = std::min(x0, p.x);
-    x1 = std::max(x1, p.x);
-    y0 = std::min(y0, p.y);
-    y1 = std::max(y1, p.y);
-  }
-  bool empty() const { return x0 > x1; }
-};
+using plane::Box;
+using plane::box_of;
 
 // Whether most of the outline's vertices lie on the walls, within `reach` of a wall line: the
 // outline of the building, not of its roof or of the plot around it.
@@ -66,14 +57,13 @@ void adopt_building_outline(DxfDrawing& d, double reach) {
   }
   if (walls.empty())
     return;
-  const double slack = std::max(1.0, 0.02 * std::max(walls.x1 - walls.x0, walls.y1 - walls.y0));
+  const double slack =
+      std::max(1.0, 0.02 * std::max(walls.max.x - walls.min.x, walls.max.y - walls.min.y));
   const Path* best = nullptr;
   for (const Path& o : d.unassigned_outlines) {
-    Box b;
-    for (const auto& q : o.points)
-      b.add(q);
-    if (std::abs(b.x0 - walls.x0) > slack || std::abs(b.x1 - walls.x1) > slack ||
-        std::abs(b.y0 - walls.y0) > slack || std::abs(b.y1 - walls.y1) > slack)
+    const Box b = box_of(o.points);
+    if (std::abs(b.min.x - walls.min.x) > slack || std::abs(b.max.x - walls.max.x) > slack ||
+        std::abs(b.min.y - walls.min.y) > slack || std::abs(b.max.y - walls.max.y) > slack)
       continue;
     std::size_t held = 0;
     for (const auto* paths : {&d.walls, &d.centerline_walls}) {

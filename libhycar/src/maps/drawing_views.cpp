@@ -8,12 +8,14 @@
 #include "hycar/core/input_error.h"
 #include "hycar/maps/dxf_drawing.h"
 #include "hycar/maps/dxf_options.h"
+#include "hycar/maps/plane_vector.h"
 #include "hycar/maps/segment_grid.h"
 
 namespace hycar::maps {
 namespace {
 
 using mrpt::math::TPoint2D;
+using plane::Box;
 
 // Lines closer than this belong to one drawing. The views of a sheet stand apart by more (the
 // house's plan and framing layouts by 1.7 m); the walls of one building meet.
@@ -22,17 +24,6 @@ constexpr double kBuildingAcross = 3.0;
 // A drawing encloses something: a lone line, however long (a stray diagonal 56 km across), is
 // none.
 constexpr std::size_t kMinSegments = 4;
-
-struct Box {
-  TPoint2D min{1e300, 1e300}, max{-1e300, -1e300};
-  void add(const TPoint2D& p) {
-    min = {std::min(min.x, p.x), std::min(min.y, p.y)};
-    max = {std::max(max.x, p.x), std::max(max.y, p.y)};
-  }
-  bool holds(const TPoint2D& p, double pad) const {
-    return p.x >= min.x - pad && p.x <= max.x + pad && p.y >= min.y - pad && p.y <= max.y + pad;
-  }
-};
 
 std::size_t find(std::vector<std::size_t>& parent, std::size_t i) {
   while (parent[i] != i)

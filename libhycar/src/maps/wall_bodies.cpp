@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "hycar/maps/dxf_drawing.h"
+#include "hycar/maps/plane_vector.h"
 #include "hycar/maps/ring.h"
 #include "hycar/maps/segment_grid.h"
 #include "hycar/maps/wall_pairing.h"
@@ -13,24 +14,8 @@ namespace hycar::maps {
 namespace {
 
 using mrpt::math::TPoint2D;
-
-struct Box {
-  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
-  bool holds(const TPoint2D& p) const { return p.x > x0 && p.x < x1 && p.y > y0 && p.y < y1; }
-  void add(const TPoint2D& p) {
-    x0 = std::min(x0, p.x);
-    x1 = std::max(x1, p.x);
-    y0 = std::min(y0, p.y);
-    y1 = std::max(y1, p.y);
-  }
-};
-
-Box box_of(const Path& p) {
-  Box b;
-  for (const auto& q : p.points)
-    b.add(q);
-  return b;
-}
+using plane::Box;
+using plane::box_of;
 
 // Twice the area over the perimeter: the width of a long strip.
 double thickness(const Path& p) {
@@ -65,14 +50,16 @@ std::vector<bool> wall_bodies(const std::vector<Path>& walls, const std::vector<
     if (!p.closed || p.points.size() < 3)
       continue;
     const double t = thickness(p);
-    const Box b = box_of(p);
+    const Box b = box_of(p.points);
     // An outline spanning half the drawing is the drawing's room or building, however thin.
     if (t <= 0 || t > max_thickness ||
-        (b.x1 - b.x0 >= 0.5 * (all.x1 - all.x0) && b.y1 - b.y0 >= 0.5 * (all.y1 - all.y0)))
+        (b.max.x - b.min.x >= 0.5 * (all.max.x - all.min.x) &&
+         b.max.y - b.min.y >= 0.5 * (all.max.y - all.min.y)))
       continue;
-    const mrpt::math::TSegment2D diagonal{{b.x0, b.y0}, {b.x1, b.y1}};
+    const mrpt::math::TSegment2D diagonal{{b.min.x, b.min.y}, {b.max.x, b.max.y}};
     bool empty = true;
-    for (const std::size_t k : grid.near(diagonal, std::max(b.x1 - b.x0, b.y1 - b.y0))) {
+    for (const std::size_t k :
+         grid.near(diagonal, std::max(b.max.x - b.min.x, b.max.y - b.min.y))) {
       const TPoint2D& q = grid.segments()[k].point1;
       if (b.holds(q) && inside(p, q)) {
         empty = false;

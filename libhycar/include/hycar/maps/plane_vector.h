@@ -4,6 +4,8 @@
 #include <mrpt/math/TSegment2D.h>
 
 #include <algorithm>
+#include <limits>
+#include <vector>
 
 #include <cmath>
 
@@ -41,6 +43,29 @@ inline double distance_to_segment(const TPoint2D& p, const TPoint2D& a, const TP
   const double len2 = dot(d, d);
   const double t = len2 > 0 ? std::clamp(dot(minus(p, a), d) / len2, 0.0, 1.0) : 0.0;
   return norm(minus(p, {a.x + t * d.x, a.y + t * d.y}));
+}
+
+// The bounding box of points added to it; empty until the first.
+struct Box {
+  TPoint2D min{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  TPoint2D max{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+
+  void add(const TPoint2D& p) {
+    min = {std::min(min.x, p.x), std::min(min.y, p.y)};
+    max = {std::max(max.x, p.x), std::max(max.y, p.y)};
+  }
+  bool empty() const { return min.x > max.x; }
+  // Within the box grown by `pad` on every side, its edges included.
+  bool holds(const TPoint2D& p, double pad = 0) const {
+    return p.x >= min.x - pad && p.x <= max.x + pad && p.y >= min.y - pad && p.y <= max.y + pad;
+  }
+};
+
+inline Box box_of(const std::vector<TPoint2D>& points) {
+  Box b;
+  for (const auto& p : points)
+    b.add(p);
+  return b;
 }
 
 }  // namespace hycar::maps::plane
