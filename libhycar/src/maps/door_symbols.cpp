@@ -9,6 +9,7 @@
 #include "hycar/maps/dxf_drawing.h"
 #include "hycar/maps/dxf_options.h"
 #include "hycar/maps/plane_vector.h"
+#include "hycar/maps/segment_grid.h"
 
 namespace hycar::maps {
 namespace {
@@ -38,21 +39,11 @@ struct Cut {
 class DoorOpener {
  public:
   DoorOpener(DxfDrawing& d, const DxfOptions& o)
-      : o_(o), tol_(std::max(o.snap_tolerance, 1e-6)), lists_{&d.walls, &d.centerline_walls} {
-    for (auto* list : lists_) {
-      for (std::size_t i = 0; i < list->size(); ++i) {
-        const Path& p = (*list)[i];
-        const std::size_t n = p.points.size();
-        const std::size_t edges = p.closed ? n : n - 1;
-        for (std::size_t k = 0; n >= 2 && k < edges; ++k) {
-          const TPoint2D& a = p.points[k];
-          const TPoint2D& b = p.points[(k + 1) % n];
-          if (a != b)
-            segments_.push_back({list, i, k, a, b});
-        }
-      }
-    }
-  }
+      : o_(o),
+        tol_(std::max(o.snap_tolerance, 1e-6)),
+        lists_{&d.walls, &d.centerline_walls},
+        segments_(collect(lists_)),
+        grid_(plain(segments_), std::max(o.door_max_width / 2, 0.25)) {}
 
   // Cuts the walls a swing's doorway runs along, and drops its jamb ticks.
   // Whether it cut a wall.
@@ -62,7 +53,8 @@ class DoorOpener {
       return false;
     const TPoint2D u{(door.point2.x - door.point1.x) / len, (door.point2.y - door.point1.y) / len};
     bool cut = false;
-    for (const SegmentRef& s : segments_) {
+    for (const std::size_t k : grid_.near(door, o_.max_wall_thickness + tol_)) {
+      const SegmentRef& s = segments_[k];
       const TPoint2D d = minus(s.b, s.a);
       const double slen = norm(d);
       if (is_tick(s) || std::abs(cross(u, d)) > kParallelSine * slen)
@@ -101,7 +93,8 @@ class DoorOpener {
       // (hal9k's Kemilab door, a 0.4 m arc between ticks 0.7 m apart) leaves the rest to them.
       if (!is_tick(segments_[t]))
         continue;
-      for (const SegmentRef& s : segments_) {
+      for (const std::size_t k : grid_.near(grid_.segments()[t], tol_)) {
+        const SegmentRef& s = segments_[k];
         if (is_tick(s))
           continue;
         if (const auto at = crossing(segments_[t], s))
@@ -135,7 +128,8 @@ class DoorOpener {
   // Returns how many strokes opened a doorway.
   int open_strokes() {
     int opened = 0;
-    for (const SegmentRef& t : segments_) {
+    for (std::size_t n = 0; n < segments_.size(); ++n) {
+      const SegmentRef& t = segments_[n];
       const Path& p = (*t.list)[t.path];
       const double len = norm(minus(t.b, t.a));
       if (p.closed || p.points.size() != 2 || len < o_.door_min_width || len > o_.door_max_width ||
@@ -143,8 +137,9 @@ class DoorOpener {
         continue;
       std::vector<std::pair<const SegmentRef*, double>> crossed;
       bool loose = true;
-      for (const SegmentRef& s : segments_) {
-        if (&s == &t)
+      for (const std::size_t k : grid_.near(grid_.segments()[n], tol_)) {
+        const SegmentRef& s = segments_[k];
+        if (k == n)
           continue;
         if (distance_to(s, t.a) <= tol_ || distance_to(s, t.b) <= tol_) {
           loose = false;
@@ -186,6 +181,30 @@ class DoorOpener {
   }
 
  private:
+  static std::vector<SegmentRef> collect(const std::vector<std::vector<Path>*>& lists) {
+    std::vector<SegmentRef> out;
+    for (auto* list : lists) {
+      for (std::size_t i = 0; i < list->size(); ++i) {
+        const Path& p = (*list)[i];
+        const std::size_t n = p.points.size();
+        const std::size_t edges = p.closed ? n : n - 1;
+        for (std::size_t k = 0; n >= 2 && k < edges; ++k) {
+          const TPoint2D& a = p.points[k];
+          const TPoint2D& b = p.points[(k + 1) % n];
+          if (a != b)
+            out.push_back({list, i, k, a, b});
+        }
+      }
+    }
+    return out;
+  }
+  static std::vector<mrpt::math::TSegment2D> plain(const std::vector<SegmentRef>& refs) {
+    std::vector<mrpt::math::TSegment2D> out;
+    for (const SegmentRef& r : refs)
+      out.emplace_back(r.a, r.b);
+    return out;
+  }
+
   using Key = std::pair<const std::vector<Path>*, std::size_t>;
   static Key key(const SegmentRef& s) { return {s.list, s.path}; }
 
@@ -228,7 +247,10 @@ class DoorOpener {
   // The ticks across the line through `origin` along `u` near its places `t0` and `t1`.
   void drop_ticks_at(const TPoint2D& origin, const TPoint2D& u, double t0, double t1) {
     const double window = std::max(o_.wall_thickness, 2 * tol_);
-    for (const SegmentRef& s : segments_) {
+    const mrpt::math::TSegment2D along{{origin.x + u.x * t0, origin.y + u.y * t0},
+                                       {origin.x + u.x * t1, origin.y + u.y * t1}};
+    for (const std::size_t k : grid_.near(along, window + o_.max_wall_thickness)) {
+      const SegmentRef& s = segments_[k];
       if (!is_tick(s))
         continue;
       const double ha = cross(u, minus(s.a, origin)), hb = cross(u, minus(s.b, origin));
@@ -266,25 +288,25 @@ class DoorOpener {
   // a room at 5 to 80 degrees to the wall, as long as the cut is wide to within 40 %.
   void drop_leaves_at_cuts() {
     const double reach = std::max(o_.wall_thickness / 2, 2 * tol_);
-    for (const SegmentRef& s : segments_) {
-      const Path& p = (*s.list)[s.path];
-      if (p.closed || p.points.size() != 2 || dropped_.count(key(s)) || cuts_.count(key(s)))
+    for (const auto& cut : cut_ends_) {
+      const TPoint2D w = minus(cut.point2, cut.point1);
+      const double width = norm(w);
+      if (width <= 0)
         continue;
-      const TPoint2D d = minus(s.b, s.a);
-      const double len = norm(d);
-      for (const auto& cut : cut_ends_) {
-        const TPoint2D w = minus(cut.point2, cut.point1);
-        const double width = norm(w);
-        const double sine = std::abs(cross(w, d)) / (width * len);
-        if (width <= 0 || len < 0.6 * width || len > 1.4 * width ||
-            sine < std::sin(5 * kPi / 180) || sine > std::sin(80 * kPi / 180))
-          continue;
-        const bool rooted =
-            std::min({norm(minus(s.a, cut.point1)), norm(minus(s.a, cut.point2)),
-                      norm(minus(s.b, cut.point1)), norm(minus(s.b, cut.point2))}) <= reach;
-        if (rooted) {
-          dropped_.insert(key(s));
-          break;
+      for (const TPoint2D& end : {cut.point1, cut.point2}) {
+        for (const std::size_t k : grid_.near({end, end}, reach)) {
+          const SegmentRef& s = segments_[k];
+          const Path& p = (*s.list)[s.path];
+          if (p.closed || p.points.size() != 2 || dropped_.count(key(s)) || cuts_.count(key(s)))
+            continue;
+          const TPoint2D d = minus(s.b, s.a);
+          const double len = norm(d);
+          const double sine = std::abs(cross(w, d)) / (width * len);
+          if (len < 0.6 * width || len > 1.4 * width || sine < std::sin(5 * kPi / 180) ||
+              sine > std::sin(80 * kPi / 180))
+            continue;
+          if (std::min(norm(minus(s.a, end)), norm(minus(s.b, end))) <= reach)
+            dropped_.insert(key(s));
         }
       }
     }
@@ -351,6 +373,7 @@ class DoorOpener {
   double tol_;
   std::vector<std::vector<Path>*> lists_;
   std::vector<SegmentRef> segments_;
+  SegmentGrid grid_;  // segments_, bucketed, by the same indices
   std::map<Key, std::vector<Cut>> cuts_;
   std::set<Key> dropped_;
   std::vector<mrpt::math::TSegment2D> opened_;

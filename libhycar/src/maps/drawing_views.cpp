@@ -96,24 +96,32 @@ std::vector<DrawingView> find_views(const DxfDrawing& drawing) {
     if (find(parent, i) == i)
       roots.push_back(i);
   }
+  // Swept along x, so that a drawing of many small clusters (columns, a fuzzer's thousand
+  // strokes) is merged in n log n per pass, not n squared.
   for (bool merged = true; merged;) {
     merged = false;
+    std::sort(roots.begin(), roots.end(),
+              [&](std::size_t a, std::size_t b) { return boxes[a].min.x < boxes[b].min.x; });
+    std::vector<bool> gone(roots.size(), false);
     for (std::size_t a = 0; a < roots.size(); ++a) {
-      for (std::size_t b = a + 1; b < roots.size(); ++b) {
-        Box& x = boxes[roots[a]];
+      if (gone[a])
+        continue;
+      Box& x = boxes[roots[a]];
+      for (std::size_t b = a + 1; b < roots.size() && boxes[roots[b]].min.x <= x.max.x + kViewGap;
+           ++b) {
         const Box& y = boxes[roots[b]];
-        if (x.max.x + kViewGap < y.min.x || y.max.x + kViewGap < x.min.x ||
-            x.max.y + kViewGap < y.min.y || y.max.y + kViewGap < x.min.y)
+        if (gone[b] || x.max.y + kViewGap < y.min.y || y.max.y + kViewGap < x.min.y)
           continue;
         x.add(y.min);
         x.add(y.max);
         length[roots[a]] += length[roots[b]];
         count[roots[a]] += count[roots[b]];
-        roots.erase(roots.begin() + static_cast<long>(b));
-        merged = true;
-        --b;
+        gone[b] = merged = true;
       }
     }
+    std::size_t k = 0;
+    roots.erase(std::remove_if(roots.begin(), roots.end(), [&](std::size_t) { return gone[k++]; }),
+                roots.end());
   }
   std::vector<DrawingView> views;
   for (const std::size_t i : roots) {
