@@ -13,7 +13,9 @@ const config::SectionSchema<DxfOptions>& DxfOptions::schema() {
            config::enum_member<&DxfOptions::units>(),
            "",
            {},
-           "drawing units; auto reads $INSUNITS, else takes unitless_as",
+           "drawing units; auto reads $INSUNITS (overruled, with a warning, when it makes the "
+           "walls "
+           "under 1 m across or many door-wide openings say otherwise), else takes unitless_as",
            drawing_unit_choices()},
           {"unitless_as",
            config::enum_member<&DxfOptions::unitless_as>(),
