@@ -58,8 +58,10 @@ void drop_axis_grids(DxfDrawing& d) {
     if (by_content.count(p.layer) && !p.closed && p.points.size() == 2)
       lines[p.layer].push_back({p.points.front(), p.points.back()});
   }
-  for (const auto& [layer, segments] : lines) {
-    if (!is_grid(segments))
+  for (const auto& entry : lines) {
+    // A name, not a structured binding: clang 14 (the sanitizer trees) captures no binding.
+    const std::string& layer = entry.first;
+    if (!is_grid(entry.second))
       continue;
     const auto before = d.walls.size();
     d.walls.erase(std::remove_if(d.walls.begin(), d.walls.end(),
