@@ -45,8 +45,7 @@ class DoorOpener {
         segments_(collect(lists_)),
         grid_(plain(segments_), std::max(o.door_max_width / 2, 0.25)) {}
 
-  // Cuts the walls a swing's doorway runs along, and drops its jamb ticks.
-  // Whether it cut a wall.
+  // Cuts the walls a swing's doorway runs along, and drops its jamb ticks; whether it cut one.
   bool open_swing(const mrpt::math::TSegment2D& door) {
     const double len = door.length();
     if (len <= tol_)
@@ -74,12 +73,13 @@ class DoorOpener {
       if (std::max(std::abs(h_from), std::abs(h_to)) > o_.max_wall_thickness + tol_)
         continue;
       add_cut(s, std::min(from, to), std::max(from, to));
-      opened_.push_back({door.point1, door.point2});
       cut = true;
     }
     // The jambs of a doorway drawn as a gap are walls; only ticks across a cut wall are not.
-    if (cut)
+    if (cut) {
+      opened_.push_back({door.point1, door.point2});
       drop_ticks_at(door.point1, u, 0.0, len);
+    }
     return cut;
   }
 
