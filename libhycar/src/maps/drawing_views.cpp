@@ -54,9 +54,9 @@ void keep_in(std::vector<Path>& paths, const Box& box) {
 }  // namespace
 
 std::string DrawingView::describe() const {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%.1f x %.1f m at (%.1f, %.1f)", max.x - min.x, max.y - min.y,
-                min.x, min.y);
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "%.1f x %.1f m at (%.1f, %.1f), %d doors", max.x - min.x,
+                max.y - min.y, min.x, min.y, doors);
   return buf;
 }
 
@@ -130,6 +130,15 @@ std::vector<DrawingView> find_views(const DxfDrawing& drawing) {
         count[i] >= kMinSegments)
       views.push_back({b.min, b.max, length[i]});
   }
+  for (DrawingView& v : views) {
+    Box box;
+    box.add(v.min);
+    box.add(v.max);
+    v.doors = static_cast<int>(
+        std::count_if(drawing.doors.begin(), drawing.doors.end(), [&](const Door& door) {
+          return box.holds(plane::midpoint(door.opening.point1, door.opening.point2));
+        }));
+  }
   // In reading order, as a sheet is read: by rows from the top (views whose top edges lie in
   // one 5 m band), left to right along a row.
   const auto row = [](const DrawingView& v) { return std::floor(v.max.y / 5.0); };
@@ -162,6 +171,16 @@ void choose_view(DxfDrawing& d, const DxfOptions& o) {
     throw InputError({.file = d.file}, "the drawing holds " + std::to_string(views.size()) +
                                            " separate drawings of like size (" + list +
                                            "); pick one with --view K or [dxf] view");
+  } else if (const auto doors = std::max_element(
+                 views.begin(), views.end(),
+                 [](const DrawingView& a, const DrawingView& b) { return a.doors < b.doors; });
+             doors->doors > views[pick].doors) {
+    // An elevation or a section may be the largest drawing of a sheet; a floor plan shows doors.
+    throw InputError({.file = d.file},
+                     "the drawing holds " + std::to_string(views.size()) +
+                         " separate drawings, and the largest shows fewer doors than another (" +
+                         list +
+                         "): a section or an elevation? pick one with --view K or [dxf] view");
   } else {
     d.warnings.push_back("the drawing holds " + std::to_string(views.size()) +
                          " separate drawings; converting the largest, " + std::to_string(pick + 1) +

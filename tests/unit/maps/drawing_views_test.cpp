@@ -155,3 +155,21 @@ TEST_CASE("hycar maps --views lists the views and converts nothing, --view picks
   CHECK(second.exit_code == 0);
   CHECK_THAT(second.output, Catch::Contains("First"));
 }
+
+TEST_CASE("a largest view showing fewer doors than another is refused, not taken for the plan",
+          "[maps][views]") {
+  // A sheet with a house's plan (10 x 8 m, a door swing in its partition) and its elevation
+  // drawn larger beside it (30 x 8 m of lines, no door).
+  const auto sheet = [](DxfWriter& w) {
+    room(w, 0, 10, 8, "Plan");
+    w.line("WALL", 5, 0, 5, 3);
+    w.line("WALL", 5, 3.9, 5, 8);
+    w.arc("WALL", 5, 3, 0.9, 90, 180);
+    room(w, 20, 30, 8, "Elevation");
+  };
+  CHECK_THROWS_WITH(read(sheet),
+                    Catch::Contains("section or an elevation") && Catch::Contains("1 doors"));
+  DxfOptions o;
+  o.view = 1;
+  CHECK(read(sheet, o).labels.front().text == "Plan");
+}
