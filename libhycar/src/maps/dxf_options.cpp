@@ -108,6 +108,11 @@ const config::SectionSchema<DxfOptions>& DxfOptions::schema() {
            "a closed outline on a wall layer no thicker than this (twice its area over its "
            "perimeter), holding no label and no other wall line, is a pier or pillar: solid, and "
            "the gaps between piers are doorways"},
+          {"open_side_share", &DxfOptions::open_side_share, "", Range::at_least(0),
+           "the widest side the walls leave open (a plan of half a building, an outline with a "
+           "side missing) that is closed by a line, with a warning, as a share of the walls' "
+           "smaller extent; only a wall end that no other faces opens a side, and only sides "
+           "that keep a quarter more of the building in; 0: none"},
           {"view", &DxfOptions::view, "", Range::between(0, 1000),
            "which of the separate drawings of a file to convert (from 1, largest first; hycar "
            "maps --views lists them); 0: the only one, or the largest when it is twice the area "

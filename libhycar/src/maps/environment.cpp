@@ -36,6 +36,26 @@ void check_wall_extent(const DxfDrawing& drawing, const GridOptions& grid) {
     GridMap::check_extent(lo, hi, grid);
 }
 
+// "the walls leave the building open where they stop (12 gaps, 31.4 m in all), closed by lines
+// for its interior, the widest 7.8 m from (5.50, 11.30) to (3.60, 3.80); set [dxf]
+// open_side_share = 0 to keep them open"
+std::string open_sides_warning(const std::vector<mrpt::math::TSegment2D>& sides) {
+  double length = 0;
+  for (const auto& s : sides)
+    length += s.length();
+  const auto widest =
+      std::max_element(sides.begin(), sides.end(),
+                       [](const auto& a, const auto& b) { return a.length() < b.length(); });
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "the walls leave the building open where they stop (%zu gap%s, %.1f m in all), "
+                "closed by lines for its interior, the widest %.1f m from (%.2f, %.2f) to "
+                "(%.2f, %.2f); set [dxf] open_side_share = 0 to keep them open",
+                sides.size(), sides.size() == 1 ? "" : "s", length, widest->length(),
+                widest->point1.x, widest->point1.y, widest->point2.x, widest->point2.y);
+  return buf;
+}
+
 }  // namespace
 
 Environment Environment::build(const std::filesystem::path& dxf, const MapsConfig& config,
@@ -55,6 +75,8 @@ Environment Environment::build(const std::filesystem::path& dxf, const MapsConfi
     step("free space (CGAL)");
     env.polygons = timed(env.timings.polygons_s,
                          [&] { return PolygonMap::from_drawing(env.drawing, config.dxf); });
+    if (!env.polygons.open_sides().empty())
+      env.drawing.warnings.push_back(open_sides_warning(env.polygons.open_sides()));
     step("grid");
     env.grid =
         timed(env.timings.grid_s, [&] { return GridMap::rasterize(env.polygons, config.grid); });

@@ -41,11 +41,12 @@ const std::vector<NameKind>& name_kinds() {
        true,
        {"text", "label", "anno", "texte", "texto", "beschrift", "文字"}},
       // Windows close the wall they sit in for a robot; studs, jambs and lumber sizes (see
-      // is_lumber) are what framing drawings draw walls with.
+      // is_lumber) are what framing drawings draw walls with; a structure layer holds the
+      // building's load-bearing walls and columns.
       {GeometryRole::Wall, false, {"wall",  "wand",    "wände",   "mauer",   "mur",       "muro",
                                    "pared", "parede",  "cloison", "tabique", "partition", "stud",
                                    "jamb",  "fenster", "window",  "fenêtre", "fenetre",   "ventana",
-                                   "glaz",  "壁",      "窓"}},
+                                   "glaz",  "struct",  "壁",      "窓"}},
   };
   return kinds;
 }

@@ -126,6 +126,12 @@ std::vector<std::string> explain(const Environment& env, const MapsConfig& confi
       "door symbols: %d swings drawn ajar; %d swings, %d jamb-tick pairs and %d door strokes cut "
       "a wall drawn on through their doorway",
       sym.ajar_swings, sym.swings_over_walls, sym.tick_pairs, sym.strokes));
+  if (const auto& open = env.polygons.open_sides(); !open.empty()) {
+    lines.push_back(
+        format("open sides: %zu gaps where the walls stop closed by lines "
+               "([dxf] open_side_share = %g; see the warning)",
+               open.size(), config.dxf.open_side_share));
+  }
   if (d.view > 0)
     lines.push_back(
         format("view: %d of the file's separate drawings (hycar maps --views)", d.view));

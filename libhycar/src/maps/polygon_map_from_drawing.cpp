@@ -5,7 +5,10 @@
 #include <CGAL/Arr_walk_along_line_point_location.h>
 #include <CGAL/Arrangement_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2_algorithms.h>
 #include <CGAL/Polygon_set_2.h>
+#include <CGAL/convex_hull_2.h>
 
 #include <algorithm>
 #include <cmath>
@@ -20,6 +23,7 @@
 #include "hycar/core/input_error.h"
 #include "hycar/maps/dxf_drawing.h"
 #include "hycar/maps/dxf_options.h"
+#include "hycar/maps/open_sides.h"
 #include "hycar/maps/polygon_map.h"
 #include "hycar/maps/room_outlines.h"
 #include "hycar/maps/segment_grid.h"
@@ -299,7 +303,12 @@ double to_d(const Kernel::FT& v) {
 
 // Net area over boundary length, doubled: about the width of a long strip, so it tells a wall
 // body (two faces a few centimetres apart) from a room.
-double width_measure(Arrangement::Face_const_handle f) {
+struct FaceMeasure {
+  double area = 0, perimeter = 0;
+  double width() const { return perimeter > 0 ? 2 * area / perimeter : 0.0; }
+};
+
+FaceMeasure measure(Arrangement::Face_const_handle f) {
   double area2 = 0, perimeter = 0;
   auto walk = [&](Arrangement::Ccb_halfedge_const_circulator first) {
     auto he = first;
@@ -315,7 +324,7 @@ double width_measure(Arrangement::Face_const_handle f) {
   walk(f->outer_ccb());
   for (auto inner = f->inner_ccbs_begin(); inner != f->inner_ccbs_end(); ++inner)
     walk(*inner);
-  return perimeter > 0 ? std::abs(area2) / perimeter : 0.0;
+  return {.area = std::abs(area2) / 2, .perimeter = perimeter};
 }
 
 // Merges neighbouring faces of the same kind so that what remains are the maximal free and
@@ -493,6 +502,80 @@ std::vector<KSegment> room_walls(const SnappedWalls& walls, const DxfOptions& op
   return out;
 }
 
+mrpt::math::TSegment2D to_segment(const KSegment& s) {
+  return {{CGAL::to_double(s.source().x()), CGAL::to_double(s.source().y())},
+          {CGAL::to_double(s.target().x()), CGAL::to_double(s.target().y())}};
+}
+
+// The rooms' arrangement of the wall segments: a face is free when it is bounded and wider
+// than a wall's body. Adds the free faces' area to `enclosed`.
+Arrangement rooms_of(const std::vector<KSegment>& segments, const DxfOptions& options,
+                     double& enclosed) {
+  Arrangement rooms;
+  CGAL::insert(rooms, segments.begin(), segments.end());
+  for (auto f = rooms.faces_begin(); f != rooms.faces_end(); ++f) {
+    const FaceMeasure m = f->is_unbounded() ? FaceMeasure{} : measure(f);
+    const bool free = !f->is_unbounded() && m.width() >= options.max_wall_thickness;
+    f->set_data(free ? kFree : kSolid);
+    enclosed += free ? m.area : 0;
+  }
+  return rooms;
+}
+
+double hull_area(const std::vector<mrpt::math::TSegment2D>& lines) {
+  std::vector<CGAL::Epick::Point_2> points, hull;
+  for (const auto& l : lines) {
+    points.emplace_back(l.point1.x, l.point1.y);
+    points.emplace_back(l.point2.x, l.point2.y);
+  }
+  CGAL::convex_hull_2(points.begin(), points.end(), std::back_inserter(hull));
+  return std::abs(CGAL::polygon_area_2(hull.begin(), hull.end(), CGAL::Epick()));
+}
+
+// The smaller side of the box that holds all but the outer 2 % (one at least) of the wall lines'
+// ends on each side: a stray line kilometres long (a survey's axis left on the wall layer) does not
+// make the building that large.
+double smaller_extent(const std::vector<mrpt::math::TSegment2D>& lines) {
+  std::vector<double> xs, ys;
+  for (const auto& l : lines) {
+    for (const TPoint2D& p : {l.point1, l.point2}) {
+      xs.push_back(p.x);
+      ys.push_back(p.y);
+    }
+  }
+  auto span = [](std::vector<double>& v) {
+    const auto lo =
+        v.size() > 4 ? std::max(1L, static_cast<long>(0.02 * static_cast<double>(v.size()))) : 0L;
+    const auto hi = static_cast<long>(v.size()) - 1 - lo;
+    std::nth_element(v.begin(), v.begin() + lo, v.end());
+    const double low = v[static_cast<std::size_t>(lo)];
+    std::nth_element(v.begin(), v.begin() + hi, v.end());
+    return v[static_cast<std::size_t>(hi)] - low;
+  };
+  return std::min(span(xs), span(ys));
+}
+
+// The walls usually enclose most of the area they span; when they enclose less than a quarter
+// of their convex hull, the sides they leave open (see open_sides) are looked for, and each is
+// closed by a line. Triangles are sampled at 0.4 door_max_width, so that the short edges that
+// bound the building's stretches (twice that) are narrower than a door; the widest side closed
+// is open_side_share of the walls' smaller extent.
+std::vector<mrpt::math::TSegment2D> close_open_sides(const DxfOptions& options, double enclosed,
+                                                     std::vector<KSegment>& segments) {
+  if (options.open_side_share <= 0 || segments.empty())
+    return {};
+  std::vector<mrpt::math::TSegment2D> lines;
+  for (const auto& k : segments)
+    lines.push_back(to_segment(k));
+  if (enclosed >= 0.25 * hull_area(lines))
+    return {};
+  const double widest = options.open_side_share * smaller_extent(lines);
+  auto sides = open_sides(lines, 0.4 * options.door_max_width, widest);
+  for (const auto& side : sides)
+    add_segment(side, segments);
+  return sides;
+}
+
 }  // namespace
 
 PolygonMap PolygonMap::from_drawing(const DxfDrawing& drawing, const DxfOptions& options) {
@@ -502,13 +585,12 @@ PolygonMap PolygonMap::from_drawing(const DxfDrawing& drawing, const DxfOptions&
   std::vector<Path> obstacles = drawing.obstacles;
   snap_and_extend(obstacles, options.snap_tolerance);
 
-  const std::vector<KSegment> wall_segments = room_walls(walls, options);
-  Arrangement rooms;
-  CGAL::insert(rooms, wall_segments.begin(), wall_segments.end());
-  for (auto f = rooms.faces_begin(); f != rooms.faces_end(); ++f) {
-    f->set_data(!f->is_unbounded() && width_measure(f) >= options.max_wall_thickness ? kFree
-                                                                                     : kSolid);
-  }
+  std::vector<KSegment> wall_segments = room_walls(walls, options);
+  double enclosed = 0;
+  Arrangement rooms = rooms_of(wall_segments, options, enclosed);
+  auto open = close_open_sides(options, enclosed, wall_segments);
+  if (!open.empty())
+    rooms = rooms_of(wall_segments, options, enclosed);
 
   // Everything that takes space out of the rooms: the areas furniture linework closes, and
   // centre-line wall bodies.
@@ -589,6 +671,7 @@ PolygonMap PolygonMap::from_drawing(const DxfDrawing& drawing, const DxfOptions&
       cutting_outlines(drawing.region_outlines, polygons, doors, options.max_wall_thickness);
   PolygonMap map(std::move(polygons), std::move(doors), drawing.labels, std::move(outlines));
   map.wall_styles_ = styles;
+  map.open_sides_ = std::move(open);
   // The extent covers the walls too, so that the outer walls are part of the grid.
   auto cover = [&](const std::vector<Path>& paths, double pad) {
     for (const auto& p : paths) {

@@ -351,6 +351,7 @@ TEST_CASE("without the gaps closed the open entrance would leave no free space",
   DxfOptions o;
   o.door_max_width = 0.5;  // the 0.91 m entrance is no door now, nor an entrance
   o.max_opening_width = 0.5;
+  o.open_side_share = 0;  // nor closed as a side the walls leave open
   CHECK_THROWS_WITH(Plan(dir.file("shop.dxf"), o),
                     Catch::Contains("the walls enclose no free space"));
 }

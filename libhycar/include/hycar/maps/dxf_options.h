@@ -37,6 +37,7 @@ struct DxfOptions {
   double arc_tolerance = 0.002;
   double max_wall_thickness = 0.35;
   double max_pier_thickness = 1.6;
+  double open_side_share = 0.33;
   int max_block_depth = 16;
   int view = 0;
 

@@ -37,6 +37,8 @@ class PolygonMap {
   const std::vector<mrpt::math::TPolygon2D>& region_outlines() const { return region_outlines_; }
   // How from_drawing read each wall layer (empty for a map not made from a drawing).
   const std::vector<LayerWallStyle>& wall_styles() const { return wall_styles_; }
+  // The sides of the building the walls left open, closed by from_drawing (see open_sides).
+  const std::vector<mrpt::math::TSegment2D>& open_sides() const { return open_sides_; }
 
   // Every edge between free and occupied space: what range sensors see.
   std::vector<mrpt::math::TSegment2D> boundary_segments() const;
@@ -52,6 +54,7 @@ class PolygonMap {
   std::vector<MapLabel> labels_;
   std::vector<mrpt::math::TPolygon2D> region_outlines_;
   std::vector<LayerWallStyle> wall_styles_;
+  std::vector<mrpt::math::TSegment2D> open_sides_;
   mrpt::math::TPoint2D min_{0, 0};
   mrpt::math::TPoint2D max_{0, 0};
 };

@@ -1,0 +1,209 @@
+#include "hycar/maps/open_sides.h"
+
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <tuple>
+
+#include "hycar/maps/plane_vector.h"
+#include "hycar/maps/segment_grid.h"
+
+namespace hycar::maps {
+namespace {
+
+using Kernel = CGAL::Epick;
+using FaceBase = CGAL::Triangulation_face_base_with_info_2<int, Kernel>;
+using Tds =
+    CGAL::Triangulation_data_structure_2<CGAL::Triangulation_vertex_base_2<Kernel>, FaceBase>;
+using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
+using Face = Delaunay::Face_handle;
+using mrpt::math::TPoint2D;
+using mrpt::math::TSegment2D;
+
+// Past this many samples the drawing is too large to be sampled at a door's spacing; its sides
+// are left as drawn.
+constexpr double kMaxSamples = 2e6;
+
+// What a face is: not yet reached, the outside, or in a stretch being measured.
+constexpr int kUnreached = 0;
+constexpr int kOutside = 1;
+constexpr int kStretch = 2;
+
+bool along_a_wall(const SegmentGrid& walls, const TSegment2D& e, double eps) {
+  for (std::size_t k : walls.near(e, eps)) {
+    const TSegment2D& w = walls.segments()[k];
+    if (plane::distance_to_segment(e.point1, w.point1, w.point2) <= eps &&
+        plane::distance_to_segment(e.point2, w.point1, w.point2) <= eps)
+      return true;
+  }
+  return false;
+}
+
+class OpenSideFinder {
+ public:
+  OpenSideFinder(double spacing, double widest) : short_(2 * spacing), widest_(widest) {}
+
+  bool triangulate(const std::vector<TSegment2D>& walls, double spacing) {
+    double samples = 0;
+    for (const auto& s : walls)
+      samples += s.length() / spacing + 1;
+    if (samples > kMaxSamples)
+      return false;
+    // One at a time, in the walls' order: the triangulation of points in degenerate positions
+    // (samples on a grid are cocircular) then depends on nothing but the drawing.
+    Face hint;
+    for (const auto& s : walls) {
+      const int n = std::max(1, static_cast<int>(std::ceil(s.length() / spacing)));
+      for (int k = 0; k <= n; ++k) {
+        const double t = static_cast<double>(k) / n;
+        const auto v = dt_.insert({s.point1.x + t * (s.point2.x - s.point1.x),
+                                   s.point1.y + t * (s.point2.y - s.point1.y)},
+                                  hint);
+        hint = v->face();
+      }
+    }
+    return dt_.dimension() == 2;
+  }
+
+  double hull_area() const {
+    double area = 0;
+    for (auto f = dt_.finite_faces_begin(); f != dt_.finite_faces_end(); ++f)
+      area += area_of(f);
+    return area;
+  }
+
+  // The disc's flood from beyond the walls: the faces it reaches are the outside.
+  void flood() {
+    std::deque<Face> queue;
+    for (auto f = dt_.all_faces_begin(); f != dt_.all_faces_end(); ++f) {
+      f->info() = dt_.is_infinite(f) ? kOutside : kUnreached;
+      if (f->info() == kOutside)
+        queue.push_back(f);
+    }
+    while (!queue.empty()) {
+      const Face f = queue.front();
+      queue.pop_front();
+      for (int i = 0; i < 3; ++i) {
+        const Face n = f->neighbor(i);
+        if (n->info() != kUnreached || !disc_passes(f, i))
+          continue;
+        n->info() = kOutside;
+        queue.push_back(n);
+      }
+    }
+  }
+
+  // Sorts what the disc did not reach into stretches: one of at least `least` is kept
+  // (kUnreached), a smaller one goes to the outside. Whether any was kept.
+  bool sort_stretches(double least) {
+    bool any = false;
+    for (auto f = dt_.finite_faces_begin(); f != dt_.finite_faces_end(); ++f) {
+      if (f->info() != kUnreached || !touches_outside(f))
+        continue;
+      std::vector<Face> stretch{f};
+      f->info() = kStretch;
+      double area = 0;
+      for (std::size_t k = 0; k < stretch.size(); ++k) {
+        const Face g = stretch[k];
+        area += area_of(g);
+        for (int j = 0; j < 3; ++j) {
+          const Face m = g->neighbor(j);
+          if (m->info() != kUnreached || length(g, j) <= short_)
+            continue;
+          m->info() = kStretch;
+          stretch.push_back(m);
+        }
+      }
+      const bool kept = area >= least;
+      any = any || kept;
+      // A kept stretch is marked apart from the unreached faces, so that it is not walked again.
+      for (const Face g : stretch)
+        g->info() = kept ? -1 : kOutside;
+    }
+    return any;
+  }
+
+  // The edges between the outside and the rest, but those along a wall.
+  std::vector<TSegment2D> envelope_gaps(const SegmentGrid& walls, double eps) const {
+    std::vector<TSegment2D> out;
+    for (auto f = dt_.finite_faces_begin(); f != dt_.finite_faces_end(); ++f) {
+      for (int i = 0; i < 3; ++i) {
+        if (f->info() == kOutside || f->neighbor(i)->info() != kOutside)
+          continue;
+        const auto& a = f->vertex(Delaunay::ccw(i))->point();
+        const auto& b = f->vertex(Delaunay::cw(i))->point();
+        const TSegment2D e{{a.x(), a.y()}, {b.x(), b.y()}};
+        if (!along_a_wall(walls, e, eps))
+          out.push_back(e);
+      }
+    }
+    return out;
+  }
+
+ private:
+  double area_of(Face f) const { return std::abs(dt_.triangle(f).area()); }
+
+  double length(Face f, int i) const {
+    return std::sqrt(CGAL::squared_distance(f->vertex(Delaunay::ccw(i))->point(),
+                                            f->vertex(Delaunay::cw(i))->point()));
+  }
+
+  // Open to the outside across an edge wider than a wall's sampling: a face that meets the
+  // outside only along walls (the corner of a room on the convex hull) starts no stretch.
+  bool touches_outside(Face f) const {
+    for (int i = 0; i < 3; ++i) {
+      if (f->neighbor(i)->info() == kOutside && length(f, i) > short_)
+        return true;
+    }
+    return false;
+  }
+
+  // The disc goes from f into its neighbour across edge i when the edge is wider than it and
+  // the neighbour's empty circumcircle holds it.
+  bool disc_passes(Face f, int i) const {
+    const Face n = f->neighbor(i);
+    if (dt_.is_infinite(n))
+      return true;
+    if (!dt_.is_infinite(f->vertex(Delaunay::ccw(i))) &&
+        !dt_.is_infinite(f->vertex(Delaunay::cw(i))) && length(f, i) <= widest_)
+      return false;
+    const double r2 =
+        CGAL::squared_radius(n->vertex(0)->point(), n->vertex(1)->point(), n->vertex(2)->point());
+    return r2 > widest_ * widest_ / 4;
+  }
+
+  Delaunay dt_;
+  double short_;
+  double widest_;
+};
+
+}  // namespace
+
+std::vector<TSegment2D> open_sides(const std::vector<TSegment2D>& walls, double spacing,
+                                   double widest) {
+  if (spacing <= 0 || widest <= 2 * spacing)
+    return {};
+  OpenSideFinder finder(spacing, widest);
+  if (!finder.triangulate(walls, spacing))
+    return {};
+  finder.flood();
+  if (!finder.sort_stretches(0.1 * finder.hull_area()))
+    return {};
+  std::vector<TSegment2D> out =
+      finder.envelope_gaps(SegmentGrid(walls, std::max(spacing, 0.25)), 1e-6 + 1e-9 * widest);
+  for (auto& s : out) {
+    if (std::tie(s.point2.x, s.point2.y) < std::tie(s.point1.x, s.point1.y))
+      std::swap(s.point1, s.point2);
+  }
+  std::sort(out.begin(), out.end(), [](const TSegment2D& a, const TSegment2D& b) {
+    return std::tie(a.point1.x, a.point1.y, a.point2.x, a.point2.y) <
+           std::tie(b.point1.x, b.point1.y, b.point2.x, b.point2.y);
+  });
+  return out;
+}
+
+}  // namespace hycar::maps

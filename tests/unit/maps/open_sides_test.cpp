@@ -1,0 +1,75 @@
+#include <catch2/catch.hpp>
+
+#include "hycar/maps/dxf_drawing.h"
+#include "hycar/maps/dxf_options.h"
+#include "hycar/maps/dxf_writer.h"
+#include "hycar/maps/open_sides.h"
+#include "hycar/maps/polygon_map.h"
+#include "support/temp_dir.h"
+
+using namespace hycar;
+using namespace hycar::maps;
+using mrpt::math::TPoint2D;
+using mrpt::math::TSegment2D;
+using V = DxfWriter::Vertex;
+
+namespace {
+
+// A 30 x 20 m floor whose walls stop short of its north-east corner, as a plan of half a
+// building stops where the sheet does: the north wall ends at x = 25, the east wall at y = 16.
+std::vector<TSegment2D> open_corner() {
+  return {{{0, 0}, {30, 0}}, {{30, 0}, {30, 16}}, {{25, 20}, {0, 20}}, {{0, 20}, {0, 0}}};
+}
+
+double total_length(const std::vector<TSegment2D>& sides) {
+  double sum = 0;
+  for (const auto& s : sides)
+    sum += s.length();
+  return sum;
+}
+
+}  // namespace
+
+TEST_CASE("the side the walls leave open is closed between their ends", "[maps][open_sides]") {
+  const auto sides = open_sides(open_corner(), 0.8, 0.33 * 20);
+  REQUIRE_FALSE(sides.empty());
+  // The mouth from the north wall's end to the east wall, 6.4 m across.
+  CHECK(total_length(sides) == Approx(std::hypot(5.0, 4.0)).margin(0.5));
+  for (const auto& s : sides) {
+    for (const TPoint2D& p : {s.point1, s.point2}) {
+      CHECK(p.x >= 25 - 1e-9);
+      CHECK(p.y >= 16 - 1e-9);
+    }
+  }
+}
+
+TEST_CASE("an opening wider than the widest side closed is left open", "[maps][open_sides]") {
+  CHECK(open_sides(open_corner(), 0.8, 5.0).empty());
+}
+
+TEST_CASE("a stub of garden wall beside a closed facade closes nothing", "[maps][open_sides]") {
+  // The corner between the stub and the facade is a recess: the disc does not reach into it,
+  // but it is too small to be part of the building.
+  auto walls = open_corner();
+  walls[1] = {{30, 0}, {30, 20}};
+  walls[2] = {{30, 20}, {0, 20}};
+  walls.push_back({{30, 10}, {34, 13}});  // a garden wall, out from the facade
+  CHECK(open_sides(walls, 0.8, 0.33 * 20).empty());
+}
+
+TEST_CASE("a plan with an open corner converts to its interior, with open_side_share = 0 not",
+          "[maps][open_sides]") {
+  test::TempDir dir;
+  DxfWriter w(6);
+  w.polyline("WALL", {V{25, 20}, V{0, 20}, V{0, 0}, V{30, 0}, V{30, 16}}, false);
+  w.save(dir.file("open.dxf"));
+  DxfOptions o;
+  const PolygonMap map = PolygonMap::from_drawing(read_dxf(dir.file("open.dxf"), o), o);
+  CHECK(map.is_free({15, 10}));
+  CHECK(map.free_area() > 30 * 20 * 0.95);
+  CHECK(map.free_area() < 30 * 20);
+  REQUIRE(map.open_sides().size() >= 1);
+  o.open_side_share = 0;
+  CHECK_THROWS_WITH(PolygonMap::from_drawing(read_dxf(dir.file("open.dxf"), o), o),
+                    Catch::Contains("enclose no free space"));
+}
