@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli_support.h"
+#include "hycar/controller/derived_defaults.h"
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/progress.h"
 #include "hycar/experiment/batch.h"
@@ -155,6 +156,25 @@ int run_merge(const std::vector<std::string>& dir_args, const std::string& out_a
 
 }  // namespace
 
+namespace {
+
+// The symbols of the derived defaults, and each formula with its reason.
+void write_derived_defaults(std::ostream& out) {
+  out << "## Defaults derived from the robot\n\n"
+         "A key marked *derived* below follows, unless the configuration sets it, from the "
+         "robot's footprint (R, its circumradius; L, its length), its top speed vmax and cruise "
+         "v = vmax / 2, its max_acceleration a, the cycle time dt, the longest max_range of its "
+         "range sensors rho, and the grid's cell c. A run's config.ini lists the values derived, "
+         "with the formulas, above its sections; the paper's robot (8 x 6 cm, 0.2 m/s, 1 m/s^2, "
+         "0.1 s, 1 m sonars, 1 cm cells) gets the values it was tuned with.\n\n"
+         "| key | formula | why |\n|---|---|---|\n";
+  for (const auto& d : controller::derived_defaults())
+    out << "| [" << d.section << "] `" << d.key << "` | " << d.formula << " | " << d.why << " |\n";
+  out << "\n";
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{
       "HyCAR: hybrid control architecture for autonomous robots, with the SimRob3D "
@@ -263,7 +283,11 @@ int main(int argc, char** argv) {
       return cli::run_score_plans(score_args);
     if (*config_cmd) {
       if (reference) {
-        cli::all_sections().write_reference(std::cout);
+        write_derived_defaults(std::cout);
+        cli::all_sections().write_reference(std::cout, [](const auto& section, const auto& key) {
+          const auto* d = controller::derived_default(section, key);
+          return d ? std::string(d->formula) : std::string();
+        });
         return 0;
       }
       if (sequencer_dot) {

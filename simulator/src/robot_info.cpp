@@ -25,6 +25,7 @@ SR3_RobotInfo robot_info(const Scenario& sc, const std::vector<SR3_SensorInfo>& 
   robot.config = config.c_str();
   robot.config_file = sc.file.c_str();
   robot.drawn = drawn ? 1 : 0;
+  robot.max_acceleration = sc.robot.max_acceleration;
   return robot;
 }
 

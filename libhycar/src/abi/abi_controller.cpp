@@ -14,7 +14,9 @@ controller::HycarConfig config_from_abi(const SR3_RobotInfo& robot) {
   const std::string file = v3 ? robot.config_file : "";
   const std::string text = robot.api_version >= 2 && robot.config != nullptr ? robot.config : "";
   const auto config = config::ConfigFile::from_text(text, file.empty() ? "<host config>" : file);
-  return controller::HycarConfig::load(config, std::filesystem::path(file).parent_path());
+  auto c = controller::HycarConfig::load(config, std::filesystem::path(file).parent_path());
+  c.derive(robot_from_abi(robot));
+  return c;
 }
 
 // A host older than version 5 has no `drawn` field in its struct, and never asks for a drawing.

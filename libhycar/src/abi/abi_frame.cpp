@@ -40,6 +40,9 @@ RobotModel robot_from_abi(const SR3_RobotInfo& robot) {
   out.width = robot.width;
   out.wheelbase = robot.wheelbase;
   out.max_speed = robot.max_speed;
+  // A host older than version 6 has no such field in its struct.
+  if (robot.api_version >= 6)
+    out.max_acceleration = robot.max_acceleration;
   out.max_turn = robot.max_turn;
   out.cycle_time = robot.cycle_time;
   out.mounts = mounts_from_abi(robot.sensors, robot.sensor_count);

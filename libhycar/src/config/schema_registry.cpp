@@ -29,7 +29,9 @@ void SchemaRegistry::check_sections(const ConfigFile& file) const {
   file.check_sections(names);
 }
 
-void SchemaRegistry::write_reference(std::ostream& out) const {
+void SchemaRegistry::write_reference(
+    std::ostream& out,
+    const std::function<std::string(const std::string&, const std::string&)>& derived) const {
   std::vector<std::pair<std::string, const SectionSchemaBase*>> all;
   for (const auto* s : schemas_)
     all.emplace_back(s->section(), s);
@@ -48,8 +50,12 @@ void SchemaRegistry::write_reference(std::ostream& out) const {
       } else if (k.type != ValueType::Int && k.type != ValueType::Double) {
         allowed = "";
       }
-      out << "| `" << k.name << "` | " << to_string(k.type) << " | `" << k.default_text << "` | "
-          << k.unit << " | " << allowed << " | " << k.description << " |\n";
+      const std::string formula = derived ? derived(title, k.name) : "";
+      const std::string def = formula.empty() ? "`" + k.default_text + "`"
+                                              : "derived: " + formula + " (`" + k.default_text +
+                                                    "` for the paper's robot)";
+      out << "| `" << k.name << "` | " << to_string(k.type) << " | " << def << " | " << k.unit
+          << " | " << allowed << " | " << k.description << " |\n";
     }
     out << "\n";
   }

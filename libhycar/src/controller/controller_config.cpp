@@ -1,5 +1,9 @@
 #include "hycar/controller/controller_config.h"
 
+#include <cmath>
+#include <cstdio>
+
+#include "hycar/controller/derived_defaults.h"
 #include "hycar/core/data_path.h"
 #include "hycar/core/input_error.h"
 
@@ -44,6 +48,10 @@ HycarConfig HycarConfig::load(const config::ConfigFile& file, const std::filesys
   c.mission = functional::MissionOptions::schema().load(file);
   c.hycar = HycarOptions::schema().load(file);
   c.hycar.check(file);
+  for (const auto& d : derived_defaults()) {
+    if (file.value(d.section, d.key))
+      c.given.insert(std::string(d.section) + "/" + d.key);
+  }
   apply_mission_init(file, start_pose, c);
   try {
     c.localizer.validate();
@@ -51,6 +59,28 @@ HycarConfig HycarConfig::load(const config::ConfigFile& file, const std::filesys
     file.fail(e.where().section, e.where().key, e.problem());
   }
   return c;
+}
+
+void HycarConfig::derive(const RobotModel& robot) {
+  const RobotScale scale = RobotScale::of(robot, maps.grid.resolution);
+  derivation = {"derived from the robot, its sensors and the grid: " + scale.describe()};
+  for (const auto& d : derived_defaults()) {
+    if (given.count(std::string(d.section) + "/" + d.key))
+      continue;
+    // To a micrometre (or microsecond): the paper robot's values are then the decimals it was
+    // tuned with, not their neighbours in binary.
+    const double value = std::round(d.value(scale, *this) * 1e6) / 1e6;
+    if (!(value > 0)) {
+      throw InputError({.file = name, .section = d.section, .key = d.key},
+                       std::string("derives to 0 from the robot (") + d.formula + " with " +
+                           scale.describe() + "); set it");
+    }
+    d.set(*this, value);
+    char line[256];
+    std::snprintf(line, sizeof line, "[%s] %s = %s = %.6g %s", d.section, d.key, d.formula, value,
+                  d.unit);
+    derivation.emplace_back(line);
+  }
 }
 
 void HycarConfig::register_own_sections(config::SchemaRegistry& registry) {

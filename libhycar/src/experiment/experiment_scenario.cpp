@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "hycar/abi/abi_frame.h"
 #include "hycar/config/config_file.h"
 #include "hycar/core/input_error.h"
+#include "simrob3d/robot_info.h"
 
 namespace hycar::experiment {
 
@@ -26,6 +28,14 @@ bool has_section(const config::ConfigFile& file, const std::string& name) {
 
 // The HyCAR controller drives when built in, or as a plug-in that is given a mission. Its
 // sections in a scenario it does not drive would be ignored, so they are refused.
+// The robot as the controller will be told of it when the run starts.
+RobotModel robot_model(const simrob3d::Scenario& sim) {
+  std::vector<SR3_SensorInfo> infos;
+  for (const auto& s : sim.sensors())
+    infos.push_back(s.info());
+  return abi::robot_from_abi(simrob3d::robot_info(sim, infos, "", 0, false));
+}
+
 bool drives_hycar(const config::ConfigFile& file, const simrob3d::Scenario& sim) {
   if (sim.controller.type == simrob3d::ControllerType::Hycar)
     return true;
@@ -56,6 +66,9 @@ ExperimentScenario ExperimentScenario::load(const std::filesystem::path& path) {
     char start[96];
     std::snprintf(start, sizeof start, "%.6g %.6g %.6g", r.start_x, r.start_y, r.start_theta_deg);
     sc.hycar = controller::HycarConfig::load(file, path.parent_path(), start);
+    sc.hycar->derive(robot_model(sc.sim));
+    // The grid the simulator's map tools show is the controller's.
+    sc.sim.maps.grid.robot_radius = sc.hycar->maps.grid.robot_radius;
     sc.localizer = sc.hycar->localizer;
   }
   // The cross-key checks, reported at the offending line of this file.
@@ -85,6 +98,12 @@ ScoringOptions ExperimentScenario::scoring() const {
 }
 
 void ExperimentScenario::write(std::ostream& out) const {
+  if (hycar && hycar->derivation.size() > 1) {
+    // Before the sections: MRPT reads a comment after a value as part of it.
+    for (const auto& line : hycar->derivation)
+      out << "; " << line << "\n";
+    out << "\n";
+  }
   sim.write(out);
   out << "\n";
   localizer::LocalizerOptions::schema().write(out, localizer);

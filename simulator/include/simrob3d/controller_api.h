@@ -1,4 +1,4 @@
-/* SimRob3D controller ABI, version 5: the only contract between the simulator (or a real robot)
+/* SimRob3D controller ABI, version 6: the only contract between the simulator (or a real robot)
  * and a controller (paper §3, Get_Sensors / Send_Command).
  *
  * A controller is a shared library exporting the four functions below with C linkage. Each
@@ -17,14 +17,16 @@
 extern "C" {
 #endif
 
-#define SR3_CONTROLLER_API_VERSION 5u
+#define SR3_CONTROLLER_API_VERSION 6u
 /* The oldest version a host still loads. Version 2 added SR3_RobotInfo.config at the end of the
  * struct (a version 1 controller never reads it) and sr3_controller_create_v2, through which a
  * controller says why it refuses to start. Version 3 added SR3_RobotInfo.config_file and the
  * optional telemetry entry points, through which a controller reports what it believes. Version 4
  * added the optional sr3_controller_finished, through which it says that its task is over.
  * Version 5 added SR3_RobotInfo.drawn and the optional sr3_controller_drawing, through which it
- * shows what it holds inside (its particles, say) to a host that draws the run. */
+ * shows what it holds inside (its particles, say) to a host that draws the run. Version 6 added
+ * SR3_RobotInfo.max_acceleration at the end of the struct, from which a controller sizes its
+ * stopping distance. */
 #define SR3_CONTROLLER_API_MIN_VERSION 1u
 
 typedef enum SR3_SensorKind { SR3_SONAR = 1, SR3_INFRARED = 2, SR3_LASER = 3 } SR3_SensorKind;
@@ -62,6 +64,8 @@ typedef struct SR3_RobotInfo {
   /* Version 5: nonzero when the host will ask for sr3_controller_drawing (it records a video),
    * so that a controller prepares what that shows only then. */
   int32_t drawn;
+  /* Version 6: the largest change of speed per second the drive allows (m/s^2). */
+  double max_acceleration;
 } SR3_RobotInfo;
 
 typedef struct SR3_Reading {

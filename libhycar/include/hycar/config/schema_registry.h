@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -18,7 +19,11 @@ class SchemaRegistry {
   SchemaRegistry& add_family(const SectionSchemaBase& schema);
 
   void check_sections(const ConfigFile& file) const;
-  void write_reference(std::ostream& out) const;  // Markdown, one table per section
+  // Markdown, one table per section. `derived`, given a section and a key, returns the formula
+  // its default follows from, or "" for a fixed default.
+  void write_reference(
+      std::ostream& out,
+      const std::function<std::string(const std::string&, const std::string&)>& derived = {}) const;
   const std::vector<const SectionSchemaBase*>& schemas() const { return schemas_; }
 
  private:

@@ -21,8 +21,10 @@ struct RobotModel {
   double length = 0, width = 0;  // footprint
   double wheelbase = 0;          // Ackermann: axle distance; differential: wheel separation
   double max_speed = 0;          // m/s
-  double max_turn = 0;           // rad of steering (Ackermann) or rad/s (differential)
-  double cycle_time = 0;         // s
+  // m/s^2; 1 for a host of ABI version 5 or older, which does not say (the simulator's default)
+  double max_acceleration = 1.0;
+  double max_turn = 0;    // rad of steering (Ackermann) or rad/s (differential)
+  double cycle_time = 0;  // s
   std::vector<SensorMount> mounts;
 
   // The mount of a reading, or null when the robot has no such sensor beam.
