@@ -55,3 +55,16 @@ add_test(NAME floorplans
                  ${HYCAR_FLOORPLANS_DIR}/plans --min-pass ${HYCAR_FLOORPLANS_MIN_PASS}
                  --skip-missing)
 set_tests_properties(floorplans PROPERTIES SKIP_RETURN_CODE 77 LABELS corpus)
+
+# The shipped fault scenarios, each a test of its [expect] in a short form: three seeds instead
+# of the ten their comments run, afresh (fault_batch.cmake). hycar batch exits 1 when the runs do
+# not meet [expect].
+file(GLOB fault_scenarios CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/config/faults/*.ini)
+foreach(scenario ${fault_scenarios})
+  get_filename_component(name ${scenario} NAME_WE)
+  add_test(NAME fault-${name}
+           COMMAND ${CMAKE_COMMAND} -DHYCAR=$<TARGET_FILE:hycar_app> -DSCENARIO=${scenario}
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/fault-runs/${name}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/fault_batch.cmake)
+  set_tests_properties(fault-${name} PROPERTIES LABELS faults)
+endforeach()

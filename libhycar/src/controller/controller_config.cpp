@@ -81,6 +81,14 @@ void HycarConfig::derive(const RobotModel& robot) {
                   d.unit);
     derivation.emplace_back(line);
   }
+  // VitalOptions::load checked the two as the file gave them; one of them may be derived.
+  if (vital.avoid_release_distance < vital.avoid_engage_distance) {
+    throw InputError({.file = name, .section = "vital", .key = "avoid_release_distance"},
+                     "is smaller than avoid_engage_distance (" +
+                         std::to_string(vital.avoid_engage_distance) +
+                         " m, with what the robot derives), so the behaviour would let go before "
+                         "it took over");
+  }
 }
 
 void HycarConfig::register_own_sections(config::SchemaRegistry& registry) {

@@ -13,6 +13,10 @@ RobotScale RobotScale::of(const RobotModel& robot, double cell) {
   s.radius = std::hypot(robot.length, robot.width) / 2;
   s.length = robot.length;
   s.max_speed = robot.max_speed;
+  // Half the top speed: the margin to accelerate, turn and avoid within. (A footprint's
+  // diameter a second, at most the top speed, drove the person-sized office robot at 0.5 m/s
+  // with a 35 cm stop distance and VFF engaged at 75 cm: it stalled in doorways and reached
+  // 1.7 goals of 4 on average over 10 seeds, against 3.6 at half speed.)
   s.cruise = robot.max_speed / 2;
   s.acceleration = robot.max_acceleration;
   s.cycle = robot.cycle_time;
@@ -57,9 +61,6 @@ const std::vector<DerivedDefault>& derived_defaults() {
       {"vital", "stop_sweep_s", "s", "2 dt", "two cycles of a turn's arc",
        [](const S& s, const C&) { return 2 * s.cycle; },
        [](C& c, double v) { c.vital.stop_sweep_s = v; }},
-      {"vital", "stop_sweep_margin", "m", "2 v dt", "two cycles' travel at cruise",
-       [](const S& s, const C&) { return 2 * s.cruise * s.cycle; },
-       [](C& c, double v) { c.vital.stop_sweep_margin = v; }},
       {"vital", "target_speed", "m/s", "v", "cruise: half the top speed",
        [](const S& s, const C&) { return s.cruise; },
        [](C& c, double v) { c.vital.target_speed = v; }},
@@ -113,6 +114,19 @@ const std::vector<DerivedDefault>& derived_defaults() {
       {"functional", "progress_m", "m", "0.6 R", "three fifths of a footprint radius",
        [](const S& s, const C&) { return 0.6 * s.radius; },
        [](C& c, double v) { c.functional.progress_m = v; }},
+      {"localizer", "certainty_radius", "m", "max(R, 2 c)",
+       "a footprint radius, and no less than two cells, the finest the tables tell poses apart",
+       [](const S& s, const C&) { return std::max(s.radius, 2 * s.cell); },
+       [](C& c, double v) { c.localizer.certainty_radius = v; }},
+      {"localizer", "grouped_radius", "m", "max(R, 2 c)", "as certainty_radius",
+       [](const S& s, const C&) { return std::max(s.radius, 2 * s.cell); },
+       [](C& c, double v) { c.localizer.grouped_radius = v; }},
+      {"localizer", "localized_dispersion", "m", "max(R, 2 c)", "as certainty_radius",
+       [](const S& s, const C&) { return std::max(s.radius, 2 * s.cell); },
+       [](C& c, double v) { c.localizer.localized_dispersion = v; }},
+      {"localizer", "cluster_radius", "m", "2 max(R, 2 c)", "twice certainty_radius",
+       [](const S& s, const C&) { return 2 * std::max(s.radius, 2 * s.cell); },
+       [](C& c, double v) { c.localizer.cluster_radius = v; }},
       {"mission", "goal_tolerance", "m", "R", "a footprint radius from the goal",
        [](const S& s, const C&) { return s.radius; },
        [](C& c, double v) { c.mission.goal_tolerance = v; }},

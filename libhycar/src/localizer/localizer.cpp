@@ -192,6 +192,27 @@ void Localizer::draw_local(const LocalizerOptions::Pose& pose) {
   probation_left_ = 0;
 }
 
+void Localizer::draw_search() {
+  match_fresh_ = true;
+  const double travelled = travelled_since_good_;
+  const double sigma_xy = std::max(options_.init_sigma_xy, options_.localized_dispersion) +
+                          options_.motion_xy_per_m * travelled;
+  const double sigma_theta =
+      (options_.init_sigma_theta_deg + options_.motion_theta_deg_per_m * travelled) * kDeg;
+  const mrpt::math::TPose2D at = *last_good_;
+  auto& rng = mrpt::random::getRandomGenerator();
+  pdf_->reset(static_cast<std::size_t>(options_.particles), [&] {
+    return mrpt::math::TPose2D{
+        at.x + sigma_xy * rng.drawGaussian1D_normalized(),
+        at.y + sigma_xy * rng.drawGaussian1D_normalized(),
+        mrpt::math::wrapToPi(at.phi + sigma_theta * rng.drawGaussian1D_normalized())};
+  });
+  // Still trusted: when the search finds nothing either, the next streak draws over the map.
+  bad_streak_ = 0;
+  searched_ = true;
+  w_slow_ = w_fast_ = 0;
+}
+
 void Localizer::renew(int count) {
   const auto& particles = pdf_->cloud();
   if (count <= 0 || particles.empty())
@@ -259,6 +280,7 @@ const LocalizerState& Localizer::update(const Odometry& odometry,
 
   // The state describes the cloud the observation shaped; particles renewed after it only
   // enter the next update, where the readings weigh them like any other.
+  travelled_since_good_ += std::hypot(odometry.dx, odometry.dy);
   refresh_state(scored);
   if (state_.localized)
     probation_left_ -= std::hypot(odometry.dx, odometry.dy);
@@ -274,7 +296,7 @@ const LocalizerState& Localizer::update(const Odometry& odometry,
     const double share = w_slow_ > 0 ? std::max(0.0, 1.0 - w_fast_ / w_slow_) : 0.0;
     renew(static_cast<int>(std::lround(share * static_cast<double>(pdf_->size()))));
   } else if (scored && options_.renewal == Renewal::Fixed && !state_.localized &&
-             !state_.relocalizing) {
+             !state_.relocalizing && !state_.searching) {
     renew(static_cast<int>(
         std::lround(options_.renewal_fraction * static_cast<double>(pdf_->size()))));
   }
@@ -297,7 +319,7 @@ void Localizer::refresh_state(bool scored) {
   state_.filtered.clear();
   const SonarMcl::UpdateReport& report = pdf_->last_update();
   if (scored) {
-    int kept = 0, matching = 0;
+    int kept = 0, matching = 0, seeing = 0;
     for (std::size_t i = 0; i < report.mounts.size(); ++i) {
       const int mount = report.mounts[i];
       const SonarModel& model = model_->model(mount);
@@ -319,10 +341,14 @@ void Localizer::refresh_state(bool scored) {
           std::abs(r - expected) <= options_.match_sigmas * model.options().sigma(expected);
       ++kept;
       matching += (both_max || near) ? 1 : 0;
+      seeing += both_max ? 0 : 1;
     }
     // What the filter left out is a reading the map does not explain here, but also what an
     // unmapped obstacle in view looks like (LocalizerOptions::filtered_in_match).
     const int filtered = static_cast<int>(state_.filtered.size());
+    // A reading the filter left out saw something the map does not explain: evidence too.
+    state_.evidence =
+        kept + filtered > 0 ? static_cast<double>(seeing + filtered) / (kept + filtered) : 0.0;
     state_.on_probation = probation_left_ > 0;
     const bool count_filtered = options_.filtered_in_match == FilteredInMatch::Always ||
                                 state_.on_probation ||
@@ -340,17 +366,35 @@ void Localizer::refresh_state(bool scored) {
       match_fresh_ = false;
     }
   }
+  const bool was_localized = state_.localized;
   state_.localized = state_.estimate.certainty >= options_.localized_certainty &&
                      state_.estimate.dispersion_xy <= options_.localized_dispersion &&
                      state_.match_smoothed >= options_.localized_match;
+  // In an open hall most readings are at max_range where the estimate expects nothing within
+  // range: the cloud spreads with the motion, and nothing says the pose is wrong. A good pose
+  // then follows the odometry, neither confirmed nor doubted, until the walls come back.
+  const bool no_evidence = scored && state_.evidence < options_.min_evidence;
+  state_.held = no_evidence && trusted_ && was_localized && !state_.localized;
+  state_.localized = state_.localized || state_.held;
   state_.relocalizing = false;
+  state_.searching = false;
   if (state_.localized) {
     trusted_ = true;
     bad_streak_ = 0;
-  } else if (trusted_ && scored && ++bad_streak_ >= options_.relocalize_after) {
-    draw_global();
-    state_.relocalizing = true;
-    ++state_.relocalizations;
+    if (!state_.held) {
+      last_good_ = state_.estimate.pose;
+      travelled_since_good_ = 0;
+      searched_ = false;
+    }
+  } else if (trusted_ && scored && !no_evidence && ++bad_streak_ >= options_.relocalize_after) {
+    if (options_.local_search && last_good_ && !searched_) {
+      draw_search();
+      state_.searching = true;
+    } else {
+      draw_global();
+      state_.relocalizing = true;
+      ++state_.relocalizations;
+    }
   }
 }
 

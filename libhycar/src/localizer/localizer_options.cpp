@@ -206,8 +206,20 @@ const config::SectionSchema<LocalizerOptions>& LocalizerOptions::schema() {
            "weight of the newest update in the smoothed match the status uses (1: no "
            "smoothing)"},
           {"relocalize_after", &O::relocalize_after, "updates", Range::at_least(1),
-           "once localized, this many updates in a row not localized restart global "
-           "localization"},
+           "once localized, this many updates in a row not localized restart localization: "
+           "around the last good pose first (local_search), then over the whole map"},
+          {"min_evidence", &O::min_evidence, "fraction", Range::between(0, 1),
+           "an update in which fewer than this share of the readings see anything (a reading "
+           "at max_range where the estimate expects nothing within range tells nothing: an open "
+           "hall) neither confirms nor doubts a good pose, which then follows the odometry "
+           "until the walls come back (0: every update counts)"},
+          {"local_search",
+           &O::local_search,
+           "",
+           {},
+           "a pose lost after being localized is searched for around the last good pose, in a "
+           "spread that grows with the distance travelled since (the odometry's error), for "
+           "relocalize_after updates before a draw over the whole map"},
           {"filtered_in_match",
            config::enum_member<&O::filtered_in_match>(),
            "",

@@ -41,7 +41,6 @@ TEST_CASE("the paper's robot derives the defaults it was tuned with", "[controll
   const auto& f = fixed.vital;
   CHECK(v.stop_safety_distance == f.stop_safety_distance);
   CHECK(v.stop_sweep_s == f.stop_sweep_s);
-  CHECK(v.stop_sweep_margin == f.stop_sweep_margin);
   CHECK(v.target_speed == f.target_speed);
   CHECK(v.target_slow_distance == f.target_slow_distance);
   CHECK(v.wander_speed == f.wander_speed);
@@ -62,6 +61,10 @@ TEST_CASE("the paper's robot derives the defaults it was tuned with", "[controll
   CHECK(g.stall_s == h.stall_s);
   CHECK(g.progress_m == h.progress_m);
   CHECK(derived.mission.goal_tolerance == fixed.mission.goal_tolerance);
+  CHECK(derived.localizer.certainty_radius == fixed.localizer.certainty_radius);
+  CHECK(derived.localizer.grouped_radius == fixed.localizer.grouped_radius);
+  CHECK(derived.localizer.localized_dispersion == fixed.localizer.localized_dispersion);
+  CHECK(derived.localizer.cluster_radius == fixed.localizer.cluster_radius);
 }
 
 TEST_CASE("a person-sized robot's defaults follow from its size, speed and sensors",
@@ -70,9 +73,10 @@ TEST_CASE("a person-sized robot's defaults follow from its size, speed and senso
   c.derive(robot(0.45, 0.38, 0.5, 3.0));
   const double R = std::hypot(0.45, 0.38) / 2;
   CHECK(c.maps.grid.robot_radius == Approx(R).margin(1e-6));
-  // Braking from 0.25 m/s at 1 m/s^2 (3.1 cm) and a cycle's 2.5 cm, doubled.
-  CHECK(c.vital.stop_safety_distance == Approx(0.1125).margin(1e-6));
+  // Cruise is half its top speed. Braking from it at 1 m/s^2 takes 3.1 cm, and a cycle 2.5 cm:
+  // doubled, 11.25 cm.
   CHECK(c.vital.target_speed == Approx(0.25));
+  CHECK(c.vital.stop_safety_distance == Approx(0.1125).margin(1e-6));
   CHECK(c.functional.lookahead == Approx(0.25));
   CHECK(c.functional.overlay_max_range == Approx(2.4));
   CHECK(c.functional.blocked_ahead == Approx(1.8));
@@ -96,4 +100,12 @@ TEST_CASE("a robot without range sensors has no reach to derive the overlay's fr
   CHECK_THROWS_WITH(
       c.derive(robot(0.45, 0.38, 0.5, 3.0, 0)),
       Catch::Contains("[functional] overlay_max_range") || Catch::Contains("overlay_max_range"));
+}
+
+TEST_CASE("a release distance set below the engage distance the robot derives is refused",
+          "[controller][derived]") {
+  HycarConfig c = config_of("[vital]\navoid_release_distance = 0.2\n");
+  CHECK_THROWS_WITH(c.derive(robot(0.45, 0.38, 0.5, 3.0)),
+                    Catch::Contains("avoid_release_distance") &&
+                        Catch::Contains("smaller than avoid_engage_distance"));
 }

@@ -386,6 +386,7 @@ namespace {
 
 struct Kidnap {
   bool contradicted = false;  // not localized on the first update after the kidnap
+  int searched = -1;          // update after the kidnap that searched around the last good pose
   int relocalized = -1;       // update after the kidnap that restarted global localization
   int recovered = -1;         // first update after the kidnap localized at the new pose
   std::vector<int> localized_while_wrong;
@@ -420,6 +421,8 @@ Kidnap kidnap(const LocalizerOptions& o, std::uint64_t seed) {
       out.contradicted = !s.localized;
     if (s.localized && !correct(s, truth))
       out.localized_while_wrong.push_back(k);
+    if (out.searched < 0 && s.searching)
+      out.searched = k;
     if (out.relocalized < 0 && s.relocalizing)
       out.relocalized = k;
     if (out.recovered < 0 && s.localized && correct(s, truth))
@@ -452,11 +455,15 @@ TEST_CASE("localizer: a kidnapped robot is re-localized", "[localizer]") {
     // The readings contradict the tracked pose at once...
     CHECK(k.contradicted);
     REQUIRE(k.relocalized > 0);
-    // ...so relocalize_after updates in a row not localized should restart global
-    // localization; three more for slack. Observed 10 for every seed; a status that flickers
-    // back to localized at the old pose (as an unsmoothed match did, restarting only at 28 to
-    // 29) fails here.
-    CHECK(k.relocalized <= o.relocalize_after + 3);
+    // ...so relocalize_after updates in a row not localized should search around the last
+    // good pose, and as many again, the search finding nothing there, restart global
+    // localization; three more for slack each. A status that flickers back to localized at the
+    // old pose (as an unsmoothed match did, restarting only at 28 to 29 without the search)
+    // fails here.
+    REQUIRE(k.searched > 0);
+    CHECK(k.searched <= o.relocalize_after + 3);
+    CHECK(k.relocalized > k.searched);
+    CHECK(k.relocalized <= k.searched + o.relocalize_after + 3);
     // Without renewal nothing brings back a pose the cloud has lost: over seeds 1..16, two
     // runs had not found the new pose when the path ended, one of them localized at a wrong
     // pose in the bottom arm. Counted below rather than failed here.
@@ -609,4 +616,75 @@ TEST_CASE("localizer: runs are reproducible from the seed alone", "[localizer]")
       after.push_back(thread_rng.drawUniform32bit());
     CHECK(after == expected);
   }
+}
+
+namespace {
+
+// An 8 x 8 m hall, empty: in its middle, 1 m sonars read nothing in any direction.
+struct Hall {
+  hycar::maps::PolygonMap map = [] {
+    hycar::maps::PolygonWithHoles p;
+    p.outer = mrpt::math::TPolygon2D(
+        std::vector<mrpt::math::TPoint2D>{{0.0, 0.0}, {8.0, 0.0}, {8.0, 8.0}, {0.0, 8.0}});
+    return hycar::maps::PolygonMap({p});
+  }();
+  hycar::maps::GridMap grid = hycar::test::grid_of(map, 0.05, 0.05);
+  RangeSimulator sim{map, hycar::test::sonar_ring()};
+};
+
+struct HallCrossing {
+  int held = 0;            // updates that followed the odometry for want of evidence
+  int restarts = 0;        // searches and global draws
+  double final_error = 0;  // m, at the end, back beside a wall
+  bool localized_at_end = false;
+};
+
+// From beside the south-west corner, 0.5 m from both walls, north-east through the middle of
+// the hall and on to 0.5 m from the north-east corner: about 5 m with no wall within reach.
+HallCrossing cross_hall(double min_evidence, std::uint64_t seed) {
+  static const Hall hall;
+  const TPose2D start{0.5, 0.5, 45 * kDeg};
+  LocalizerOptions o = local_options(start, 500);
+  o.min_evidence = min_evidence;
+  o.cluster_radius = o.certainty_radius = o.grouped_radius = 0.1;
+  o.localized_dispersion = 0.1;
+  Localizer loc(o, SonarModelOptions{}, hall.grid, hycar::test::sonar_ring(), seed);
+  HallCrossing out;
+  TPose2D truth = start;
+  for (const Odometry& od : odometry_of({{.forward = 9.9}}, 0.05)) {
+    truth = compose(truth, od);
+    const LocalizerState& s = loc.update(od, hall.sim.read(truth));
+    out.held += s.held ? 1 : 0;
+    out.restarts += (s.searching || s.relocalizing) ? 1 : 0;
+  }
+  out.final_error = distance_xy(loc.state().estimate.pose, truth);
+  out.localized_at_end = loc.state().localized;
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("localizer: an open hall's empty readings neither confirm nor doubt a good pose",
+          "[localizer]") {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    INFO("seed " << seed);
+    const HallCrossing c = cross_hall(LocalizerOptions{}.min_evidence, seed);
+    // The cloud spreads with the motion where nothing is in reach, and the pose is held...
+    CHECK(c.held > 0);
+    // ...not doubted: no search, no global draw...
+    CHECK(c.restarts == 0);
+    // ...and the walls of the far corner take it back.
+    CHECK(c.localized_at_end);
+    CHECK(c.final_error < 0.1);
+  }
+}
+
+TEST_CASE("localizer: with min_evidence = 0 the open hall's spread cloud is doubted",
+          "[localizer]") {
+  // Every update counts: the spreading cloud fails the localized test in the middle of the
+  // hall, and the pose is searched for and drawn again over the whole hall (seed 3 then ended
+  // localized 7 m from the truth).
+  const HallCrossing c = cross_hall(0.0, 1);
+  CHECK(c.held == 0);
+  CHECK(c.restarts > 0);
 }

@@ -15,7 +15,7 @@ struct RobotScale {
   double radius = 0;        // R: the footprint's circumradius
   double length = 0;        // L: the footprint's length
   double max_speed = 0;     // vmax
-  double cruise = 0;        // v: half of vmax
+  double cruise = 0;        // v: vmax / 2
   double acceleration = 0;  // a: max_acceleration
   double cycle = 0;         // dt: the cycle time
   double range = 0;         // rho: the longest max_range of the range sensors

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "hycar/core/sensor_frame.h"
@@ -45,6 +46,9 @@ struct LocalizerState {
   bool relocalizing = false;  // this update restarted global localization
   bool blocked = false;       // the odometry's motion would have put the cloud off the map
   bool on_probation = false;  // LocalizerOptions::probation_m
+  double evidence = 0;        // share of this update's readings that see something
+  bool held = false;          // too little evidence: the pose followed the odometry
+  bool searching = false;     // this update restarted localization around the last good pose
   int relocalizations = 0;    // so far
   std::vector<FilteredReading> filtered;  // this update's
 };
@@ -83,6 +87,8 @@ class Localizer {
   mrpt::math::TPose2D uniform_free_pose();
   void draw_global();
   void draw_local(const LocalizerOptions::Pose& pose);
+  // Around the last good pose, spread by what the odometry may have erred since.
+  void draw_search();
   void renew(int count);
   void refresh_state(bool scored);
   // One particle-filter update: the motion, the readings' weights, the resampling.
@@ -103,7 +109,10 @@ class Localizer {
   bool match_fresh_ = true;    // no reading scored since the last (re)initialisation
   double probation_left_ = 0;  // m still to travel localized after a global draw
   double w_slow_ = 0, w_fast_ = 0;
-  SonarMcl::Cloud previous_;  // the cloud before this update's motion
+  SonarMcl::Cloud previous_;                      // the cloud before this update's motion
+  std::optional<mrpt::math::TPose2D> last_good_;  // the estimate when last localized on evidence
+  double travelled_since_good_ = 0;               // m of odometry since
+  bool searched_ = false;  // the search around last_good_ was made, and failed so far
 };
 
 }  // namespace hycar::localizer

@@ -73,6 +73,8 @@ struct LocalizerOptions {
   double localized_match = 0.75;
   double match_smoothing = 0.3;
   int relocalize_after = 10;
+  double min_evidence = 0.2;
+  bool local_search = true;
   FilteredInMatch filtered_in_match = FilteredInMatch::WhenMost;
   double filtered_match_share = 0.5;  // with when_most
   double probation_m = 2.0;
