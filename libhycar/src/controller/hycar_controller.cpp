@@ -47,6 +47,13 @@ HycarController::HycarController(const RobotModel& robot, HycarConfig config, st
       maps::Environment::build(config_.map, config_.maps, true));
   map_ = std::make_shared<const deliberative::PlanningMap>(env_);
   auto goals = functional::resolve_goals(*map_, config_.mission, config_.name);
+  // From a known start, a goal behind doorways narrower than the robot is refused at once.
+  if (config_.mission.init == functional::MissionInit::Known &&
+      !config_.localizer.init_pose.empty()) {
+    const auto start = config_.localizer.initial_pose();
+    functional::check_reachable(*map_, {start.x, start.y}, goals, config_.mission,
+                                config_.maps.grid.robot_radius, config_.name);
+  }
   // An option only the map can refute (an initial pose in a wall) still names the configuration.
   try {
     localizer_ =

@@ -20,4 +20,12 @@ std::vector<mrpt::math::TPoint2D> resolve_goals(const deliberative::PlanningMap&
                                                 const MissionOptions& mission,
                                                 const std::string& config_name);
 
+// Refuses, with an InputError at [mission] goals naming the goal, a mission with a goal the robot
+// cannot reach from `start` on the map: every way there is closed to its configuration space
+// ([grid] robot_radius), a doorway narrower than the robot. Better one line before the run
+// than a robot that re-plans until the goal times out.
+void check_reachable(const deliberative::PlanningMap& map, const mrpt::math::TPoint2D& start,
+                     const std::vector<mrpt::math::TPoint2D>& goals, const MissionOptions& mission,
+                     double robot_radius, const std::string& config_name);
+
 }  // namespace hycar::functional
