@@ -68,3 +68,12 @@ foreach(scenario ${fault_scenarios})
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/fault_batch.cmake)
   set_tests_properties(fault-${name} PROPERTIES LABELS faults)
 endforeach()
+
+# The navigation matrix (config/navigation/matrix): robots other than the paper's on real plans
+# of ../shared/floorplans at derived defaults, one seed per cell against its [expect]. Skipped
+# (77) when the corpus is not beside the clone.
+add_test(NAME navigation-matrix
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tools/navigation-matrix.sh 1 2
+                 ${CMAKE_CURRENT_BINARY_DIR}/matrix-runs)
+set_tests_properties(navigation-matrix PROPERTIES SKIP_RETURN_CODE 77 LABELS navigation
+                     ENVIRONMENT HYCAR=$<TARGET_FILE:hycar_app>)
