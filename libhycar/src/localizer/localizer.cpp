@@ -278,9 +278,9 @@ const LocalizerState& Localizer::update(const Odometry& odometry,
   const SonarMcl::UpdateReport& report = pdf_->last_update();
   const bool scored = !report.mounts.empty();
 
+  travelled_since_good_ += std::hypot(odometry.dx, odometry.dy);
   // The state describes the cloud the observation shaped; particles renewed after it only
   // enter the next update, where the readings weigh them like any other.
-  travelled_since_good_ += std::hypot(odometry.dx, odometry.dy);
   refresh_state(scored);
   if (state_.localized)
     probation_left_ -= std::hypot(odometry.dx, odometry.dy);
