@@ -45,7 +45,7 @@ bool met_nothing(const SonarObservation& r, const MapUpdater::Options& o) {
 }  // namespace
 
 MapUpdater::MapUpdater(const maps::GridMap& grid, const Options& options)
-    : grid_(grid), options_(options), overlay_(grid), cells_(grid.cell_count()) {
+    : grid_(grid), options_(options), overlay_(grid), cells_(grid.width(), grid.height()) {
   validate(options_);
 }
 
@@ -74,7 +74,7 @@ std::shared_ptr<const deliberative::ObstacleOverlay> MapUpdater::snapshot() {
 double MapUpdater::log_odds(int cx, int cy) const {
   if (!grid_.inside(cx, cy))
     return 0;
-  Cell cell = cells_[grid_.index(cx, cy)];
+  Cell cell = cells_.get(cx, cy);
   decay(cell);
   return cell.log_odds;
 }
@@ -140,7 +140,7 @@ void MapUpdater::hit_arc(const mrpt::math::TPose2D& pose, const SonarObservation
 
 MapUpdater::Cell* MapUpdater::evidence_cell(int cx, int cy) {
   // Walls and the outside hold no evidence: the map already says what they are.
-  return grid_.is_free(cx, cy) ? &cells_[grid_.index(cx, cy)] : nullptr;
+  return grid_.is_free(cx, cy) ? &cells_.at(cx, cy) : nullptr;
 }
 
 void MapUpdater::touch(Cell& cell, std::size_t index) {
@@ -165,7 +165,7 @@ void MapUpdater::decay(Cell& cell) const {
 // decay: only they can cross a threshold without a reading (decay never raises evidence).
 void MapUpdater::settle() {
   for (const std::uint32_t i : obstacles_) {
-    Cell& cell = cells_[i];
+    Cell& cell = cells_.at(i);
     if (cell.touched == update_)
       continue;
     decay(cell);
@@ -173,7 +173,7 @@ void MapUpdater::settle() {
       set_obstacle(i, false);
   }
   for (const std::uint32_t i : touched_) {
-    const double l = cells_[i].log_odds;
+    const double l = cells_.at(i).log_odds;
     if (overlay_.is_obstacle(i) && l < options_.leave) {
       set_obstacle(i, false);
     } else if (!overlay_.is_obstacle(i) && l >= options_.enter) {
@@ -188,13 +188,14 @@ void MapUpdater::settle() {
 void MapUpdater::hold_obstacles() {
   for (const std::uint32_t i : obstacles_) {
     // Brought up to date at the old rate first: holding changes only what comes after.
-    decay(cells_[i]);
-    cells_[i].held = true;
+    Cell& cell = cells_.at(i);
+    decay(cell);
+    cell.held = true;
   }
 }
 
 void MapUpdater::forget() {
-  std::fill(cells_.begin(), cells_.end(), Cell{});
+  cells_.clear();
   overlay_.clear();
   obstacles_.clear();
   touched_.clear();
@@ -202,7 +203,7 @@ void MapUpdater::forget() {
 
 void MapUpdater::set_obstacle(std::size_t index, bool obstacle) {
   if (!obstacle)
-    cells_[index].held = false;
+    cells_.at(index).held = false;
   const int w = grid_.width();
   const int cx = static_cast<int>(index % w), cy = static_cast<int>(index / w);
   if (obstacle)

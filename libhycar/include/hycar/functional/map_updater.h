@@ -7,6 +7,7 @@
 #include "hycar/deliberative/obstacle_overlay.h"
 #include "hycar/functional/cone_raster.h"
 #include "hycar/functional/map_update_input.h"
+#include "hycar/functional/sparse_cells.h"
 
 namespace hycar::maps {
 class GridMap;
@@ -34,7 +35,7 @@ namespace hycar::functional {
 // Cost: per update, the cells of each cone up to the range used (a scanline over the cone, see
 // for_each_cell) and the overlay's current obstacles; decay
 // is applied lazily to the cells an update touches, so cells out of sight cost nothing. 24 bytes
-// per map cell.
+// per cell of the 64 x 64 tiles a cone has reached, nothing elsewhere.
 class MapUpdater {
  public:
   struct Options {
@@ -139,7 +140,7 @@ class MapUpdater {
   Options options_;
   deliberative::ObstacleOverlay overlay_;
   std::shared_ptr<const deliberative::ObstacleOverlay> snapshot_;
-  std::vector<Cell> cells_;
+  SparseCells<Cell> cells_;               // evidence where a cone has reached
   std::vector<std::uint32_t> touched_;    // this update's cells, each once
   std::vector<std::uint32_t> obstacles_;  // the overlay's cells
   std::uint32_t update_ = 0;
