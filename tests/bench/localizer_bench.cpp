@@ -72,7 +72,7 @@ TEST_CASE("expected sonar ranges: table against MRPT's sonarSimulator", "[bench]
     double sum = 0;
     for (const auto& p : poses) {
       for (int i = 0; i < kSonars; ++i)
-        sum += table.expected(p.x, p.y, p.phi + 2 * kPi * i / kSonars);
+        sum += table->expected(p.x, p.y, p.phi + 2 * kPi * i / kSonars);
     }
     return sum;
   };
@@ -120,7 +120,7 @@ TEST_CASE("expected sonar ranges: table against MRPT's sonarSimulator", "[bench]
   for (const auto& p : poses) {
     for (int i = 0; i < kSonars; ++i) {
       const double heading = p.phi + 2 * kPi * i / kSonars;
-      const double t = table.expected(p.x, p.y, heading);
+      const double t = table->expected(p.x, p.y, heading);
       const double m = mrpt_cone(p, heading);
       const bool t_max = t >= 0.999, m_max = m >= 0.999;
       both_max += t_max && m_max;
@@ -144,7 +144,7 @@ TEST_CASE("expected sonar ranges: table against MRPT's sonarSimulator", "[bench]
       "table: build %.2f s, %.1f MiB, stride %d; 1000 poses x 16 sonars: %.3f ms\n"
       "MRPT sonarSimulator, same poses and cones: %.3f ms -> table %.0fx faster\n"
       "mean expected range: table %.4f m, MRPT %.4f m\n",
-      build_s, table.bytes() / 1048576.0, table.stride(), table_s * 1e3, mrpt_s * 1e3,
+      build_s, table->bytes() / 1048576.0, table->stride(), table_s * 1e3, mrpt_s * 1e3,
       mrpt_s / table_s, t_sum / 20 / 16000, m_sum / 3 / 16000);
   BENCHMARK("table, 1000 poses x 16 sonars") {
     return table_pass();

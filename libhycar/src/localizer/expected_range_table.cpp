@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <future>
 #include <istream>
 #include <limits>
@@ -22,7 +23,6 @@
 namespace hycar::localizer {
 namespace {
 
-constexpr std::uint32_t kNoSlot = 0xffffffffu;  // ExpectedRangeTable's own marker
 constexpr double kTwoPi = 2 * std::numbers::pi;
 // Farthest a point of a cell lies from its centre, in cells.
 constexpr double kHalfDiagonal = std::numbers::sqrt2 / 2;
@@ -82,14 +82,6 @@ RayFan make_fan(double aperture, double max_range, double resolution, int headin
   return fan;
 }
 
-struct Layout {
-  int stride = 1;
-  int samples_x = 0;
-  int samples_y = 0;
-  std::size_t free_samples = 0;
-  std::size_t bytes = 0;
-};
-
 std::size_t bit_words(const maps::GridMap& grid) {
   return (grid.cell_count() + 63) / 64;
 }
@@ -107,18 +99,43 @@ std::vector<std::uint64_t> free_bits_of(const maps::GridMap& grid) {
   return bits;
 }
 
+constexpr int kTile = ExpectedRangeTable::kTile;
+
+std::size_t tile_values(int headings) {
+  return static_cast<std::size_t>(kTile) * kTile * static_cast<std::size_t>(headings);
+}
+
+// How a stride lays the samples out: their count, the tiles they fall in, and which tiles hold
+// a free sample (the only ones ever filled).
+struct Layout {
+  int stride = 1;
+  int samples_x = 0;
+  int samples_y = 0;
+  int tiles_x = 0;
+  int tiles_y = 0;
+  std::vector<std::uint8_t> tile_has_free;
+  std::size_t free_tiles = 0;
+  std::size_t bytes = 0;  // the whole table's
+};
+
 Layout layout_for(const maps::GridMap& grid, int stride, int headings) {
   Layout l;
   l.stride = stride;
   l.samples_x = (grid.width() + stride - 1) / stride;
   l.samples_y = (grid.height() + stride - 1) / stride;
+  l.tiles_x = (l.samples_x + kTile - 1) / kTile;
+  l.tiles_y = (l.samples_y + kTile - 1) / kTile;
+  l.tile_has_free.assign(static_cast<std::size_t>(l.tiles_x) * l.tiles_y, 0);
   for (int sy = 0; sy < l.samples_y; ++sy) {
-    for (int sx = 0; sx < l.samples_x; ++sx)
-      l.free_samples += grid.is_free(sx * stride, sy * stride) ? 1 : 0;
+    for (int sx = 0; sx < l.samples_x; ++sx) {
+      if (grid.is_free(sx * stride, sy * stride))
+        l.tile_has_free[static_cast<std::size_t>(sy / kTile) * l.tiles_x + sx / kTile] = 1;
+    }
   }
-  const std::size_t samples = static_cast<std::size_t>(l.samples_x) * l.samples_y;
-  l.bytes = l.free_samples * static_cast<std::size_t>(headings) * sizeof(std::uint16_t) +
-            samples * sizeof(std::uint32_t) + bit_words(grid) * sizeof(std::uint64_t);
+  l.free_tiles = static_cast<std::size_t>(
+      std::count(l.tile_has_free.begin(), l.tile_has_free.end(), std::uint8_t{1}));
+  l.bytes = l.free_tiles * tile_values(headings) * sizeof(std::uint16_t) +
+            l.tile_has_free.size() * sizeof(void*) + bit_words(grid) * sizeof(std::uint64_t);
   return l;
 }
 
@@ -126,7 +143,7 @@ Layout choose_layout(const maps::GridMap& grid, int headings, std::size_t max_by
   Layout l;
   for (int stride = 1; stride <= ExpectedRangeTable::kMaxStride; ++stride) {
     l = layout_for(grid, stride, headings);
-    if (l.bytes <= max_bytes && l.free_samples < kNoSlot)
+    if (l.bytes <= max_bytes)
       return l;
   }
   std::ostringstream msg;
@@ -138,79 +155,221 @@ Layout choose_layout(const maps::GridMap& grid, int headings, std::size_t max_by
 
 }  // namespace
 
-ExpectedRangeTable ExpectedRangeTable::build(const maps::GridMap& grid, double aperture,
-                                             double max_range, int headings,
-                                             std::size_t max_bytes) {
-  check_parameters(aperture, max_range, headings);
-  const Layout layout = choose_layout(grid, headings, max_bytes);
+struct ExpectedRangeTable::Filler {
+  DistanceField field;
+  RayFan fan;
+  double limit;     // max_range in cells
+  double to_units;  // stored units per cell
 
-  ExpectedRangeTable table;
-  table.width_ = grid.width();
-  table.height_ = grid.height();
-  table.resolution_ = grid.resolution();
-  table.inv_resolution_ = 1.0 / grid.resolution();
-  table.unit_ = max_range / 65535.0;
-  table.x_min_ = grid.x_min();
-  table.y_min_ = grid.y_min();
-  table.aperture_ = aperture;
-  table.max_range_ = max_range;
-  table.headings_ = headings;
-  table.max_bytes_ = max_bytes;
-  table.stride_ = layout.stride;
-  table.samples_x_ = layout.samples_x;
-  table.samples_y_ = layout.samples_y;
-
-  table.free_bits_ = free_bits_of(grid);
-
-  std::vector<cv::Point> samples;
-  samples.reserve(layout.free_samples);
-  table.slots_.assign(static_cast<std::size_t>(layout.samples_x) * layout.samples_y, kNoSlot);
-  for (int sy = 0; sy < layout.samples_y; ++sy) {
-    for (int sx = 0; sx < layout.samples_x; ++sx) {
-      if (grid.is_free(sx * layout.stride, sy * layout.stride)) {
-        table.slots_[static_cast<std::size_t>(sy) * layout.samples_x + sx] =
-            static_cast<std::uint32_t>(samples.size());
-        samples.emplace_back(sx * layout.stride, sy * layout.stride);
-      }
+  // One sample's ranges for every heading, from its cell (cx, cy).
+  void fill(int cx, int cy, std::uint16_t* out, std::vector<double>& ray) const {
+    // Padded coordinates of the cell centre.
+    const double ox = cx + 1.5, oy = cy + 1.5;
+    // Open space all round: every ray runs to the limit, which the row already says.
+    if (field.clearance(cx + 1, cy + 1) - kHalfDiagonal >= limit)
+      return;
+    ray.resize(fan.dx.size());
+    for (std::size_t j = 0; j < ray.size(); ++j)
+      ray[j] = field.march(ox, oy, fan.dx[j], fan.dy[j], limit);
+    for (std::size_t k = 0; k < fan.cone.size(); ++k) {
+      double nearest = limit;
+      for (const int j : fan.cone[k])
+        nearest = std::min(nearest, ray[j]);
+      out[k] = static_cast<std::uint16_t>(std::lround(nearest * to_units));
     }
   }
+};
 
-  const RayFan fan = make_fan(aperture, max_range, grid.resolution(), headings);
-  const DistanceField field(grid);
-  const double limit = max_range / grid.resolution();
-  const double to_units = 65535.0 / limit;
-  table.ranges_.assign(samples.size() * static_cast<std::size_t>(headings), 65535);
+std::unique_ptr<ExpectedRangeTable> ExpectedRangeTable::on_demand(
+    const maps::GridMap& grid, double aperture, double max_range, int headings,
+    std::size_t max_bytes, const std::filesystem::path& cache_dir) {
+  check_parameters(aperture, max_range, headings);
+  const Layout layout = choose_layout(grid, headings, max_bytes);
+  std::unique_ptr<ExpectedRangeTable> table(new ExpectedRangeTable());
+  ExpectedRangeTable& t = *table;
+  t.width_ = grid.width();
+  t.height_ = grid.height();
+  t.resolution_ = grid.resolution();
+  t.inv_resolution_ = 1.0 / grid.resolution();
+  t.unit_ = max_range / 65535.0;
+  t.x_min_ = grid.x_min();
+  t.y_min_ = grid.y_min();
+  t.aperture_ = aperture;
+  t.max_range_ = max_range;
+  t.headings_ = headings;
+  t.max_bytes_ = max_bytes;
+  t.stride_ = layout.stride;
+  t.samples_x_ = layout.samples_x;
+  t.samples_y_ = layout.samples_y;
+  t.tiles_x_ = layout.tiles_x;
+  t.tiles_y_ = layout.tiles_y;
+  t.free_bits_ = free_bits_of(grid);
+  t.tiles_ = std::make_unique<std::atomic<std::uint16_t*>[]>(layout.tile_has_free.size());
+  t.needed_ = layout.free_tiles;
+  if (!cache_dir.empty()) {
+    t.cache_dir_ = cache_dir;
+    t.cache_file_ = TableCache(cache_dir).file_for(grid, aperture, max_range, headings, max_bytes);
+  }
+  if (t.needed_ > 0) {
+    const double limit = max_range / grid.resolution();
+    t.filler_ = std::make_shared<const Filler>(
+        Filler{.field = DistanceField(grid),
+               .fan = make_fan(aperture, max_range, grid.resolution(), headings),
+               .limit = limit,
+               .to_units = 65535.0 / limit});
+  }
+  return table;
+}
 
-  const auto fill = [&](const cv::Range& r) {
-    std::vector<double> ray(fan.dx.size());
-    for (int s = r.start; s < r.end; ++s) {
-      // Padded coordinates of the sample's cell centre.
-      const double ox = samples[s].x + 1.5;
-      const double oy = samples[s].y + 1.5;
-      std::uint16_t* out = table.ranges_.data() + static_cast<std::size_t>(s) * headings;
-      // Open space all round: every ray runs to the limit, the table already says so.
-      if (field.clearance(samples[s].x + 1, samples[s].y + 1) - kHalfDiagonal >= limit)
-        continue;
-      for (std::size_t j = 0; j < ray.size(); ++j)
-        ray[j] = field.march(ox, oy, fan.dx[j], fan.dy[j], limit);
-      for (int k = 0; k < headings; ++k) {
-        double nearest = limit;
-        for (const int j : fan.cone[k])
-          nearest = std::min(nearest, ray[j]);
-        out[k] = static_cast<std::uint16_t>(std::lround(nearest * to_units));
-      }
+std::unique_ptr<ExpectedRangeTable> ExpectedRangeTable::build(const maps::GridMap& grid,
+                                                              double aperture, double max_range,
+                                                              int headings, std::size_t max_bytes) {
+  auto table = on_demand(grid, aperture, max_range, headings, max_bytes);
+  table->fill_all();
+  return table;
+}
+
+ExpectedRangeTable::~ExpectedRangeTable() {
+  if (!tiles_)
+    return;
+  for (std::size_t t = 0; t < static_cast<std::size_t>(tiles_x_) * tiles_y_; ++t)
+    delete[] tiles_[t].load(std::memory_order_relaxed);
+}
+
+bool ExpectedRangeTable::tile_has_free_sample(int tx, int ty) const {
+  for (int sy = ty * kTile; sy < std::min(samples_y_, (ty + 1) * kTile); ++sy) {
+    for (int sx = tx * kTile; sx < std::min(samples_x_, (tx + 1) * kTile); ++sx) {
+      if (sample_free(sx, sy))
+        return true;
     }
+  }
+  return false;
+}
+
+std::unique_ptr<std::uint16_t[]> ExpectedRangeTable::make_tile(const Filler& filler,
+                                                               std::size_t t) const {
+  const std::size_t row = static_cast<std::size_t>(headings_);
+  auto tile = std::make_unique_for_overwrite<std::uint16_t[]>(tile_values(headings_));
+  std::fill_n(tile.get(), tile_values(headings_), std::uint16_t{65535});
+  const int tx = static_cast<int>(t % tiles_x_), ty = static_cast<int>(t / tiles_x_);
+  std::vector<double> ray;
+  for (int sy = ty * kTile; sy < std::min(samples_y_, (ty + 1) * kTile); ++sy) {
+    for (int sx = tx * kTile; sx < std::min(samples_x_, (tx + 1) * kTile); ++sx) {
+      if (sample_free(sx, sy))
+        filler.fill(sx * stride_, sy * stride_,
+                    tile.get() + (static_cast<std::size_t>(sy % kTile) * kTile + sx % kTile) * row,
+                    ray);
+    }
+  }
+  return tile;
+}
+
+std::shared_ptr<const ExpectedRangeTable::Filler> ExpectedRangeTable::filler() const {
+  std::lock_guard lock(fill_mutex_);
+  return filler_;
+}
+
+std::uint16_t* ExpectedRangeTable::publish(std::size_t t,
+                                           std::unique_ptr<std::uint16_t[]> tile) const {
+  if (publish_loaded(t, std::move(tile)) && !cache_dir_.empty())
+    TableCache(cache_dir_).store(*this, cache_file_);
+  return tiles_[t].load(std::memory_order_acquire);
+}
+
+bool ExpectedRangeTable::publish_loaded(std::size_t t,
+                                        std::unique_ptr<std::uint16_t[]> tile) const {
+  std::lock_guard lock(fill_mutex_);
+  if (tiles_[t].load(std::memory_order_relaxed))
+    return false;
+  tiles_[t].store(tile.release(), std::memory_order_release);
+  const bool completed = filled_.fetch_add(1, std::memory_order_acq_rel) + 1 == needed_;
+  if (completed)
+    filler_.reset();  // no tile is missing: the distance field's memory goes back
+  return completed;
+}
+
+const std::uint16_t* ExpectedRangeTable::fill_tile(std::size_t t) const {
+  // A tile with no free sample is never asked for: every lookup tests the cell first, and a
+  // strided one looks only at free samples.
+  const std::shared_ptr<const Filler> f = filler();
+  if (!f)
+    return tiles_[t].load(std::memory_order_acquire);
+  return publish(t, make_tile(*f, t));
+}
+
+void ExpectedRangeTable::fill_tiles(const std::vector<std::size_t>& missing) const {
+  const std::shared_ptr<const Filler> f = filler();
+  if (missing.empty() || !f)
+    return;
+  std::vector<std::unique_ptr<std::uint16_t[]>> made(missing.size());
+  const auto fill = [&](const cv::Range& r) {
+    for (int i = r.start; i < r.end; ++i)
+      made[i] = make_tile(*f, missing[i]);
   };
-  const cv::Range all(0, static_cast<int>(samples.size()));
+  const cv::Range all(0, static_cast<int>(missing.size()));
 #if defined(__SANITIZE_THREAD__)
-  // OpenCV's TBB pool hands the rows out and joins through atomics and futexes an uninstrumented
-  // library does not show ThreadSanitizer, which then reports every row written as a race. An
-  // instrumented build fills the table on the calling thread: same table, a few times slower.
+  // OpenCV's TBB pool hands the tiles out and joins through atomics and futexes an
+  // uninstrumented library does not show ThreadSanitizer, which then reports every tile written
+  // as a race. An instrumented build fills them on the calling thread: same tiles, slower.
   fill(all);
 #else
   cv::parallel_for_(all, fill);
 #endif
-  return table;
+  for (std::size_t i = 0; i < missing.size(); ++i)
+    publish(missing[i], std::move(made[i]));
+}
+
+void ExpectedRangeTable::fill_all() const {
+  if (complete())
+    return;
+  if (!cache_file_.empty()) {
+    std::ifstream in(cache_file_, std::ios::binary);
+    if (in && load_tiles(in))
+      return;
+  }
+  std::vector<std::size_t> missing;
+  for (int ty = 0; ty < tiles_y_; ++ty) {
+    for (int tx = 0; tx < tiles_x_; ++tx) {
+      const std::size_t t = static_cast<std::size_t>(ty) * tiles_x_ + tx;
+      if (!tiles_[t].load(std::memory_order_acquire) && tile_has_free_sample(tx, ty))
+        missing.push_back(t);
+    }
+  }
+  fill_tiles(missing);
+}
+
+void ExpectedRangeTable::prepare(const std::vector<mrpt::math::TPoint2D>& points,
+                                 double reach) const {
+  if (complete())
+    return;
+  // A strided lookup may answer from a sample up to two strides off its cell.
+  const double margin = reach * inv_resolution_ + 2.0 * stride_;
+  const double tile_cells = static_cast<double>(kTile) * stride_;
+  std::vector<std::uint8_t> wanted(static_cast<std::size_t>(tiles_x_) * tiles_y_, 0);
+  for (const mrpt::math::TPoint2D& p : points) {
+    const double fx = (p.x - x_min_) * inv_resolution_, fy = (p.y - y_min_) * inv_resolution_;
+    if (!std::isfinite(fx) || !std::isfinite(fy))
+      continue;
+    const int tx0 =
+        std::clamp(static_cast<int>(std::floor((fx - margin) / tile_cells)), 0, tiles_x_ - 1);
+    const int tx1 =
+        std::clamp(static_cast<int>(std::floor((fx + margin) / tile_cells)), 0, tiles_x_ - 1);
+    const int ty0 =
+        std::clamp(static_cast<int>(std::floor((fy - margin) / tile_cells)), 0, tiles_y_ - 1);
+    const int ty1 =
+        std::clamp(static_cast<int>(std::floor((fy + margin) / tile_cells)), 0, tiles_y_ - 1);
+    for (int ty = ty0; ty <= ty1; ++ty) {
+      for (int tx = tx0; tx <= tx1; ++tx)
+        wanted[static_cast<std::size_t>(ty) * tiles_x_ + tx] = 1;
+    }
+  }
+  std::vector<std::size_t> missing;
+  for (std::size_t t = 0; t < wanted.size(); ++t) {
+    if (wanted[t] && !tiles_[t].load(std::memory_order_acquire) &&
+        tile_has_free_sample(static_cast<int>(t % tiles_x_), static_cast<int>(t / tiles_x_)))
+      missing.push_back(t);
+  }
+  fill_tiles(missing);
 }
 
 namespace {
@@ -245,8 +404,8 @@ std::shared_ptr<const ExpectedRangeTable> ExpectedRangeTable::shared(
   using Table = std::shared_ptr<const ExpectedRangeTable>;
   constexpr std::size_t kKept = 4;
   static std::mutex mutex;
-  // A table being built is kept too, as the future of its result: the runs of a batch start
-  // together, and each would otherwise build the same table on the same cores.
+  // A table being made is kept too, as the future of its result: the runs of a batch start
+  // together, and each would otherwise make the same table.
   static std::vector<std::pair<TableKey, std::shared_future<Table>>> kept;
   const TableKey key = key_of(grid, aperture, max_range, headings, max_bytes);
   std::promise<Table> promise;
@@ -264,19 +423,7 @@ std::shared_ptr<const ExpectedRangeTable> ExpectedRangeTable::shared(
     kept.emplace_back(key, promise.get_future().share());
   }
   try {
-    Table table;
-    if (!cache_dir.empty()) {
-      const TableCache cache(cache_dir);
-      table = cache.load(grid, aperture, max_range, headings, max_bytes);
-      if (!table) {
-        table = std::make_shared<const ExpectedRangeTable>(
-            build(grid, aperture, max_range, headings, max_bytes));
-        cache.store(*table, grid);
-      }
-    } else {
-      table = std::make_shared<const ExpectedRangeTable>(
-          build(grid, aperture, max_range, headings, max_bytes));
-    }
+    const Table table = on_demand(grid, aperture, max_range, headings, max_bytes, cache_dir);
     promise.set_value(table);
     return table;
   } catch (...) {
@@ -292,33 +439,43 @@ std::shared_ptr<const ExpectedRangeTable> ExpectedRangeTable::shared(
 
 namespace {
 
-// The file format: this header, then free_bits_, slots_ and ranges_ as stored in memory.
+// The file format: this header, free_bits_, one byte per tile (1: filled), then the filled
+// tiles' ranges in tile order.
 struct FileHeader {
-  char magic[8] = {'H', 'Y', 'C', 'E', 'R', 'T', '0', '1'};  // the last two: format version
+  char magic[8] = {'H', 'Y', 'C', 'E', 'R', 'T', '0', '2'};  // the last two: format version
   std::uint32_t byte_order = 0x01020304;
   std::int32_t width, height, headings, stride, samples_x, samples_y;
   double resolution, x_min, y_min, aperture, max_range;
-  std::uint64_t max_bytes, free_words, slots, ranges;
+  std::uint64_t max_bytes, free_words, tiles, filled;
   std::uint64_t ranges_hash;  // of the range data, which nothing else checks
 };
 
 template <class T>
-void write_vector(std::ostream& out, const std::vector<T>& v) {
-  out.write(reinterpret_cast<const char*>(v.data()),
-            static_cast<std::streamsize>(v.size() * sizeof(T)));
+void write_array(std::ostream& out, const T* data, std::size_t count) {
+  out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(count * sizeof(T)));
 }
 
 template <class T>
-bool read_vector(std::istream& in, std::vector<T>& v, std::uint64_t count) {
-  v.resize(count);
+bool read_array(std::istream& in, T* data, std::size_t count) {
   const auto bytes = static_cast<std::streamsize>(count * sizeof(T));
-  in.read(reinterpret_cast<char*>(v.data()), bytes);
+  in.read(reinterpret_cast<char*>(data), bytes);
   return in.gcount() == bytes;
 }
 
 }  // namespace
 
 void ExpectedRangeTable::write(std::ostream& out) const {
+  fill_all();
+  const std::size_t tiles = static_cast<std::size_t>(tiles_x_) * tiles_y_;
+  const std::size_t values = tile_values(headings_);
+  std::vector<std::uint8_t> filled(tiles, 0);
+  std::uint64_t hash = TableCache::kDigestStart;
+  for (std::size_t t = 0; t < tiles; ++t) {
+    if (const std::uint16_t* tile = tiles_[t].load(std::memory_order_acquire)) {
+      filled[t] = 1;
+      hash = TableCache::digest(tile, values * sizeof(std::uint16_t), hash);
+    }
+  }
   const FileHeader h{
       .width = width_,
       .height = height_,
@@ -333,122 +490,108 @@ void ExpectedRangeTable::write(std::ostream& out) const {
       .max_range = max_range_,
       .max_bytes = max_bytes_,
       .free_words = free_bits_.size(),
-      .slots = slots_.size(),
-      .ranges = ranges_.size(),
-      .ranges_hash = TableCache::digest(ranges_.data(), ranges_.size() * sizeof(std::uint16_t)),
+      .tiles = tiles,
+      .filled = needed_,
+      .ranges_hash = hash,
   };
   out.write(reinterpret_cast<const char*>(&h), sizeof h);
-  write_vector(out, free_bits_);
-  write_vector(out, slots_);
-  write_vector(out, ranges_);
+  write_array(out, free_bits_.data(), free_bits_.size());
+  write_array(out, filled.data(), filled.size());
+  for (std::size_t t = 0; t < tiles; ++t) {
+    if (filled[t])
+      write_array(out, tiles_[t].load(std::memory_order_acquire), values);
+  }
 }
 
-std::shared_ptr<const ExpectedRangeTable> ExpectedRangeTable::read(std::istream& in,
-                                                                   const maps::GridMap& grid,
-                                                                   double aperture,
-                                                                   double max_range, int headings,
-                                                                   std::size_t max_bytes) {
+std::unique_ptr<ExpectedRangeTable> ExpectedRangeTable::read(std::istream& in,
+                                                             const maps::GridMap& grid,
+                                                             double aperture, double max_range,
+                                                             int headings, std::size_t max_bytes) {
+  std::unique_ptr<ExpectedRangeTable> table;
+  try {
+    table = on_demand(grid, aperture, max_range, headings, max_bytes);
+  } catch (const InputError&) {
+    return nullptr;
+  }
+  return table->load_tiles(in) ? std::move(table) : nullptr;
+}
+
+bool ExpectedRangeTable::load_tiles(std::istream& in) const {
   const FileHeader ours{};
   FileHeader h{};
   in.read(reinterpret_cast<char*>(&h), sizeof h);
   if (in.gcount() != sizeof h || std::memcmp(h.magic, ours.magic, sizeof h.magic) != 0 ||
       h.byte_order != ours.byte_order)
-    return nullptr;
-  // Built for this grid and these parameters, and so with the stride a build would choose:
-  // checked before any size from the file is trusted for an allocation.
-  if (h.width != grid.width() || h.height != grid.height() || h.resolution != grid.resolution() ||
-      h.x_min != grid.x_min() || h.y_min != grid.y_min() || h.aperture != aperture ||
-      h.max_range != max_range || h.headings != headings || h.max_bytes != max_bytes)
-    return nullptr;
-  Layout layout;
-  try {
-    layout = choose_layout(grid, headings, max_bytes);
-  } catch (const InputError&) {
-    return nullptr;
+    return false;
+  // Made from this grid with these parameters, and so with this layout: checked before any
+  // size from the file is trusted for an allocation.
+  const std::size_t tiles = static_cast<std::size_t>(tiles_x_) * tiles_y_;
+  if (h.width != width_ || h.height != height_ || h.resolution != resolution_ ||
+      h.x_min != x_min_ || h.y_min != y_min_ || h.aperture != aperture_ ||
+      h.max_range != max_range_ || h.headings != headings_ || h.max_bytes != max_bytes_ ||
+      h.stride != stride_ || h.samples_x != samples_x_ || h.samples_y != samples_y_ ||
+      h.free_words != free_bits_.size() || h.tiles != tiles || h.filled != needed_)
+    return false;
+  std::vector<std::uint64_t> bits(free_bits_.size());
+  std::vector<std::uint8_t> filled(tiles);
+  if (!read_array(in, bits.data(), bits.size()) || bits != free_bits_ ||
+      !read_array(in, filled.data(), filled.size()))
+    return false;
+  // Exactly the tiles with a free sample, as a whole table has them.
+  for (std::size_t i = 0; i < tiles; ++i) {
+    const bool wanted =
+        tile_has_free_sample(static_cast<int>(i % tiles_x_), static_cast<int>(i / tiles_x_));
+    if (filled[i] != (wanted ? 1 : 0))
+      return false;
   }
-  if (h.stride != layout.stride || h.samples_x != layout.samples_x ||
-      h.samples_y != layout.samples_y || h.free_words != bit_words(grid) ||
-      h.slots != static_cast<std::uint64_t>(layout.samples_x) * layout.samples_y ||
-      h.ranges != layout.free_samples * static_cast<std::uint64_t>(headings))
-    return nullptr;
-
-  auto table = std::make_shared<ExpectedRangeTable>();
-  if (!read_vector(in, table->free_bits_, h.free_words) ||
-      !read_vector(in, table->slots_, h.slots) || !read_vector(in, table->ranges_, h.ranges))
-    return nullptr;
-  if (table->free_bits_ != free_bits_of(grid) ||
-      TableCache::digest(table->ranges_.data(), table->ranges_.size() * sizeof(std::uint16_t)) !=
-          h.ranges_hash)
-    return nullptr;
-  // Every free sample has its own row, in scan order, as build assigns them.
-  std::uint32_t next = 0;
-  for (int sy = 0; sy < layout.samples_y; ++sy) {
-    for (int sx = 0; sx < layout.samples_x; ++sx) {
-      const std::uint32_t slot =
-          table->slots_[static_cast<std::size_t>(sy) * layout.samples_x + sx];
-      const bool free = grid.is_free(sx * layout.stride, sy * layout.stride);
-      if (slot != (free ? next : kNoSlot))
-        return nullptr;
-      next += free ? 1 : 0;
-    }
+  const std::size_t values = tile_values(headings_);
+  std::uint64_t hash = TableCache::kDigestStart;
+  std::vector<std::unique_ptr<std::uint16_t[]>> read_tiles(tiles);
+  for (std::size_t i = 0; i < tiles; ++i) {
+    if (!filled[i])
+      continue;
+    read_tiles[i] = std::make_unique_for_overwrite<std::uint16_t[]>(values);
+    if (!read_array(in, read_tiles[i].get(), values))
+      return false;
+    hash = TableCache::digest(read_tiles[i].get(), values * sizeof(std::uint16_t), hash);
   }
-  table->width_ = h.width;
-  table->height_ = h.height;
-  table->resolution_ = h.resolution;
-  table->inv_resolution_ = 1.0 / h.resolution;
-  table->unit_ = h.max_range / 65535.0;
-  table->x_min_ = h.x_min;
-  table->y_min_ = h.y_min;
-  table->aperture_ = h.aperture;
-  table->max_range_ = h.max_range;
-  table->headings_ = h.headings;
-  table->max_bytes_ = h.max_bytes;
-  table->stride_ = h.stride;
-  table->samples_x_ = h.samples_x;
-  table->samples_y_ = h.samples_y;
-  return table;
-}
-
-bool ExpectedRangeTable::cell_free(int cx, int cy) const {
-  const std::size_t i = static_cast<std::size_t>(cy) * width_ + cx;
-  return (free_bits_[i / 64] >> (i % 64)) & 1;
-}
-
-// The free sample nearest to the cell, among the samples of the surrounding blocks; -1 when all
-// of them are occupied (a passage narrower than the stride).
-long ExpectedRangeTable::nearest_slot(int cx, int cy) const {
-  if (stride_ == 1)
-    return slots_[static_cast<std::size_t>(cy) * samples_x_ + cx];
-  const int sx0 = cx / stride_;
-  const int sy0 = cy / stride_;
-  long best = -1;
-  long best_d2 = std::numeric_limits<long>::max();
-  for (int sy = std::max(0, sy0 - 1); sy <= std::min(samples_y_ - 1, sy0 + 2); ++sy) {
-    for (int sx = std::max(0, sx0 - 1); sx <= std::min(samples_x_ - 1, sx0 + 2); ++sx) {
-      const std::uint32_t slot = slots_[static_cast<std::size_t>(sy) * samples_x_ + sx];
-      if (slot == kNoSlot)
-        continue;
-      const long ddx = sx * stride_ - cx;
-      const long ddy = sy * stride_ - cy;
-      if (ddx * ddx + ddy * ddy < best_d2) {
-        best_d2 = ddx * ddx + ddy * ddy;
-        best = slot;
-      }
-    }
+  if (hash != h.ranges_hash)
+    return false;
+  // The file's tiles hold what filling them here would: the ones already filled stay.
+  for (std::size_t i = 0; i < tiles; ++i) {
+    if (read_tiles[i])
+      publish_loaded(i, std::move(read_tiles[i]));
   }
-  return best;
+  return true;
 }
 
 double ExpectedRangeTable::lookup_strided(int cx, int cy, double heading) const {
-  if (!cell_free(cx, cy))
-    return 0;
-  const long slot = nearest_slot(cx, cy);
-  return slot < 0 ? 0.0 : range_at(static_cast<std::uint32_t>(slot), heading);
+  // The free sample nearest to the cell, among the samples of the surrounding blocks; none when
+  // all of them are occupied (a passage narrower than the stride).
+  const int sx0 = cx / stride_;
+  const int sy0 = cy / stride_;
+  int best_x = -1, best_y = -1;
+  long best_d2 = std::numeric_limits<long>::max();
+  for (int sy = std::max(0, sy0 - 1); sy <= std::min(samples_y_ - 1, sy0 + 2); ++sy) {
+    for (int sx = std::max(0, sx0 - 1); sx <= std::min(samples_x_ - 1, sx0 + 2); ++sx) {
+      if (!sample_free(sx, sy))
+        continue;
+      const long ddx = static_cast<long>(sx) * stride_ - cx;
+      const long ddy = static_cast<long>(sy) * stride_ - cy;
+      if (ddx * ddx + ddy * ddy < best_d2) {
+        best_d2 = ddx * ddx + ddy * ddy;
+        best_x = sx;
+        best_y = sy;
+      }
+    }
+  }
+  return best_x < 0 ? 0.0 : range_at(sample_row(best_x, best_y), heading);
 }
 
 std::size_t ExpectedRangeTable::bytes() const {
-  return ranges_.size() * sizeof(std::uint16_t) + slots_.size() * sizeof(std::uint32_t) +
-         free_bits_.size() * sizeof(std::uint64_t);
+  const std::size_t tiles = static_cast<std::size_t>(tiles_x_) * tiles_y_;
+  return filled_.load(std::memory_order_acquire) * tile_values(headings_) * sizeof(std::uint16_t) +
+         tiles * sizeof(tiles_[0]) + free_bits_.size() * sizeof(std::uint64_t);
 }
 
 }  // namespace hycar::localizer

@@ -77,6 +77,20 @@ mrpt::bayes::CParticleFilter::TParticleResamplingAlgorithm resampling_of(Resampl
   return PF::prSystematic;
 }
 
+// Readings one update may weigh within 5 ms: about 25 ns each on the benchmark's machine
+// ("localizer: one update in office.dxf at 5 cm": 1000 particles x 16 sonars in 0.4 ms), with
+// room for the rest of the update.
+constexpr double kGlobalReadingsPerUpdate = 160000;
+
+// A global draw's particles: one per square of twice the certainty radius (a particle within
+// the radius of the truth is what a draw needs) over the free area the robot fits in, at least
+// `particles`, and no more than an update can weigh in time.
+int global_draw_size(double free_area, int sensors, const LocalizerOptions& o) {
+  const double per_square = free_area / std::pow(2 * o.certainty_radius, 2);
+  const double cap = std::max<double>(o.particles, kGlobalReadingsPerUpdate / sensors);
+  return static_cast<int>(std::clamp(std::ceil(per_square), double(o.particles), cap));
+}
+
 std::uint32_t fold_seed(std::uint64_t seed) {
   return static_cast<std::uint32_t>(seed ^ (seed >> 32));
 }
@@ -106,6 +120,10 @@ Localizer::Localizer(const LocalizerOptions& options, const SonarModelOptions& m
   if (free_cells_.empty())
     throw InputError({.section = "localizer"},
                      "the map has no free cell the robot fits in: nowhere to localize");
+  global_draw_ = options_.global_particles > 0
+                     ? options_.global_particles
+                     : global_draw_size(free_cells_.size() * grid.resolution() * grid.resolution(),
+                                        static_cast<int>(sensors.size()), options_);
   model_ = std::make_unique<ObservationModel>(std::move(sensors), model_options, oracles);
   pdf_ = std::make_unique<SonarMcl>(*model_);
   pdf_->report_mean_likelihood(options_.renewal == Renewal::Augmented);
@@ -155,10 +173,11 @@ mrpt::math::TPose2D Localizer::uniform_free_pose() {
 }
 
 void Localizer::draw_global() {
+  // Particles over the whole map read the whole table: filled at once on all cores, and then
+  // kept in the table cache for the next run.
+  observation_model().fill_oracles();
   match_fresh_ = true;
-  pdf_->reset(static_cast<std::size_t>(options_.global_particles > 0 ? options_.global_particles
-                                                                     : options_.particles),
-              [this] { return uniform_free_pose(); });
+  pdf_->reset(static_cast<std::size_t>(global_draw_), [this] { return uniform_free_pose(); });
   trusted_ = false;
   bad_streak_ = 0;
   w_slow_ = w_fast_ = 0;

@@ -123,7 +123,9 @@ const config::SectionSchema<LocalizerOptions>& LocalizerOptions::schema() {
           {"particles", &O::particles, "", Range::between(1, kMaxParticles),
            "number of particles (the initial number with kld)"},
           {"global_particles", &O::global_particles, "", Range::between(0, kMaxParticles),
-           "particles a global (re)initialisation draws, for kld to thin out; 0: particles"},
+           "particles a global (re)initialisation draws, for kld to thin out; 0: derived from the "
+           "map: one per (2 certainty_radius)^2 of the free area the robot fits in, at least "
+           "particles, at most 160 000 / range sensors (an update within 5 ms)"},
           {"init",
            config::enum_member<&O::init>(),
            "",

@@ -32,7 +32,8 @@ double since(Clock::time_point start) {
 struct OracleInfo {
   std::string type;  // ray_cast | table
   double aperture = 0, max_range = 0;
-  std::size_t bytes = 0;
+  // What it holds when the report is written: a table fills its tiles as the run goes.
+  std::shared_ptr<const RangeOracle> oracle;
   int stride = 1;
 };
 
@@ -61,11 +62,11 @@ ObservationModel::OracleFactory oracle_factory(const RawlogJob& job, const maps:
              double aperture, double, double max_range) -> std::shared_ptr<const RangeOracle> {
     if (ray_cast && aperture == 0) {
       auto oracle = std::make_shared<const RayCastOracle>(grid, max_range);
-      built.push_back({"ray_cast", aperture, max_range, oracle->bytes(), 1});
+      built.push_back({"ray_cast", aperture, max_range, oracle, 1});
       return oracle;
     }
     auto table = ExpectedRangeTable::shared(grid, aperture, max_range, headings, cap, cache);
-    built.push_back({"table", aperture, max_range, table->bytes(), table->stride()});
+    built.push_back({"table", aperture, max_range, table, table->stride()});
     return table;
   };
 }
@@ -186,7 +187,7 @@ RawlogOutcome localize_rawlog(const RawlogJob& job, std::ostream& warnings) {
     oracle_list.push_back({{"type", o.type},
                            {"aperture", o.aperture},
                            {"max_range", o.max_range},
-                           {"bytes", o.bytes},
+                           {"bytes", o.oracle->bytes()},
                            {"stride", o.stride}});
   }
   j["oracles"] = oracle_list;

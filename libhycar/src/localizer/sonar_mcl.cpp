@@ -193,6 +193,28 @@ void SonarMcl::update_weights(double power) {
     sensors[i] = {oracle, dynamic_cast<const ExpectedRangeTable*>(oracle), mount.x, mount.y,
                   mount.theta};
   }
+  // Tables fill their tiles on demand: the tiles this update's particles read are filled
+  // first, on all cores (a global draw's particles stand in thousands of them).
+  std::vector<std::pair<const ExpectedRangeTable*, double>> tables;  // with the mounts' reach
+  for (const Sensor& m : sensors) {
+    if (!m.table || m.table->complete())
+      continue;
+    const double reach = std::hypot(m.x, m.y);
+    auto same = std::find_if(tables.begin(), tables.end(),
+                             [&](const auto& t) { return t.first == m.table; });
+    if (same == tables.end())
+      tables.emplace_back(m.table, reach);
+    else
+      same->second = std::max(same->second, reach);
+  }
+  if (!tables.empty()) {
+    std::vector<mrpt::math::TPoint2D> centres;
+    centres.reserve(m_particles.size());
+    for (const auto& particle : m_particles)
+      centres.emplace_back(particle.d.x, particle.d.y);
+    for (const auto& [table, reach] : tables)
+      table->prepare(centres, reach);
+  }
   // Particles by iterator: m_particles is a deque, where indexing costs a division.
   std::size_t k = 0;
   for (const auto& particle : m_particles) {

@@ -101,8 +101,11 @@ std::shared_ptr<const ExpectedRangeTable> TableCache::load(const maps::GridMap& 
 }
 
 void TableCache::store(const ExpectedRangeTable& table, const maps::GridMap& grid) const {
-  const std::filesystem::path file =
-      file_for(grid, table.aperture(), table.max_range(), table.headings(), table.max_bytes_cap());
+  store(table, file_for(grid, table.aperture(), table.max_range(), table.headings(),
+                        table.max_bytes_cap()));
+}
+
+void TableCache::store(const ExpectedRangeTable& table, const std::filesystem::path& file) const {
   // The temporary name is per process: two threads of one must not write it at once.
   static std::mutex mutex;
   std::lock_guard lock(mutex);

@@ -133,15 +133,15 @@ TEST_CASE("A beam from the room centre facing east reads the distance to the eas
           "[localizer]") {
   const GridMap g = grid_of(room(false));
   const auto table = ExpectedRangeTable::build(g, 0.0, 3.0, kHeadings, kNoCap);
-  CHECK(table.stride() == 1);
-  CHECK(table.expected(1.0, 0.5, 0.0) == Approx(1.0).margin(kRes + quantum(3.0)));
+  CHECK(table->stride() == 1);
+  CHECK(table->expected(1.0, 0.5, 0.0) == Approx(1.0).margin(kRes + quantum(3.0)));
   // Facing west from the same cell, and a heading just off a stored one rounds to it.
-  CHECK(table.expected(1.0, 0.5, kPi + 0.01) == Approx(1.0).margin(kRes + quantum(3.0)));
+  CHECK(table->expected(1.0, 0.5, kPi + 0.01) == Approx(1.0).margin(kRes + quantum(3.0)));
   // The north wall, 0.5 m away.
-  CHECK(table.expected(1.0, 0.5, kPi / 2) == Approx(0.5).margin(kRes + quantum(3.0)));
+  CHECK(table->expected(1.0, 0.5, kPi / 2) == Approx(0.5).margin(kRes + quantum(3.0)));
   // A wall beyond the range reads the range.
   const auto short_beam = ExpectedRangeTable::build(g, 0.0, 0.5, kHeadings, kNoCap);
-  CHECK(short_beam.expected(1.0, 0.5, 0.0) == Approx(0.5).margin(quantum(0.5)));
+  CHECK(short_beam->expected(1.0, 0.5, 0.0) == Approx(0.5).margin(quantum(0.5)));
 }
 
 TEST_CASE("A cone sees a small pillar off its axis that the beam misses", "[localizer]") {
@@ -153,8 +153,8 @@ TEST_CASE("A cone sees a small pillar off its axis that the beam misses", "[loca
   // The pillar's nearest corner is about 9 degrees off the axis.
   const double pillar = reference(map, o, 0.0, kAperture, kRange);
   REQUIRE(pillar < 0.35);
-  CHECK(cone.expected(o.x, o.y, 0.0) == Approx(pillar).margin(2 * kRes + quantum(kRange)));
-  CHECK(beam.expected(o.x, o.y, 0.0) == Approx(2.0 - o.x).margin(kRes + quantum(kRange)));
+  CHECK(cone->expected(o.x, o.y, 0.0) == Approx(pillar).margin(2 * kRes + quantum(kRange)));
+  CHECK(beam->expected(o.x, o.y, 0.0) == Approx(2.0 - o.x).margin(kRes + quantum(kRange)));
 }
 
 TEST_CASE("Expected ranges match exact cone geometry at random poses", "[localizer]") {
@@ -169,10 +169,10 @@ TEST_CASE("Expected ranges match exact cone geometry at random poses", "[localiz
   for (int i = 0; i < 200; ++i) {
     const TPoint2D p = random_free_centre(g, rng);
     const double h = heading_of(heading(rng));
-    worst_cone = std::max(worst_cone, std::abs(table.expected(p.x, p.y, h) -
+    worst_cone = std::max(worst_cone, std::abs(table->expected(p.x, p.y, h) -
                                                reference(map, p, h, kAperture, kRange)));
     worst_beam = std::max(worst_beam,
-                          std::abs(beam.expected(p.x, p.y, h) - reference(map, p, h, 0, kRange)));
+                          std::abs(beam->expected(p.x, p.y, h) - reference(map, p, h, 0, kRange)));
   }
   CHECK(worst_cone <= 2 * kRes + quantum(kRange));
   CHECK(worst_beam <= 2 * kRes + quantum(kRange));
@@ -181,30 +181,30 @@ TEST_CASE("Expected ranges match exact cone geometry at random poses", "[localiz
 TEST_CASE("Occupied cells and points outside the grid read zero", "[localizer]") {
   const GridMap g = grid_of(room(true));
   const auto table = ExpectedRangeTable::build(g, kAperture, 0.3, 8, kNoCap);
-  CHECK(table.expected(1.01, 0.61, 0.0) == 0.0);  // inside the pillar
-  CHECK(table.expected(-0.02, 0.5, 0.0) == 0.0);  // the margin around the room
-  CHECK(table.expected(-5.0, 0.5, 0.0) == 0.0);   // off the grid
-  CHECK(table.expected(1.0, 50.0, 0.0) == 0.0);   // off the grid
-  CHECK(table.expected(std::nan(""), 0.5, 0.0) == 0.0);
-  CHECK(table.expected(0.5, 0.5, 0.0) > 0.0);
+  CHECK(table->expected(1.01, 0.61, 0.0) == 0.0);  // inside the pillar
+  CHECK(table->expected(-0.02, 0.5, 0.0) == 0.0);  // the margin around the room
+  CHECK(table->expected(-5.0, 0.5, 0.0) == 0.0);   // off the grid
+  CHECK(table->expected(1.0, 50.0, 0.0) == 0.0);   // off the grid
+  CHECK(table->expected(std::nan(""), 0.5, 0.0) == 0.0);
+  CHECK(table->expected(0.5, 0.5, 0.0) > 0.0);
 }
 
 TEST_CASE("A memory cap below the full table coarsens the stride and stays close", "[localizer]") {
   const PolygonMap map = room(false);
   const GridMap g = grid_of(map);
   const auto full = ExpectedRangeTable::build(g, 0.0, kRange, kHeadings, kNoCap);
-  REQUIRE(full.stride() == 1);
-  const auto coarse = ExpectedRangeTable::build(g, 0.0, kRange, kHeadings, full.bytes() / 2);
-  CHECK(coarse.stride() > 1);
-  CHECK(coarse.bytes() <= full.bytes() / 2);
+  REQUIRE(full->stride() == 1);
+  const auto coarse = ExpectedRangeTable::build(g, 0.0, kRange, kHeadings, full->bytes() / 2);
+  CHECK(coarse->stride() > 1);
+  CHECK(coarse->bytes() <= full->bytes() / 2);
   // Along the axes the answer moves with the sensor: by at most the distance to the sample.
-  const double tolerance = (coarse.stride() + 1) * kRes + quantum(kRange);
+  const double tolerance = (coarse->stride() + 1) * kRes + quantum(kRange);
   std::mt19937 rng(11);
   for (int i = 0; i < 200; ++i) {
     const TPoint2D p = random_free_centre(g, rng);
     for (const int k : {0, kHeadings / 4, kHeadings / 2, 3 * kHeadings / 4}) {
       const double h = heading_of(k);
-      CHECK(coarse.expected(p.x, p.y, h) ==
+      CHECK(coarse->expected(p.x, p.y, h) ==
             Approx(reference(map, p, h, 0, kRange)).margin(tolerance));
     }
   }
@@ -233,7 +233,7 @@ TEST_CASE("expected-range table: shared tables are reused for equal inputs only"
   const auto fresh = ExpectedRangeTable::build(pillar, kAperture, kRange, kHeadings, kNoCap);
   for (double x = 0.05; x < 2; x += 0.17) {
     for (double heading = -3; heading < 3; heading += 0.7)
-      CHECK(b->expected(x, 0.55, heading) == fresh.expected(x, 0.55, heading));
+      CHECK(b->expected(x, 0.55, heading) == fresh->expected(x, 0.55, heading));
   }
 }
 
@@ -257,4 +257,64 @@ TEST_CASE("expected-range table: a shared build that fails fails every caller, a
   // A cap no stride fits.
   CHECK_THROWS_AS(ExpectedRangeTable::shared(g, kAperture, kRange, kHeadings, 64), InputError);
   CHECK_THROWS_AS(ExpectedRangeTable::shared(g, kAperture, kRange, kHeadings, 64), InputError);
+}
+
+TEST_CASE("expected-range table: tiles filled on demand answer as the whole table does",
+          "[localizer]") {
+  const GridMap g = grid_of(room(true));
+  const auto whole = ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap);
+  REQUIRE(whole->complete());
+  const auto lazy = ExpectedRangeTable::on_demand(g, kAperture, kRange, kHeadings, kNoCap);
+  CHECK_FALSE(lazy->complete());
+  // Nothing filled before it is asked: only the index and the occupancy bits.
+  const std::size_t empty = lazy->bytes();
+  CHECK(empty < whole->bytes() / 10);
+
+  // One corner asked for: a few tiles, not the room.
+  CHECK(lazy->expected(0.05, 0.05, 1.0) == whole->expected(0.05, 0.05, 1.0));
+  CHECK(lazy->bytes() > empty);
+  CHECK(lazy->bytes() < whole->bytes() / 4);
+  CHECK_FALSE(lazy->complete());
+
+  // Two threads asking all over at once fill it to the same answers.
+  const auto ask = [&](unsigned seed, int& differences) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> x(0, 2), y(0, 1), h(-kPi, kPi);
+    for (int i = 0; i < 20000; ++i) {
+      const double px = x(rng), py = y(rng), ph = h(rng);
+      differences += lazy->expected(px, py, ph) != whole->expected(px, py, ph) ? 1 : 0;
+    }
+  };
+  int diff_a = 0, diff_b = 0;
+  std::thread a([&] { ask(1, diff_a); });
+  std::thread b([&] { ask(2, diff_b); });
+  a.join();
+  b.join();
+  CHECK(diff_a == 0);
+  CHECK(diff_b == 0);
+}
+
+TEST_CASE("expected-range table: prepare fills the tiles round the points it is given",
+          "[localizer]") {
+  const GridMap g = grid_of(room(false));
+  const auto lazy = ExpectedRangeTable::on_demand(g, kAperture, kRange, kHeadings, kNoCap);
+  const std::size_t empty = lazy->bytes();
+  lazy->prepare({{0.5, 0.5}}, 0.1);
+  const std::size_t one = lazy->bytes();
+  CHECK(one > empty);
+  // The same again fills nothing more.
+  lazy->prepare({{0.5, 0.5}}, 0.1);
+  CHECK(lazy->bytes() == one);
+  // Points all over the room: every tile.
+  std::vector<TPoint2D> everywhere;
+  for (double x = 0.05; x < 2; x += 0.1) {
+    for (double y = 0.05; y < 1; y += 0.1)
+      everywhere.emplace_back(x, y);
+  }
+  lazy->prepare(everywhere, 0.1);
+  CHECK(lazy->complete());
+  const auto whole = ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap);
+  CHECK(lazy->bytes() == whole->bytes());
+  // Points off the map or not numbers are ignored.
+  CHECK_NOTHROW(lazy->prepare({{-50, 7}, {std::nan(""), 0.5}}, 0.1));
 }

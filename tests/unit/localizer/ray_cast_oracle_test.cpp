@@ -111,7 +111,7 @@ TEST_CASE("RayCastOracle agrees with the expected-range table on its rays",
     const auto c = g.cell_center(cx, cy);
     const double heading = static_cast<int>(rng() % kHeadings) * 2 * kPi / kHeadings;
     REQUIRE(oracle.expected(c.x, c.y, heading) ==
-            Approx(table.expected(c.x, c.y, heading)).margin(kRange / 65535 + 1e-9));
+            Approx(table->expected(c.x, c.y, heading)).margin(kRange / 65535 + 1e-9));
     ++compared;
   }
   CHECK(compared > 500);

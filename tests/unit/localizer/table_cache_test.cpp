@@ -69,34 +69,31 @@ bool same_answers(const ExpectedRangeTable& a, const ExpectedRangeTable& b, cons
 TEST_CASE("table cache: a stored table comes back as the same table", "[localizer]") {
   const hycar::test::TempDir dir;
   const GridMap g = hycar::test::grid_of(hycar::test::l_room());
-  const ExpectedRangeTable built =
-      ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap);
+  const auto built = ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap);
   const TableCache cache(dir.path() / "tables");
   CHECK(cache.load(g, kAperture, kRange, kHeadings, kNoCap) == nullptr);
-  cache.store(built, g);
+  cache.store(*built, g);
   REQUIRE(std::filesystem::exists(cache.file_for(g, kAperture, kRange, kHeadings, kNoCap)));
   const auto loaded = cache.load(g, kAperture, kRange, kHeadings, kNoCap);
   REQUIRE(loaded != nullptr);
-  CHECK(same_answers(built, *loaded, g));
+  CHECK(same_answers(*built, *loaded, g));
 
   SECTION("at a coarser stride too") {
-    const std::size_t cap = built.bytes() / 3;
-    const ExpectedRangeTable coarse =
-        ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, cap);
-    REQUIRE(coarse.stride() > 1);
-    cache.store(coarse, g);
+    const std::size_t cap = built->bytes() / 3;
+    const auto coarse = ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, cap);
+    REQUIRE(coarse->stride() > 1);
+    cache.store(*coarse, g);
     const auto back = cache.load(g, kAperture, kRange, kHeadings, cap);
     REQUIRE(back != nullptr);
-    CHECK(same_answers(coarse, *back, g));
+    CHECK(same_answers(*coarse, *back, g));
   }
 }
 
 TEST_CASE("table cache: a table is used only for its own grid and parameters", "[localizer]") {
   const GridMap g = hycar::test::grid_of(hycar::test::l_room());
-  const ExpectedRangeTable built =
-      ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap);
+  const auto built = ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap);
   std::stringstream bytes;
-  built.write(bytes);
+  built->write(bytes);
   const std::string file = bytes.str();
   const auto read = [&](const std::string& data, const GridMap& grid, double aperture, double range,
                         int headings) {
@@ -114,16 +111,16 @@ TEST_CASE("table cache: a table is used only for its own grid and parameters", "
   CHECK(read(file, g, kAperture, kRange, 36) == nullptr);
   {
     std::istringstream in(file);
-    CHECK(ExpectedRangeTable::read(in, g, kAperture, kRange, kHeadings, built.bytes() / 3) ==
+    CHECK(ExpectedRangeTable::read(in, g, kAperture, kRange, kHeadings, built->bytes() / 3) ==
           nullptr);
   }
   {
     const GridMap speck = with_speck();
     REQUIRE(speck.free_cell_count() + 1 == g.free_cell_count());
     REQUIRE_FALSE(speck.is_free(27, 13));
-    const std::size_t cap = built.bytes() / 3;
+    const std::size_t cap = built->bytes() / 3;
     std::stringstream coarse;
-    ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, cap).write(coarse);
+    ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, cap)->write(coarse);
     std::istringstream same(coarse.str()), other_cells(coarse.str());
     CHECK(ExpectedRangeTable::read(same, g, kAperture, kRange, kHeadings, cap) != nullptr);
     CHECK(ExpectedRangeTable::read(other_cells, speck, kAperture, kRange, kHeadings, cap) ==
@@ -154,6 +151,11 @@ TEST_CASE("table cache: shared tables fill the cache, and a damaged entry is reb
   const auto file = cache.file_for(g, kAperture, kRange, kHeadings, kNoCap);
   const auto table =
       ExpectedRangeTable::shared(g, kAperture, kRange, kHeadings, kNoCap, dir.path());
+  // Written once its last tile is in, not before: a table with missing tiles is not the table.
+  CHECK(table->expected(0.3, 0.3, 0.0) > 0);
+  CHECK_FALSE(table->complete());
+  CHECK_FALSE(std::filesystem::exists(file));
+  table->fill_all();
   REQUIRE(std::filesystem::exists(file));
   const auto size = std::filesystem::file_size(file);
   {
@@ -162,7 +164,7 @@ TEST_CASE("table cache: shared tables fill the cache, and a damaged entry is reb
     out.put('\x7f');
   }
   CHECK(cache.load(g, kAperture, kRange, kHeadings, kNoCap) == nullptr);
-  cache.store(ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap), g);
+  cache.store(*ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap), g);
   const auto back = cache.load(g, kAperture, kRange, kHeadings, kNoCap);
   REQUIRE(back != nullptr);
   CHECK(same_answers(*table, *back, g));
@@ -173,12 +175,11 @@ TEST_CASE("table cache: shared tables fill the cache, and a damaged entry is reb
 TEST_CASE("table cache: a cache that cannot be written costs a warning, not the run",
           "[localizer]") {
   const GridMap g = hycar::test::grid_of(hycar::test::l_room());
-  const ExpectedRangeTable built =
-      ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap);
+  const auto built = ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap);
   const TableCache cache("/proc/hycar-no-such-cache");
   std::ostringstream said;
   std::streambuf* const stderr_buffer = std::cerr.rdbuf(said.rdbuf());
-  CHECK_NOTHROW(cache.store(built, g));
+  CHECK_NOTHROW(cache.store(*built, g));
   std::cerr.rdbuf(stderr_buffer);
   // One line, naming the directory.
   const std::string warning = said.str();
@@ -244,4 +245,39 @@ TEST_CASE("table cache: by default in the user's cache directory, off by one swi
   CHECK(table_cache_directory(o) == "tables");
   o.table_cache_dir.clear();
   CHECK_THROWS_AS(o.validate(), hycar::InputError);
+}
+
+TEST_CASE("table cache: a whole table is read from the cache, tiles never are", "[localizer]") {
+  const hycar::test::TempDir dir;
+  const GridMap g = hycar::test::grid_of(hycar::test::l_room(), 0.02);
+  const auto whole = ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap);
+  const TableCache cache(dir.path());
+  const auto file = cache.file_for(g, kAperture, kRange, kHeadings, kNoCap);
+
+  SECTION("a kept table fills a new one") {
+    cache.store(*whole, g);
+    const auto table =
+        ExpectedRangeTable::on_demand(g, kAperture, kRange, kHeadings, kNoCap, dir.path());
+    // A lookup fills its tile here and leaves the file alone.
+    CHECK(table->expected(0.3, 0.3, 0.5) == whole->expected(0.3, 0.3, 0.5));
+    CHECK_FALSE(table->complete());
+    table->fill_all();
+    CHECK(table->complete());
+    CHECK(same_answers(*whole, *table, g));
+  }
+  SECTION("a damaged file is filled afresh and written again") {
+    cache.store(*whole, g);
+    const auto size = std::filesystem::file_size(file);
+    {
+      std::ofstream out(file, std::ios::binary | std::ios::in | std::ios::out);
+      out.seekp(static_cast<std::streamoff>(size) - 7);
+      out.put('\x55');
+    }
+    REQUIRE(cache.load(g, kAperture, kRange, kHeadings, kNoCap) == nullptr);
+    const auto table =
+        ExpectedRangeTable::on_demand(g, kAperture, kRange, kHeadings, kNoCap, dir.path());
+    table->fill_all();
+    CHECK(same_answers(*whole, *table, g));
+    CHECK(cache.load(g, kAperture, kRange, kHeadings, kNoCap) != nullptr);
+  }
 }

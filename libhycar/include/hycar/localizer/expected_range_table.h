@@ -1,12 +1,17 @@
 #pragma once
 
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <memory>
+#include <mutex>
 #include <vector>
+
+#include <mrpt/math/TPoint2D.h>
 
 #include "hycar/localizer/range_oracle.h"
 
@@ -33,32 +38,61 @@ namespace hycar::localizer {
 // When the full table does not fit in max_bytes it is built at a coarser stride: only every
 // stride-th cell in x and y is sampled and a query answers from the nearest free sample, which
 // moves the sensor by up to stride / 2 cells along each axis.
+//
+// Tiles: the samples are kept in square tiles of kTile x kTile, each filled when first asked
+// for (`on_demand`), or all at once (`build`, a cache file). A robot that knows where it starts
+// asks only for the tiles around it, a few of a large floor's thousands: its first cycle does
+// not wait for the whole building, and memory follows the ground it covers. A global draw asks
+// `prepare` for every tile its particles stand in, which fills them on all cores. A tile's
+// values do not depend on when, or by which thread, it was filled: the same queries give the
+// same answers as a table built whole.
 class ExpectedRangeTable final : public RangeOracle {
  public:
-  // Throws InputError for out-of-range parameters and when no stride up to kMaxStride fits the
-  // table in max_bytes.
-  static ExpectedRangeTable build(const maps::GridMap& grid, double aperture, double max_range,
-                                  int headings, std::size_t max_bytes);
-
-  // The same table, shared: the runs of a batch build the same map and sensors again and
-  // again, and a build costs seconds. The last few tables built in the process are kept, keyed
-  // by the grid's contents and the parameters, so equal inputs give the very table `build`
-  // would. Thread-safe: a thread asking for a table another is building waits for that one.
+  // A table whose tiles are filled on first use. Throws InputError for out-of-range
+  // parameters and when no stride up to kMaxStride fits the whole table in max_bytes.
   //
-  // With a cache directory, tables are also kept there between processes (TableCache): a table
-  // found there is the one `build` would give, checked against the grid cell by cell.
+  // With a cache directory (TableCache), the whole table is kept there: fill_all reads it from
+  // there when it can, and a table whose last tile was filled here is written there. Lookups
+  // never read the cache: the tiles round a known pose take less time to fill than the whole
+  // table takes to read, and far less memory.
+  static std::unique_ptr<ExpectedRangeTable> on_demand(const maps::GridMap& grid, double aperture,
+                                                       double max_range, int headings,
+                                                       std::size_t max_bytes,
+                                                       const std::filesystem::path& cache_dir = {});
+  // The whole table, every tile filled on all cores.
+  static std::unique_ptr<ExpectedRangeTable> build(const maps::GridMap& grid, double aperture,
+                                                   double max_range, int headings,
+                                                   std::size_t max_bytes);
+
+  // The same table, shared: the runs of a batch use the same map and sensors again and again.
+  // The last few tables made in the process are kept, keyed by the grid's contents and the
+  // parameters. Thread-safe, tiles included.
   static std::shared_ptr<const ExpectedRangeTable> shared(
       const maps::GridMap& grid, double aperture, double max_range, int headings,
       std::size_t max_bytes, const std::filesystem::path& cache_dir = {});
 
-  // The table as bytes, in this machine's byte order, for TableCache.
+  ~ExpectedRangeTable() override;
+  ExpectedRangeTable(const ExpectedRangeTable&) = delete;
+  ExpectedRangeTable& operator=(const ExpectedRangeTable&) = delete;
+
+  // The whole table as bytes, in this machine's byte order, for TableCache; fills what is
+  // missing first.
   void write(std::ostream& out) const;
   // A table written by `write`, if it is one built from this grid with these parameters;
   // nullptr for a stream from another grid, other parameters, another byte order or format
   // version, or one cut short.
-  static std::shared_ptr<const ExpectedRangeTable> read(std::istream& in, const maps::GridMap& grid,
-                                                        double aperture, double max_range,
-                                                        int headings, std::size_t max_bytes);
+  static std::unique_ptr<ExpectedRangeTable> read(std::istream& in, const maps::GridMap& grid,
+                                                  double aperture, double max_range, int headings,
+                                                  std::size_t max_bytes);
+
+  // Fills, on all cores, every missing tile a sensor within `reach` of one of the points may
+  // read from. Lookups fill a missing tile themselves; this only spreads a large draw's many
+  // tiles over the cores.
+  void prepare(const std::vector<mrpt::math::TPoint2D>& points, double reach) const;
+  // Fills every missing tile: from the cache when it holds this table, else on all cores.
+  void fill_all() const override;
+  // Every tile filled: nothing left to prepare.
+  bool complete() const { return filled_.load(std::memory_order_acquire) == needed_; }
 
   // The stored reading for the nearest stored heading (no interpolation: the cone minimum is not
   // linear in the heading, and interpolating would blur edges the filter wants sharp). 0 for a
@@ -75,13 +109,11 @@ class ExpectedRangeTable final : public RangeOracle {
       return 0;
     // Through int, which is one instruction: double to size_t is a branchy sequence on x86-64.
     const int cx = static_cast<int>(fx), cy = static_cast<int>(fy);
+    if (!cell_free(cx, cy))
+      return 0;
     if (stride_ != 1)
       return lookup_strided(cx, cy, heading);
-    // At stride 1 the sample index already says which cells are occupied.
-    const std::uint32_t slot =
-        slots_[static_cast<std::size_t>(cy) * static_cast<std::size_t>(samples_x_) +
-               static_cast<std::size_t>(cx)];
-    return slot == kNoSlot ? 0.0 : range_at(slot, heading);
+    return range_at(sample_row(cx, cy), heading);
   }
 
   int stride() const { return stride_; }
@@ -90,13 +122,19 @@ class ExpectedRangeTable final : public RangeOracle {
   double aperture() const { return aperture_; }
   // The memory cap the table was built under, which chose its stride.
   std::size_t max_bytes_cap() const { return max_bytes_; }
-  // Memory the table keeps (ranges, sample index and occupancy bits); not the transient
-  // distance transform of the build.
+  // Memory the table keeps: the tiles filled so far, the tile index and the occupancy bits;
+  // not the distance field an on-demand table fills its tiles from.
   std::size_t bytes() const override;
 
   static constexpr int kMaxStride = 16;
+  // Samples along a tile's side: 0.8 m at 5 cm, 72 headings make 36 KiB a tile.
+  static constexpr int kTile = 16;
 
  private:
+  struct Filler;  // what fills a tile: the distance field and the ray fan
+
+  ExpectedRangeTable() = default;
+
   int width_ = 0;
   int height_ = 0;
   double resolution_ = 0;
@@ -111,18 +149,35 @@ class ExpectedRangeTable final : public RangeOracle {
   int stride_ = 1;
   int samples_x_ = 0;
   int samples_y_ = 0;
+  int tiles_x_ = 0;
+  int tiles_y_ = 0;
   // One bit per grid cell, so that occupied cells read 0 even between samples.
   std::vector<std::uint64_t> free_bits_;
-  // Per sample: its row in ranges_, or kNoSlot for an occupied sample.
-  std::vector<std::uint32_t> slots_;
-  std::vector<std::uint16_t> ranges_;
+  // Per tile: its kTile * kTile samples' rows of `headings` ranges, row-major, once filled;
+  // nullptr before, and for ever for a tile without a free sample. Published with release
+  // order, so a reader that sees the pointer sees the ranges. The table owns them.
+  std::unique_ptr<std::atomic<std::uint16_t*>[]> tiles_;
+  std::size_t needed_ = 0;  // tiles with a free sample
+  mutable std::atomic<std::size_t> filled_{0};
+  // Set while tiles are missing, and let go once all are in. Shared with the threads filling a
+  // tile at that moment.
+  mutable std::shared_ptr<const Filler> filler_;
+  mutable std::mutex fill_mutex_;
+  std::filesystem::path cache_dir_;  // where the whole table is kept, if anywhere
+  std::filesystem::path cache_file_;
 
-  // Marks an occupied sample in slots_.
-  static constexpr std::uint32_t kNoSlot = 0xffffffffu;
+  const std::uint16_t* sample_row(int sx, int sy) const {
+    const std::size_t t = static_cast<std::size_t>(sy / kTile) * tiles_x_ + sx / kTile;
+    const std::uint16_t* tile = tiles_[t].load(std::memory_order_acquire);
+    if (!tile)
+      tile = fill_tile(t);
+    return tile + (static_cast<std::size_t>(sy % kTile) * kTile + sx % kTile) *
+                      static_cast<std::size_t>(headings_);
+  }
 
-  // The stored range of a slot for the nearest stored heading. Headings from particles stay
-  // within a few turns of 0; far outside, std::remainder brings them back first.
-  double range_at(std::uint32_t slot, double heading) const {
+  // The stored range of a sample's row for the nearest stored heading. Headings from particles
+  // stay within a few turns of 0; far outside, std::remainder brings them back first.
+  double range_at(const std::uint16_t* row, double heading) const {
     constexpr double kInvTwoPi = 0.15915494309189535;
     double turns = heading * kInvTwoPi;
     if (!(std::abs(turns) < 1e6))
@@ -136,13 +191,29 @@ class ExpectedRangeTable final : public RangeOracle {
       k %= headings_;
       k += k < 0 ? headings_ : 0;
     }
-    return ranges_[static_cast<std::size_t>(slot) * static_cast<std::size_t>(headings_) +
-                   static_cast<std::size_t>(k)] *
-           unit_;
+    return row[k] * unit_;
   }
+  bool cell_free(int cx, int cy) const {
+    const std::size_t i = static_cast<std::size_t>(cy) * static_cast<std::size_t>(width_) +
+                          static_cast<std::size_t>(cx);
+    return (free_bits_[i / 64] >> (i % 64)) & 1;
+  }
+  bool sample_free(int sx, int sy) const { return cell_free(sx * stride_, sy * stride_); }
   double lookup_strided(int cx, int cy, double heading) const;
-  bool cell_free(int cx, int cy) const;
-  long nearest_slot(int cx, int cy) const;
+  // Fills tile t if it is still missing, and returns it.
+  const std::uint16_t* fill_tile(std::size_t t) const;
+  // Puts a tile filled here in place unless another thread was first, and keeps the table in
+  // the cache if that was its last; returns the tile in place.
+  std::uint16_t* publish(std::size_t t, std::unique_ptr<std::uint16_t[]> tile) const;
+  // The same, without the cache; true when it was the last tile.
+  bool publish_loaded(std::size_t t, std::unique_ptr<std::uint16_t[]> tile) const;
+  void fill_tiles(const std::vector<std::size_t>& missing) const;
+  std::shared_ptr<const Filler> filler() const;
+  std::unique_ptr<std::uint16_t[]> make_tile(const Filler& filler, std::size_t t) const;
+  bool tile_has_free_sample(int tx, int ty) const;
+  // Puts in the missing tiles of a stream `write` made from this very table (same layout,
+  // occupancy and parameters, range data intact); false, and nothing changed, otherwise.
+  bool load_tiles(std::istream& in) const;
 };
 
 }  // namespace hycar::localizer

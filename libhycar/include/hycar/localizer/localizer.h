@@ -103,6 +103,7 @@ class Localizer {
   mrpt::bayes::CParticleFilter filter_;
   mrpt::random::CRandomGenerator rng_;
   std::vector<std::uint32_t> free_cells_;  // where global samples are drawn
+  int global_draw_ = 0;                    // particles a global draw makes
   LocalizerState state_;
   bool trusted_ = false;  // localized once since the last (re)initialisation, or told the pose
   int bad_streak_ = 0;

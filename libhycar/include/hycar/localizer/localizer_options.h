@@ -25,7 +25,7 @@ enum class TableCacheMode { User, Off, Dir };
 struct LocalizerOptions {
   bool enabled = false;
   int particles = 1000;
-  int global_particles = 0;  // drawn by a global (re)initialisation; 0: particles
+  int global_particles = 0;  // drawn by a global (re)initialisation; 0: from the free area
 
   // Initialisation.
   InitMode init = InitMode::Local;

@@ -38,6 +38,8 @@ class TableCache {
   // Keeps the table, creating the directory if needed. A cache that cannot be written costs
   // the next run a build, not this one its result: a warning on stderr, no exception.
   void store(const ExpectedRangeTable& table, const maps::GridMap& grid) const;
+  // The same, into a file named by file_for.
+  void store(const ExpectedRangeTable& table, const std::filesystem::path& file) const;
 
   std::filesystem::path file_for(const maps::GridMap& grid, double aperture, double max_range,
                                  int headings, std::size_t max_bytes) const;
