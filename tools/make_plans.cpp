@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hycar/core/atomic_file.h"
@@ -408,7 +409,13 @@ void make_all(const std::filesystem::path& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
+  const std::string_view arg = argc == 2 ? argv[1] : "";
+  if (arg == "-h" || arg == "--help") {
+    std::cout << "usage: hycar-make-plans OUTDIR\n";
+    return 0;
+  }
+  // An option is not a directory name: "--help" once became a directory of plans.
+  if (argc != 2 || arg.starts_with('-')) {
     std::cerr << "usage: hycar-make-plans OUTDIR\n";
     return 2;
   }
