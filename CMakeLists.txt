@@ -93,6 +93,8 @@ set(HYCAR_DATA_DIR ${CMAKE_SOURCE_DIR})
 
 add_subdirectory(libhycar)
 add_subdirectory(simulator)
+add_subdirectory(simulator/scene)
+add_subdirectory(simulator/window)
 add_subdirectory(app)
 add_subdirectory(tools)
 

@@ -17,6 +17,7 @@
 #include "hycar/maps/drawing_views.h"
 #include "hycar/maps/environment.h"
 #include "hycar/maps/map_outputs.h"
+#include "live_view.h"
 #include "localize_command.h"
 #include "plan_command.h"
 #include "reproduce_command.h"
@@ -213,7 +214,15 @@ int main(int argc, char** argv) {
   experiment::ExtraOutputs extra;
   run_cmd->add_flag("--rawlog", extra.rawlog,
                     "also write run.rawlog (MRPT rawlog) and run_groundtruth.txt");
-  run_cmd->add_flag("--video", extra.video, "also write run.mp4 (as [run] video = true does)");
+  bool video = false, video_3d = false, view = false, paused = false;
+  run_cmd->add_flag("--view", view,
+                    "watch the run in a live 3-D window: camera, pause, step, speed, and "
+                    "obstacles dragged with Shift and the left button (written into config.ini)");
+  run_cmd->add_flag("--paused", paused, "with --view: open the window with the run paused");
+  run_cmd->add_flag("--video", video, "also write run.mp4, top-down (as [run] video = true does)");
+  run_cmd->add_flag("--video-3d", video_3d,
+                    "also write run.mp4, the 3-D scene from a chase and a fixed camera (as [run] "
+                    "video = 3d does)");
 
   auto* batch_cmd = app.add_subcommand("batch", "Run a scenario with many seeds in parallel");
   int runs = 10, jobs = 2;
@@ -299,8 +308,20 @@ int main(int argc, char** argv) {
       cli::load_maps_config(mo).write(std::cout);
       return 0;
     }
-    if (*run_cmd)
-      return run_scenario(scenario_file, seed, run_index, run_out, extra);
+    if (*run_cmd) {
+      extra.video = video_3d ? simrob3d::VideoMode::ThreeD
+                    : video  ? simrob3d::VideoMode::TopDown
+                             : simrob3d::VideoMode::Off;
+      if (!view)
+        return run_scenario(scenario_file, seed, run_index, run_out, extra);
+      int status = 0;
+      cli::run_in_window("hycar run " + scenario_file, paused,
+                         [&](const simrob3d::FrameSinkFactory& live) {
+                           extra.live = live;
+                           status = run_scenario(scenario_file, seed, run_index, run_out, extra);
+                         });
+      return status;
+    }
     if (*batch_cmd)
       return run_batch(scenario_file, seed, runs, jobs, shard, run_out);
     if (*merge_cmd)

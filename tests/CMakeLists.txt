@@ -4,7 +4,8 @@
 file(GLOB_RECURSE unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(hycar_tests ${unit_sources})
 find_package(Threads REQUIRED)
-target_link_libraries(hycar_tests PRIVATE hycar hycar_experiment simrob3d Catch2::Catch2 PkgConfig::DXFLIB ${OpenCV_LIBS} Threads::Threads)
+find_package(OpenGL REQUIRED)  # the live window's test reads the window's pixels back
+target_link_libraries(hycar_tests PRIVATE OpenGL::GL hycar hycar_experiment simrob3d simrob3d_scene simrob3d_window Catch2::Catch2 PkgConfig::DXFLIB ${OpenCV_LIBS} Threads::Threads)
 target_include_directories(hycar_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 target_compile_definitions(hycar_tests PRIVATE
   HYCAR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -14,6 +15,12 @@ target_compile_definitions(hycar_tests PRIVATE
 
 include(Catch)
 catch_discover_tests(hycar_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# The live window's cases ([.window], hidden from the list above) on a virtual display.
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_test(NAME "live window, under xvfb-run"
+         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:hycar_tests> "[window]")
+set_tests_properties("live window, under xvfb-run" PROPERTIES
+                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} LABELS window)
 
 # The multithreaded tests alone (the blackboard and the controller's schedulers and modules),
 # for a ThreadSanitizer tree (tools/ci-sanitizers.sh), which then need not compile and link the

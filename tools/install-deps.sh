@@ -18,6 +18,11 @@ packages=(
   mrpt-apps
   # assimp's own test models: the [bounded] tests import its valid and invalid ones.
   assimp-testmodels
+  # The 3-D scene's offscreen rendering (MRPT's CFBORender): an EGL vendor and Mesa's software
+  # renderer, which --no-install-recommends would leave out of a machine without a GPU.
+  libegl1 libegl-mesa0 libgl1-mesa-dri
+  # The live window's tests (hycar run --view) on a virtual display: xvfb-run and its xauth.
+  xvfb xauth
   # The sanitizer trees of CI (tools/ci-sanitizers.sh) and the fuzz targets: clang and its
   # sanitizer and libFuzzer runtimes, which --no-install-recommends would leave out.
   clang libclang-rt-14-dev

@@ -97,4 +97,13 @@ std::vector<RangeSensorSpec> sonar_ring(int count, const std::vector<double>& an
   return ring;
 }
 
+ReadingRay reading_ray(const RangeSensorSpec& s, const SR3_Reading& r,
+                       const mrpt::math::TPose2D& robot) {
+  const double c = std::cos(robot.phi), sn = std::sin(robot.phi);
+  ReadingRay ray{{robot.x + c * s.x - sn * s.y, robot.y + sn * s.x + c * s.y}, robot.phi + s.theta};
+  if (s.kind == SR3_LASER && s.beams > 1)
+    ray.axis += -s.aperture / 2 + s.aperture * r.beam / (s.beams - 1);
+  return ray;
+}
+
 }  // namespace simrob3d

@@ -13,7 +13,7 @@
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/staged_outputs.h"
 #include "hycar/maps/environment.h"
-#include "run_video.h"
+#include "simrob3d/frame_sink.h"
 #include "simrob3d/scenario.h"
 #include "simrob3d/tum_line.h"
 #include "simrob3d/world.h"
@@ -182,7 +182,7 @@ void RunRecorder::record(const CycleRecord& c, const std::string& observer_cells
 void RunRecorder::write(const fs::path& run_dir, const Scenario& sc, std::uint64_t seed,
                         const std::string& controller, const std::map<std::string, double>& m,
                         double wall_s, const hycar::maps::Environment& env, const World& world,
-                        const std::string& config, RunVideo* video) const {
+                        const std::string& config, FrameSink* video) const {
   nlohmann::json j;
   j["scenario"] = sc.file;
   j["seed"] = seed;

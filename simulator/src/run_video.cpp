@@ -1,14 +1,10 @@
 #include "run_video.h"
 
-#include <unistd.h>
-
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <system_error>
 
 #include "hycar/core/input_error.h"
 #include "hycar/maps/grid_map.h"
@@ -31,65 +27,30 @@ constexpr int kCaptionLines = 4;
 const cv::Scalar kObstacle(0, 140, 255), kRobot(200, 80, 0);
 const cv::Scalar kEcho(120, 190, 120), kNoEcho(205, 205, 205), kLeftOut(0, 0, 255);
 
-// A temporary name no other run of this or another process uses, with the .mp4 extension the
-// writer picks its container by. InputError naming `where` when there is no temporary directory.
-fs::path temporary_name(const hycar::InputLocation& where) {
-  static std::atomic<unsigned> next{0};
-  std::error_code ec;
-  const fs::path dir = fs::temp_directory_path(ec);
-  if (ec)
-    throw hycar::InputError(where, "no temporary directory for the video: " + ec.message());
-  return dir /
-         ("hycar-video-" + std::to_string(::getpid()) + "-" + std::to_string(next++) + ".mp4");
-}
-
 TPoint2D on_robot(const TPose2D& robot, double x, double y) {
   const double c = std::cos(robot.phi), s = std::sin(robot.phi);
   return {robot.x + c * x - s * y, robot.y + s * x + c * y};
 }
 
-// H.264 needs even frame sides.
-int even(int n) {
-  return n + n % 2;
-}
-
 }  // namespace
 
 RunVideo::RunVideo(const Scenario& sc, const hycar::maps::GridMap& grid,
-                   const std::vector<RangeSensorSpec>& sensors,
-                   const std::vector<CycleObserver*>& observers)
+                   const std::vector<RangeSensorSpec>& sensors)
     : canvas_(grid),
       sensors_(sensors),
-      observers_(observers),
       period_(sc.run.video_period_cycles),
       robot_length_(sc.robot.length),
       robot_width_(sc.robot.width),
-      size_(even(canvas_.background().cols),
-            even(canvas_.background().rows + kCaptionLines * kLine + kMargin)),
-      temporary_(temporary_name({.file = sc.file, .section = "run", .key = "video"})) {
+      size_(even_side(canvas_.background().cols),
+            even_side(canvas_.background().rows + kCaptionLines * kLine + kMargin)),
+      stream_({.file = sc.file, .section = "run", .key = "video"}, size_, sc.run.video_fps) {
   for (std::size_t i = 0; i < sensors_.size(); ++i)
     sensor_index_[sensors_[i].id] = i;
-  writer_.open(temporary_.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'),
-               sc.run.video_fps, size_);
-  if (!writer_.isOpened()) {
-    throw hycar::InputError(
-        {.file = sc.file, .section = "run", .key = "video"},
-        "OpenCV's FFmpeg writer cannot encode H.264 video into " + temporary_.string());
-  }
 }
 
-RunVideo::~RunVideo() {
-  writer_.release();
-  std::error_code ignored;
-  fs::remove(temporary_, ignored);
-}
-
-void RunVideo::add(const CycleRecord& c, const World& world) {
+void RunVideo::add(const CycleRecord& c, const World& world, const FrameDrawing& drawing) {
   if (!draws(c.cycle))
     return;
-  FrameDrawing drawing;
-  for (const CycleObserver* o : observers_)
-    o->draw_frame(drawing);
   cv::Mat img = canvas_.background().clone();
   canvas_.draw_cells(img, drawing.layers);
   canvas_.draw_walls(img, world);
@@ -100,7 +61,7 @@ void RunVideo::add(const CycleRecord& c, const World& world) {
   draw_caption(img, c, world, drawing.captions);
   cv::copyMakeBorder(img, img, 0, size_.height - img.rows, 0, size_.width - img.cols,
                      cv::BORDER_CONSTANT, cv::Scalar(255, 255, 255));
-  writer_.write(img);
+  stream_.write(img);
 }
 
 // Each reading as its sensor saw it from the robot's true pose: a sonar's cone out to the
@@ -109,12 +70,8 @@ void RunVideo::draw_cones(cv::Mat& img, const CycleRecord& c, const FrameDrawing
   for (int i = 0; i < c.frame->reading_count; ++i) {
     const SR3_Reading& r = c.frame->readings[i];
     const RangeSensorSpec& s = sensors_[sensor_index_.at(r.sensor_id)];
-    const TPoint2D origin = on_robot(c.truth, s.x, s.y);
-    double axis = c.truth.phi + s.theta;
-    if (s.kind == SR3_LASER && s.beams > 1)
-      axis += -s.aperture / 2 + s.aperture * r.beam / (s.beams - 1);
-    const bool left_out = std::find(drawing.left_out.begin(), drawing.left_out.end(),
-                                    std::pair{r.sensor_id, r.beam}) != drawing.left_out.end();
+    const auto [origin, axis] = reading_ray(s, r, c.truth);
+    const bool left_out = drawing.leaves_out(r.sensor_id, r.beam);
     const cv::Scalar colour = left_out ? kLeftOut : r.range < s.max_range ? kEcho : kNoEcho;
     const double half = s.kind == SR3_SONAR ? s.aperture / 2 : 0.0;
     std::vector<TPoint2D> outline{origin};
@@ -174,17 +131,7 @@ void RunVideo::draw_caption(cv::Mat& img, const CycleRecord& c, const World& wor
 }
 
 void RunVideo::finish_into(const fs::path& dir) {
-  writer_.release();
-  const fs::path target = dir / "run.mp4";
-  std::error_code ec;
-  fs::rename(temporary_, target, ec);
-  if (!ec)
-    return;
-  // The temporary directory may be on another file system than the run's.
-  fs::copy_file(temporary_, target, fs::copy_options::overwrite_existing, ec);
-  if (ec)
-    throw hycar::InputError({.file = target.string()}, "cannot write output: " + ec.message());
-  fs::remove(temporary_, ec);
+  stream_.finish_into(dir);
 }
 
 }  // namespace simrob3d

@@ -10,6 +10,8 @@
 
 #include "figure_canvas.h"
 #include "simrob3d/cycle_observer.h"
+#include "simrob3d/frame_sink.h"
+#include "simrob3d/mp4_stream.h"
 #include "simrob3d/range_sensor.h"
 
 namespace hycar::maps {
@@ -24,26 +26,19 @@ struct Scenario;
 // The run's video ([run] video): one top-down frame every video_period_cycles cycles, of the map,
 // the world's walls and obstacles where they stand, the robot at its true pose, the cones of the
 // readings its controller got and what the observers draw, under a caption with the simulated
-// time. Frames are encoded (H.264 through OpenCV's FFmpeg writer) into a temporary file as the run
-// goes, since a run's frames would not fit in memory, and the file is moved into the run's
-// staging directory at the end, so that run.mp4 appears with the run's other files or not at all.
-class RunVideo {
+// time, encoded as the run goes (Mp4Stream).
+class RunVideo final : public FrameSink {
  public:
   // Opens the writer: InputError naming the scenario's [run] video when OpenCV cannot encode here.
   RunVideo(const Scenario& scenario, const hycar::maps::GridMap& grid,
-           const std::vector<RangeSensorSpec>& sensors,
-           const std::vector<CycleObserver*>& observers);
-  ~RunVideo();  // removes the temporary file of a run that did not finish
+           const std::vector<RangeSensorSpec>& sensors);
   RunVideo(const RunVideo&) = delete;
   RunVideo& operator=(const RunVideo&) = delete;
 
-  // Whether `cycle` gets a frame.
-  bool draws(int cycle) const { return cycle % period_ == 0; }
-  // The frame of `cycle`, when it is one: the world before it steps, once the observers have
-  // seen the cycle.
-  void add(const CycleRecord& cycle, const World& world);
+  bool draws(int cycle) const override { return cycle % period_ == 0; }
+  void add(const CycleRecord& cycle, const World& world, const FrameDrawing& drawing) override;
   // Ends the stream and moves it to dir/run.mp4.
-  void finish_into(const std::filesystem::path& dir);
+  void finish_into(const std::filesystem::path& dir) override;
 
  private:
   void draw_cones(cv::Mat& img, const CycleRecord& cycle, const FrameDrawing& drawing) const;
@@ -55,12 +50,10 @@ class RunVideo {
   FigureCanvas canvas_;
   const std::vector<RangeSensorSpec>& sensors_;
   std::map<int, std::size_t> sensor_index_;  // sensor id -> index in sensors_
-  std::vector<CycleObserver*> observers_;
   int period_;
   double robot_length_, robot_width_;
   cv::Size size_;
-  std::filesystem::path temporary_;
-  cv::VideoWriter writer_;
+  Mp4Stream stream_;
 };
 
 }  // namespace simrob3d

@@ -63,12 +63,14 @@ const SectionSchema<RunOptions>& RunOptions::schema() {
         "laser observations), and run_groundtruth.txt beside it; hycar run --rawlog asks for it "
         "too"},
        {"video",
-        &RunOptions::video,
+        hycar::config::enum_member<&RunOptions::video>(),
         "",
         {},
-        "also write run.mp4: the map, the world, the robot, its sonar cones and what the "
-        "observers draw (plans, overlay cells, estimate, sequencer state); hycar run --video sets "
-        "it"},
+        "also write run.mp4: true: top-down frames of the map, the world, the robot, its sonar "
+        "cones and what the observers draw (plans, overlay cells, estimate, sequencer state); "
+        "3d: the 3-D scene of the same, rendered offscreen from a chase camera beside a fixed "
+        "one; false: none. hycar run --video sets true, --video-3d 3d",
+        {"false", "true", "3d"}},
        {"video_period_cycles", &RunOptions::video_period_cycles, "", Range::between(1, 1e6),
         "cycles per video frame"},
        {"video_fps", &RunOptions::video_fps, "", Range::between(1, 120),
@@ -101,6 +103,8 @@ const SectionSchema<WorldOptions>& WorldOptions::schema() {
         {"y", "z"}},
        {"sensor_height", &WorldOptions::sensor_height, "m", Range::above(0),
         "height of the plane the model is cut at"},
+       {"wall_height", &WorldOptions::wall_height, "m", Range::above(0),
+        "height the walls of a blueprint world (no model) stand to in the 3-D scene"},
        {"model_max_memory_mib", &WorldOptions::model_max_memory_mib, "MiB", Range::above(0),
         "memory the model's import may take; a model needing more is refused (the import runs "
         "in a child process with this address-space limit)"}}};

@@ -17,6 +17,7 @@
 #include "simrob3d/clearance.h"
 #include "simrob3d/controller_plugin.h"
 #include "simrob3d/fault_injector.h"
+#include "simrob3d/frame_sink.h"
 #include "simrob3d/model_import.h"
 #include "simrob3d/range_sensor.h"
 #include "simrob3d/rawlog_recorder.h"
@@ -104,6 +105,38 @@ std::unique_ptr<Controller> make_controller(const Scenario& sc, const World& wor
   throw std::logic_error("simulation: unhandled controller type");
 }
 
+// The run's video, if it has one: the simulator's own top-down one, or the 3-D one the host
+// program makes.
+std::unique_ptr<FrameSink> make_video(VideoMode mode, const FrameSinkContext& context,
+                                      const FrameSinkFactory& video_3d) {
+  switch (mode) {
+    case VideoMode::Off:
+      return nullptr;
+    case VideoMode::TopDown:
+      return std::make_unique<RunVideo>(context.scenario, context.map.grid, context.sensors);
+    case VideoMode::ThreeD:
+      if (!video_3d) {
+        throw hycar::InputError({.file = context.scenario.file, .section = "run", .key = "video"},
+                                "3d needs the 3-D scene, which this program was built without");
+      }
+      return video_3d(context);
+  }
+  return nullptr;
+}
+
+// The live window's obstacle moves as the scenario's own [event.NAME] sections, after the
+// scenario's: `hycar run config.ini` then schedules them at the same times, in the same order.
+std::string event_sections(const std::vector<ObstacleEvent>& events) {
+  std::ostringstream out;
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const ObstacleEvent& e = events[i];
+    out << "\n";
+    EventOptions::schema().write(out, {e.time, e.obstacle, e.action, e.x, e.y},
+                                 "event.live-" + std::to_string(i + 1));
+  }
+  return out.str();
+}
+
 }  // namespace
 
 Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, const fs::path& run_dir,
@@ -124,7 +157,10 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
       hooks.write_config ? hooks.write_config : [&sc](std::ostream& o) { sc.write(o); };
   std::ostringstream config;
   write(config);
-  const bool filmed = sc.run.video || hooks.video;
+  const VideoMode video_mode = hooks.video != VideoMode::Off ? hooks.video : sc.run.video;
+  const std::unique_ptr<FrameSink> live =
+      hooks.live ? hooks.live({sc, env, sensors, world}) : nullptr;
+  const bool filmed = video_mode != VideoMode::Off || live;
   const std::unique_ptr<Controller> controller = make_controller(sc, world, hooks);
   controller->start(robot_info(sc, infos, config.str(), module_seed(seed, kController), filmed));
   const std::string telemetry_header = controller->telemetry_header();
@@ -144,9 +180,9 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
     observers.push_back(o.get());
 
   RunRecorder recorder(sensors, observers, world, sc.obstacles.size(), telemetry_header);
-  std::optional<RunVideo> video;
-  if (filmed)
-    video.emplace(sc, env.grid, sensors, observers);
+  const std::unique_ptr<FrameSink> video =
+      make_video(video_mode, {sc, env, sensors, world}, hooks.video_3d);
+  std::vector<ObstacleEvent> live_events;  // what a hand did in the live window
   std::vector<SR3_Reading> readings;
   Motion odom{};
   std::size_t bumps_seen = 0;
@@ -184,7 +220,9 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
     const std::string telemetry = controller->telemetry();
     const std::string trace = controller->trace();
     // Only for the frames drawn: the drawing is large, and no file records it.
-    const std::string drawing = video && video->draws(cycle) ? controller->drawing() : "";
+    const bool filmed_now = video && video->draws(cycle);
+    const bool shown_now = live && live->draws(cycle);
+    const std::string drawing = filmed_now || shown_now ? controller->drawing() : "";
     const CycleRecord record{cycle, pose, &frame, command, telemetry, trace, drawing};
     cells.clear();
     for (CycleObserver* o : observers)
@@ -192,8 +230,22 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
     if (!std::isfinite(command.speed) || !std::isfinite(command.turn)) {
       throw ControllerError(controller->name(), static_cast<uint64_t>(cycle), "non-finite command");
     }
-    if (video)
-      video->add(record, world);
+    if (filmed_now || shown_now) {
+      FrameDrawing frame_drawing;
+      for (const CycleObserver* o : observers)
+        o->draw_frame(frame_drawing);
+      if (filmed_now)
+        video->add(record, world, frame_drawing);
+      if (shown_now)
+        live->add(record, world, frame_drawing);
+    }
+    if (live) {
+      for (ObstacleEvent e : live->take_events()) {
+        e.time = world.time();
+        world.schedule(e);
+        live_events.push_back(e);
+      }
+    }
     // The encoders count what the wheels do; a slip or a spin changes only what the robot does.
     const Motion motion = kinematics->advance(command, dt, actuators);
     world.step(faults.motion(cycle, motion), dt);
@@ -208,6 +260,8 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
       break;
   }
 
+  if (live)
+    live->finish_into(run_dir);
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   const TPose2D end = world.robot_pose(), odom_end = recorder.odometry_end();
@@ -229,8 +283,8 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
   m["driver_uses_ground_truth"] = sc.controller.type == ControllerType::Trajectory ? 1.0 : 0.0;
   for (const CycleObserver* o : observers)
     o->add_metrics(m);
-  recorder.write(run_dir, sc, seed, controller->name(), m, wall_s, env, world, config.str(),
-                 video ? &*video : nullptr);
+  recorder.write(run_dir, sc, seed, controller->name(), m, wall_s, env, world,
+                 config.str() + event_sections(live_events), video.get());
   return m;
 }
 

@@ -127,7 +127,8 @@ BatchOutcome run_runs(const ExperimentScenario& scenario, std::uint64_t base_see
     std::string error;
     try {
       run_scenario(scenario.for_run(i), base_seed + static_cast<std::uint64_t>(i), partial, nullptr,
-                   {.video = extras.video_runs.count(i) > 0});
+                   {.video = extras.video_runs.count(i) > 0 ? simrob3d::VideoMode::TopDown
+                                                            : simrob3d::VideoMode::Off});
       publish_run(partial, dir);
     } catch (const OutputError&) {
       fs::remove_all(partial, ec);

@@ -327,7 +327,7 @@ class Reproduction {
     const fs::path again = batch / "video";
     if (!fs::exists(out_ / again / "run.mp4", ec))
       run_scenario(sc.for_run(0), static_cast<std::uint64_t>(sc.sim.run.seed), out_ / again,
-                   nullptr, {.video = true});
+                   nullptr, {.video = simrob3d::VideoMode::TopDown});
     return again / "run.mp4";
   }
 

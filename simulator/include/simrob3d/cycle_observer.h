@@ -3,6 +3,7 @@
 #include <mrpt/math/TPoint2D.h>
 #include <mrpt/math/TPose2D.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -48,6 +49,11 @@ struct FrameDrawing {
   std::vector<FigureLayer> layers;
   std::vector<std::string> captions;
   std::vector<std::pair<int, int>> left_out;  // (sensor id, beam)
+
+  bool leaves_out(int sensor_id, int beam) const {
+    return std::find(left_out.begin(), left_out.end(), std::pair{sensor_id, beam}) !=
+           left_out.end();
+  }
 };
 
 // Something that watches a run without steering it, such as a localizer scored against ground

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <mrpt/math/TPoint2D.h>
 #include <mrpt/math/TPose2D.h>
 
 #include <cstdint>
@@ -40,6 +41,15 @@ struct RangeSensorSpec {
 void read_sensor(const World& world, const mrpt::math::TPose2D& robot,
                  const RangeSensorSpec& sensor, std::mt19937_64& rng, std::vector<SR3_Reading>& out,
                  std::size_t self = 0);
+
+// Where a reading was taken from and which way it looked, for a robot at `robot`: the mount's
+// point and axis, a laser beam's own axis.
+struct ReadingRay {
+  mrpt::math::TPoint2D origin;
+  double axis = 0;
+};
+ReadingRay reading_ray(const RangeSensorSpec& sensor, const SR3_Reading& reading,
+                       const mrpt::math::TPose2D& robot);
 
 // The paper's rig: sonars around the robot at `angles` (rad; empty: `count` evenly spaced),
 // `mount_radius` from its centre, facing outwards.

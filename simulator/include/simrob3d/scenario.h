@@ -20,6 +20,10 @@ namespace simrob3d {
 // never ahead of it, so that simulated time is wall time for a controller with a clock of its own.
 enum class Pace { None, Realtime };
 
+// The run's video: none, top-down frames of the map (today's run.mp4), or the 3-D scene from a
+// chase camera beside a fixed one.
+enum class VideoMode { Off, TopDown, ThreeD };
+
 // [run]
 struct RunOptions {
   int cycles = 2700;
@@ -31,8 +35,8 @@ struct RunOptions {
   Pace pace = Pace::None;
   // Also record the run as an MRPT rawlog (run.rawlog, with run_groundtruth.txt).
   bool rawlog = false;
-  // Also write run.mp4: a top-down frame every video_period_cycles cycles, played at video_fps.
-  bool video = false;
+  // Also write run.mp4: a frame every video_period_cycles cycles, played at video_fps.
+  VideoMode video = VideoMode::Off;
   int video_period_cycles = 10;
   int video_fps = 20;
   static const hycar::config::SectionSchema<RunOptions>& schema();
@@ -46,6 +50,7 @@ struct WorldOptions {
   double model_metres_per_unit = 1.0;
   UpAxis model_up_axis = UpAxis::Z;
   double sensor_height = 0.10;
+  double wall_height = 0.3;            // of a blueprint's walls, in the 3-D scene
   double model_max_memory_mib = 1024;  // what importing `model` may allocate
   static const hycar::config::SectionSchema<WorldOptions>& schema();
 };

@@ -12,6 +12,7 @@
 #include "hycar/core/module_seed.h"
 #include "simrob3d/controller.h"
 #include "simrob3d/cycle_observer.h"
+#include "simrob3d/frame_sink.h"
 #include "simrob3d/range_sensor.h"
 #include "simrob3d/scenario.h"
 
@@ -46,8 +47,14 @@ struct RunHooks {
   // Record the run as an MRPT rawlog as [run] rawlog = true does, without changing the
   // scenario (so config.ini stays the same): `hycar run --rawlog`, or one run of a batch.
   bool rawlog = false;
-  // Write run.mp4 as [run] video = true does, likewise without changing the scenario.
-  bool video = false;
+  // Write run.mp4 as [run] video does, likewise without changing the scenario; Off leaves it
+  // to the scenario.
+  VideoMode video = VideoMode::Off;
+  // Makes the 3-D video of [run] video = 3d, which needs the 3-D scene the host program links.
+  FrameSinkFactory video_3d;
+  // A live window on the run (hycar run --view): shown every frame it asks for, and the obstacle
+  // moves made in it are scheduled and written into config.ini.
+  FrameSinkFactory live;
 };
 
 // Observers draw their generators from module_seed(seed, kFirstObserverModule + k): the ids

@@ -159,7 +159,7 @@ Filmed film(const hycar::test::TempDir& dir, const std::string& name, const std:
   };
   hooks.write_config = [&sc](std::ostream& out) { sc.write(out); };
   hooks.builtin_controller = [] { return std::make_unique<experiment::BuiltinHycarController>(); };
-  hooks.video = video;
+  hooks.video = video ? simrob3d::VideoMode::TopDown : simrob3d::VideoMode::Off;
   simrob3d::Simulation::run(sc.sim, 1, dir.file(name), nullptr, hooks);
   return filmed;
 }

@@ -66,9 +66,9 @@ TEST_CASE("a run with video writes run.mp4, one frame every period, and the same
   hycar::test::TempDir dir;
   const auto sc = hycar::experiment::ExperimentScenario::load(
       loop_scenario(dir, "video = true\nvideo_period_cycles = 10\n"));
-  REQUIRE(sc.sim.run.video);
+  REQUIRE(sc.sim.run.video == simrob3d::VideoMode::TopDown);
   auto without = sc;
-  without.sim.run.video = false;
+  without.sim.run.video = simrob3d::VideoMode::Off;
   hycar::experiment::run_scenario(sc, 3, dir.file("with"));
   hycar::experiment::run_scenario(without, 3, dir.file("without"));
 

@@ -12,7 +12,10 @@ namespace hycar::experiment {
 // config.ini and every other file stay the same.
 struct ExtraOutputs {
   bool rawlog = false;  // run.rawlog and run_groundtruth.txt, as [run] rawlog = true
-  bool video = false;   // run.mp4, as [run] video = true
+  // run.mp4, as [run] video = true or 3d; Off: as the scenario says
+  simrob3d::VideoMode video = simrob3d::VideoMode::Off;
+  // a live window on the run (hycar run --view); config.ini gains the obstacle moves made in it
+  simrob3d::FrameSinkFactory live = {};
 };
 
 // One run of a scenario as `hycar run` makes it: the simulation, with the localizer riding along

@@ -1,0 +1,17 @@
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "simrob3d/frame_sink.h"
+
+namespace hycar::cli {
+
+// Runs `run` on a thread of its own with a live window on it (hycar run --view), the window on
+// this thread until it is closed; `run` gets the factory of the window's FrameSink. A run still
+// going when the window closes goes on unseen. Without a display: InputError on --view, before
+// anything runs. The run's own errors are rethrown here once the window is gone.
+void run_in_window(const std::string& title, bool start_paused,
+                   const std::function<void(const simrob3d::FrameSinkFactory&)>& run);
+
+}  // namespace hycar::cli
