@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "simrob3d/frame_sink.h"
@@ -13,5 +14,13 @@ namespace hycar::cli {
 // anything runs. The run's own errors are rethrown here once the window is gone.
 void run_in_window(const std::string& title, bool start_paused,
                    const std::function<void(const simrob3d::FrameSinkFactory&)>& run);
+
+}  // namespace hycar::cli
+
+namespace hycar::cli {
+
+// `hycar view RUN_DIR`: the finished run in the same window, from `at` seconds (paused there
+// when given), from the run's config.ini and cycles.csv.
+void view_run(const std::string& run_dir, std::optional<double> at);
 
 }  // namespace hycar::cli

@@ -224,6 +224,15 @@ int main(int argc, char** argv) {
                     "also write run.mp4, the 3-D scene from a chase and a fixed camera (as [run] "
                     "video = 3d does)");
 
+  auto* view_cmd =
+      app.add_subcommand("view", "Replay a finished run in the live window, from its files");
+  std::string view_dir;
+  std::optional<double> view_at;
+  view_cmd->add_option("run_dir", view_dir, "run directory (with config.ini and cycles.csv)")
+      ->required();
+  view_cmd->add_option("--at", view_at, "open paused at this simulated time (s)")
+      ->check(CLI::NonNegativeNumber);
+
   auto* batch_cmd = app.add_subcommand("batch", "Run a scenario with many seeds in parallel");
   int runs = 10, jobs = 2;
   batch_cmd->add_option("scenario", scenario_file, "scenario INI")->required();
@@ -321,6 +330,10 @@ int main(int argc, char** argv) {
                            status = run_scenario(scenario_file, seed, run_index, run_out, extra);
                          });
       return status;
+    }
+    if (*view_cmd) {
+      cli::view_run(view_dir, view_at);
+      return 0;
     }
     if (*batch_cmd)
       return run_batch(scenario_file, seed, runs, jobs, shard, run_out);

@@ -40,7 +40,7 @@ add_dependencies(hycar_thread_tests hycar_controller)
 
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
 add_executable(hycar_bench ${bench_sources})
-target_link_libraries(hycar_bench PRIVATE hycar hycar_experiment simrob3d Catch2::Catch2)
+target_link_libraries(hycar_bench PRIVATE hycar hycar_experiment simrob3d simrob3d_window Catch2::Catch2)
 target_compile_definitions(hycar_bench PRIVATE
   CATCH_CONFIG_ENABLE_BENCHMARKING HYCAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   HYCAR_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")

@@ -39,11 +39,18 @@ std::string speed_name(double speed) {
 LiveWindow::LiveWindow(const std::string& title, bool start_paused)
     : CDisplayWindowGUI(title, 1024, 720, window_params()), paused_(start_paused) {
   background_scene = mrpt::opengl::COpenGLScene::Create();
-  build_panels();
+  build_panels(std::nullopt);
   performLayout();
 }
 
-void LiveWindow::build_panels() {
+LiveWindow::LiveWindow(const std::string& title, bool start_paused, double duration)
+    : CDisplayWindowGUI(title, 1024, 720, window_params()), paused_(start_paused), replay_(true) {
+  background_scene = mrpt::opengl::COpenGLScene::Create();
+  build_panels(duration);
+  performLayout();
+}
+
+void LiveWindow::build_panels(std::optional<double> replay_duration) {
   nanogui::Window* controls = createManagedSubWindow("Run");
   controls->setPosition({8, 8});
   controls->setLayout(new nanogui::GroupLayout());
@@ -63,7 +70,24 @@ void LiveWindow::build_panels() {
     set_paused(now_paused);
     pause->setCaption(now_paused ? "Run" : "Pause");
   });
+  if (replay_duration) {
+    buttons->add<nanogui::Button>("Back")->setCallback([this] {
+      double now;
+      {
+        std::lock_guard lock(mutex_);
+        now = shown_time_;
+        paused_ = true;
+      }
+      seek(now - 1e-6);
+    });
+  }
   buttons->add<nanogui::Button>("Step")->setCallback([this] { step_once(); });
+  if (replay_duration) {
+    auto* slider = controls->add<nanogui::Slider>();
+    slider->setFixedWidth(kPanelWidth);
+    const double duration = *replay_duration;
+    slider->setFinalCallback([this, duration](float share) { seek(share * duration); });
+  }
   std::vector<std::string> names;
   for (const double s : kSpeeds)
     names.push_back(speed_name(s));
@@ -72,7 +96,8 @@ void LiveWindow::build_panels() {
   speeds->setCallback([this](int i) { set_speed(kSpeeds[static_cast<std::size_t>(i)]); });
   controls->add<nanogui::CheckBox>("Follow the robot", [this](bool on) { set_follow(on); })
       ->setChecked(follow_);
-  controls->add<nanogui::Label>("Drag an obstacle with the left button and Shift", "sans", 13);
+  if (!replay_duration)
+    controls->add<nanogui::Label>("Drag an obstacle with the left button and Shift", "sans", 13);
   addLoopCallback([this] { refresh_panels(); });
 }
 
@@ -144,6 +169,7 @@ void LiveWindow::show(const CycleRecord& c, const World& world, const FrameDrawi
   status_ = head;
   captions_ = drawing.captions;
   cycle_ = c.cycle;
+  shown_time_ = c.frame ? c.frame->time : 0.0;
   for (std::size_t i = 0; i < obstacles_.size() && i < world.obstacles().size(); ++i) {
     if (dragging_ != i)
       obstacles_[i].at = world.obstacle_position(i);
@@ -152,8 +178,10 @@ void LiveWindow::show(const CycleRecord& c, const World& world, const FrameDrawi
 
 void LiveWindow::pace(double sim_time) {
   std::unique_lock lock(mutex_);
-  while (attached_ && paused_ && steps_ == 0)
+  while (attached_ && paused_ && steps_ == 0 && !seek_)
     wake_.wait(lock);
+  if (seek_)
+    return;
   if (steps_ > 0) {
     --steps_;
     sim0_ = -1;  // the clock starts afresh when the run goes on
@@ -172,7 +200,7 @@ void LiveWindow::pace(double sim_time) {
   const auto due = wall0_ + std::chrono::duration_cast<Clock::duration>(
                                 std::chrono::duration<double>((sim_time - sim0_) / speed_));
   // Woken early by a pause, a new speed or the window closing: the next cycle looks again.
-  wake_.wait_until(lock, due, [this] { return paused_ || !attached_ || sim0_ < 0; });
+  wake_.wait_until(lock, due, [this] { return paused_ || !attached_ || sim0_ < 0 || seek_; });
 }
 
 std::vector<ObstacleEvent> LiveWindow::take_events() {
@@ -224,6 +252,25 @@ void LiveWindow::set_speed(double speed) {
   wake_.notify_all();
 }
 
+void LiveWindow::seek(double time) {
+  std::lock_guard lock(mutex_);
+  seek_ = std::max(0.0, time);
+  finished_ = false;
+  sim0_ = -1;
+  wake_.notify_all();
+}
+
+std::optional<double> LiveWindow::take_seek() {
+  std::lock_guard lock(mutex_);
+  return std::exchange(seek_, std::nullopt);
+}
+
+bool LiveWindow::wait_for_seek() {
+  std::unique_lock lock(mutex_);
+  wake_.wait(lock, [this] { return seek_ || !attached_; });
+  return attached_;
+}
+
 void LiveWindow::set_follow(bool follow) {
   std::lock_guard lock(mutex_);
   follow_ = follow;
@@ -249,7 +296,8 @@ bool LiveWindow::press(double u, double v) {
   const auto at = floor_under(u, v);
   std::lock_guard lock(mutex_);
   dragging_.reset();
-  if (!at)
+  // A finished run's obstacles went where they went.
+  if (!at || replay_)
     return false;
   double best = 0;
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {

@@ -13,7 +13,9 @@
 
 #include "hycar/experiment/experiment_scenario.h"
 #include "hycar/experiment/scenario_run.h"
+#include "simrob3d/run_replay.h"
 #include "simrob3d/scene/camera_geometry.h"
+#include "simrob3d/window/replay_player.h"
 #include "simrob3d/window/live_window.h"
 #include "support/temp_dir.h"
 
@@ -162,8 +164,44 @@ TEST_CASE("live window: a dragged obstacle is an event that repeats the run with
   // The run again from its config.ini, with no window: the same cycles, byte for byte.
   hycar::experiment::run_scenario(replayed, 1, dir.file("replay"));
   CHECK(slurp(dir.file("replay/cycles.csv")) == slurp(dir.file("live/cycles.csv")));
+  // A replay of the files puts the crate where the hand left it.
+  simrob3d::RunReplay replay(replayed.sim, dir.file("live"));
+  const auto crate = replay.world_at(5).obstacle_position(0);
+  CHECK(crate.x == Approx(2.23).margin(1e-6));
+  CHECK(crate.y == Approx(2.1).margin(1e-6));
   // And the move mattered: without it the crate stays where it was.
   hycar::experiment::run_scenario(hycar::experiment::ExperimentScenario::load(scenario.string()), 1,
                                   dir.file("untouched"));
   CHECK(slurp(dir.file("untouched/cycles.csv")) != slurp(dir.file("live/cycles.csv")));
+}
+
+TEST_CASE("hycar view: a finished run opens at a given time, and jumps back", "[.window]") {
+  const hycar::test::TempDir dir;
+  const fs::path scenario = drive_scenario(dir, 30);
+  hycar::experiment::run_scenario(hycar::experiment::ExperimentScenario::load(scenario.string()),
+                                  1, dir.file("run"));
+  const auto sc =
+      hycar::experiment::ExperimentScenario::load(dir.file("run/config.ini").string()).sim;
+  simrob3d::RunReplay expected(sc, dir.file("run"));
+  simrob3d::RunReplay replay(sc, dir.file("run"));
+  const auto pose_at = [&](int cycle) { return expected.record(cycle).truth; };
+  nanogui::init();
+  {
+    LiveWindow window("hycar view test", /*start_paused=*/true, replay.time_of(29));
+    window.setVisible(true);
+    std::thread play([&] { simrob3d::play_replay(window, replay, 1.5); });
+    pump(window, [&] { return window.shown_robot() == pose_at(15); });
+    CHECK(window.shown_robot() == pose_at(15));
+    window.seek(0.5);
+    pump(window, [&] { return window.shown_robot() == pose_at(5); });
+    CHECK(window.shown_robot() == pose_at(5));
+    // One step forward from there.
+    window.step_once();
+    pump(window, [&] { return window.shown_robot() == pose_at(6); });
+    CHECK(window.shown_robot() == pose_at(6));
+    window.detach();
+    play.join();
+    window.setVisible(false);
+  }
+  nanogui::shutdown();
 }

@@ -29,6 +29,9 @@ namespace simrob3d {
 class LiveWindow final : public mrpt::gui::CDisplayWindowGUI {
  public:
   explicit LiveWindow(const std::string& title, bool start_paused = false);
+  // The same over a finished run of `duration` seconds (hycar view): Back and a time slider
+  // instead of obstacle drags.
+  LiveWindow(const std::string& title, bool start_paused, double duration);
 
   // --- From the run's thread ---
   // The run's scene, once, before its first frame.
@@ -47,6 +50,10 @@ class LiveWindow final : public mrpt::gui::CDisplayWindowGUI {
   void detach();
   // Closes the window from any thread (the run failed): its loop closes it at the next turn.
   void request_close();
+  // A replay's: the time the person asked to jump to, if any since the last call; and waiting
+  // for one (or the window's closing) at the end of the run. False once the window is closed.
+  std::optional<double> take_seek();
+  bool wait_for_seek();
 
   // --- From the window's thread: the mouse handlers' and buttons' own entry points, public
   // so that tests can script them ---
@@ -60,6 +67,8 @@ class LiveWindow final : public mrpt::gui::CDisplayWindowGUI {
   // Simulated seconds per wall second; 0: as fast as it computes.
   void set_speed(double speed);
   void set_follow(bool follow);
+  // A replay: show the run from `time` on (Back, the slider).
+  void seek(double time);
   // Where the robot is being shown, and the camera the window draws with.
   mrpt::math::TPose2D shown_robot();
   mrpt::opengl::CCamera view_camera() const;
@@ -72,7 +81,7 @@ class LiveWindow final : public mrpt::gui::CDisplayWindowGUI {
                         int modifiers) override;
 
  private:
-  void build_panels();
+  void build_panels(std::optional<double> replay_duration);
   void refresh_panels();
   std::optional<mrpt::math::TPoint2D> floor_under(double u, double v) const;
 
@@ -98,6 +107,9 @@ class LiveWindow final : public mrpt::gui::CDisplayWindowGUI {
   std::vector<std::string> captions_;
   std::optional<mrpt::opengl::CCamera> start_camera_;  // applied on the window's thread
   int cycle_ = 0;
+  double shown_time_ = 0;
+  std::optional<double> seek_;
+  bool replay_ = false;
 
   nanogui::Label* status_label_ = nullptr;
 };
