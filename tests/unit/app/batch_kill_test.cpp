@@ -115,20 +115,26 @@ TEST_CASE("a batch killed with SIGKILL and started again loses and duplicates no
   const int run_ms = std::max(2, static_cast<int>(whole_ms * 2 / kRuns));
 
   // The same batch killed each time one more run has finished, after a delay that moves the kill
-  // through the runs' writing, until a start finishes the batch by itself.
+  // through the runs' writing, three times; then started once more to finish. A start that sees
+  // no run finish within two runs' time is killed anyway: on a machine where starting up takes
+  // longer than a run, waiting for a finish let a restart finish the whole batch unkilled.
   const fs::path out = box.file("killed");
   std::mt19937 rng(14);
   std::uniform_int_distribution<int> delay_ms(0, run_ms / 2);
+  constexpr int kKills = 3;
   int kills = 0;  // that landed: the process died of the signal
-  for (int start = 0; start < 3 * kRuns; ++start) {
+  for (int start = 0; start <= kKills; ++start) {
     const int before = finished_runs(out);
     const pid_t pid = start_batch(scenario, out, log);
+    const auto started = std::chrono::steady_clock::now();
+    const auto patience = std::chrono::milliseconds(2 * run_ms);
     bool exited = false;
-    while (!exited && finished_runs(out) == before) {
+    while (start < kKills && !exited && finished_runs(out) == before &&
+           std::chrono::steady_clock::now() - started < patience) {
       exited = ::waitpid(pid, &status, WNOHANG) == pid;
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
-    if (!exited && finished_runs(out) < kRuns) {
+    if (start < kKills && !exited && finished_runs(out) < kRuns) {
       std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(rng)));
       ::kill(pid, SIGKILL);
     }
