@@ -215,14 +215,20 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--rawlog", extra.rawlog,
                     "also write run.rawlog (MRPT rawlog) and run_groundtruth.txt");
   bool video = false, video_3d = false, view = false, paused = false;
-  run_cmd->add_flag("--view", view,
-                    "watch the run in a live 3-D window: camera, pause, step, speed, and "
-                    "obstacles dragged with Shift and the left button (written into config.ini)");
-  run_cmd->add_flag("--paused", paused, "with --view: open the window with the run paused");
-  run_cmd->add_flag("--video", video, "also write run.mp4, top-down (as [run] video = true does)");
-  run_cmd->add_flag("--video-3d", video_3d,
-                    "also write run.mp4, the 3-D scene from a chase and a fixed camera (as [run] "
-                    "video = 3d does)");
+  auto* view_flag = run_cmd->add_flag(
+      "--view", view,
+      "watch the run in a live 3-D window: camera, pause, step, speed, and "
+      "obstacles dragged with Shift and the left button (written into config.ini)");
+  auto* paused_flag =
+      run_cmd->add_flag("--paused", paused, "with --view: open the window with the run paused");
+  auto* video_flag = run_cmd->add_flag("--video", video,
+                                       "also write run.mp4, top-down (as [run] video = true does)");
+  run_cmd
+      ->add_flag("--video-3d", video_3d,
+                 "also write run.mp4, the 3-D scene from a chase and a fixed camera (as [run] "
+                 "video = 3d does)")
+      ->excludes(video_flag);
+  paused_flag->needs(view_flag);
 
   auto* view_cmd =
       app.add_subcommand("view", "Replay a finished run in the live window, from its files");

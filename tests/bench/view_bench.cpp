@@ -27,32 +27,19 @@ fs::path tour(const std::string& how) {
   return path;
 }
 
-}  // namespace
-
-TEST_CASE("the run's 3-D scene: a live window frame, a 3-D video frame", "[bench][view]") {
-  // The videos: 50 frames each, whole runs, so the difference is the frames' cost.
-  for (const std::string how : {"true", "3d"}) {
-    const auto sc = hycar::experiment::ExperimentScenario::load(tour(how).string());
-    const fs::path out = fs::temp_directory_path() / "hycar-bench-view" / ("run-" + how);
-    BENCHMARK("50 cycles filmed every cycle, video = " + how) {
-      return hycar::experiment::run_scenario(sc, 1, out).size();
-    };
-  }
-  if (!std::getenv("DISPLAY")) {
-    WARN("no display: the live window's frame is not timed (run under xvfb-run)");
-    return;
-  }
+// The live window's frame, the scene of a finished 50-cycle tour in it.
+void time_window_frame() {
   nanogui::init();
   {
     simrob3d::LiveWindow window("hycar bench");
     window.setVisible(true);
     window.set_speed(0);
     const auto sc = hycar::experiment::ExperimentScenario::load(tour("false").string());
-    hycar::experiment::run_scenario(
-        sc, 1, fs::temp_directory_path() / "hycar-bench-view" / "live", nullptr,
-        {.live = [&window](const simrob3d::FrameSinkContext& c) {
-          return std::make_unique<simrob3d::LiveSink>(c, window);
-        }});
+    hycar::experiment::run_scenario(sc, 1, fs::temp_directory_path() / "hycar-bench-view" / "live",
+                                    nullptr,
+                                    {.live = [&window](const simrob3d::FrameSinkContext& c) {
+                                      return std::make_unique<simrob3d::LiveSink>(c, window);
+                                    }});
     BENCHMARK("live window: one frame of the tour, 1024 x 720") {
       window.onIdleLoopTasks();
       window.drawAll();
@@ -61,4 +48,22 @@ TEST_CASE("the run's 3-D scene: a live window frame, a 3-D video frame", "[bench
     window.setVisible(false);
   }
   nanogui::shutdown();
+}
+
+}  // namespace
+
+TEST_CASE("the run's 3-D scene: a live window frame, a 3-D video frame", "[bench][view]") {
+  // The window first: its GLX context and the videos' EGL ones do not share a thread well.
+  if (!std::getenv("DISPLAY"))
+    WARN("no display: the live window's frame is not timed (run under xvfb-run)");
+  else
+    time_window_frame();
+  // The videos: 50 frames each, whole runs, so the difference is the frames' cost.
+  for (const std::string how : {"true", "3d"}) {
+    const auto sc = hycar::experiment::ExperimentScenario::load(tour(how).string());
+    const fs::path out = fs::temp_directory_path() / "hycar-bench-view" / ("run-" + how);
+    BENCHMARK("50 cycles filmed every cycle, video = " + how) {
+      return hycar::experiment::run_scenario(sc, 1, out).size();
+    };
+  }
 }
