@@ -20,6 +20,15 @@
 #include "hycar/localizer/table_cache.h"
 #include "hycar/maps/grid_map.h"
 
+// ThreadSanitizer, as GCC and as Clang tell it.
+#if defined(__SANITIZE_THREAD__)
+#define HYCAR_THREAD_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define HYCAR_THREAD_SANITIZER 1
+#endif
+#endif
+
 namespace hycar::localizer {
 namespace {
 
@@ -307,7 +316,7 @@ void ExpectedRangeTable::fill_tiles(const std::vector<std::size_t>& missing) con
       made[i] = make_tile(*f, missing[i]);
   };
   const cv::Range all(0, static_cast<int>(missing.size()));
-#if defined(__SANITIZE_THREAD__)
+#if defined(HYCAR_THREAD_SANITIZER)
   // OpenCV's TBB pool hands the tiles out and joins through atomics and futexes an
   // uninstrumented library does not show ThreadSanitizer, which then reports every tile written
   // as a race. An instrumented build fills them on the calling thread: same tiles, slower.

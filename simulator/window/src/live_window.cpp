@@ -168,7 +168,6 @@ void LiveWindow::show(const CycleRecord& c, const World& world, const FrameDrawi
   std::lock_guard lock(mutex_);
   status_ = head;
   captions_ = drawing.captions;
-  cycle_ = c.cycle;
   shown_time_ = c.frame ? c.frame->time : 0.0;
   for (std::size_t i = 0; i < obstacles_.size() && i < world.obstacles().size(); ++i) {
     if (dragging_ != i)

@@ -23,13 +23,12 @@ class Video3d final : public FrameSink {
   void add(const CycleRecord& cycle, const World& world, const FrameDrawing& drawing) override;
   void finish_into(const std::filesystem::path& dir) override { stream_.finish_into(dir); }
 
-  // One camera's picture of the scene as it stands, BGR.
-  cv::Mat render(const mrpt::opengl::CCamera& camera);
-  RunScene& scene() { return scene_; }
-
   static constexpr int kViewWidth = 640, kViewHeight = 480, kCaptionHeight = 60;
 
  private:
+  // One camera's picture of the scene as it stands, BGR.
+  cv::Mat render(const mrpt::opengl::CCamera& camera);
+
   RunScene scene_;
   int period_;
   std::unique_ptr<mrpt::opengl::CFBORender> renderer_;

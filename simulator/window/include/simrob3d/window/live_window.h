@@ -106,7 +106,6 @@ class LiveWindow final : public mrpt::gui::CDisplayWindowGUI {
   std::string status_;
   std::vector<std::string> captions_;
   std::optional<mrpt::opengl::CCamera> start_camera_;  // applied on the window's thread
-  int cycle_ = 0;
   double shown_time_ = 0;
   std::optional<double> seek_;
   bool replay_ = false;
