@@ -21,6 +21,8 @@ packages=(
   # The 3-D scene's offscreen rendering (MRPT's CFBORender): an EGL vendor and Mesa's software
   # renderer, which --no-install-recommends would leave out of a machine without a GPU.
   libegl1 libegl-mesa0 libgl1-mesa-dri
+  # OpenGL's link libraries and headers: the live window's test reads the window's pixels back.
+  libgl-dev libegl-dev
   # The live window's tests (hycar run --view) on a virtual display: xvfb-run and its xauth.
   xvfb xauth
   # The sanitizer trees of CI (tools/ci-sanitizers.sh) and the fuzz targets: clang and its
