@@ -15,8 +15,8 @@
 #include "hycar/experiment/scenario_run.h"
 #include "simrob3d/run_replay.h"
 #include "simrob3d/scene/camera_geometry.h"
-#include "simrob3d/window/replay_player.h"
 #include "simrob3d/window/live_window.h"
+#include "simrob3d/window/replay_player.h"
 #include "support/temp_dir.h"
 
 namespace fs = std::filesystem;
@@ -178,8 +178,8 @@ TEST_CASE("live window: a dragged obstacle is an event that repeats the run with
 TEST_CASE("hycar view: a finished run opens at a given time, and jumps back", "[.window]") {
   const hycar::test::TempDir dir;
   const fs::path scenario = drive_scenario(dir, 30);
-  hycar::experiment::run_scenario(hycar::experiment::ExperimentScenario::load(scenario.string()),
-                                  1, dir.file("run"));
+  hycar::experiment::run_scenario(hycar::experiment::ExperimentScenario::load(scenario.string()), 1,
+                                  dir.file("run"));
   const auto sc =
       hycar::experiment::ExperimentScenario::load(dir.file("run/config.ini").string()).sim;
   simrob3d::RunReplay expected(sc, dir.file("run"));
