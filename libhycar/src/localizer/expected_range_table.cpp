@@ -214,6 +214,7 @@ std::unique_ptr<ExpectedRangeTable> ExpectedRangeTable::on_demand(
   t.tiles_y_ = layout.tiles_y;
   t.free_bits_ = free_bits_of(grid);
   t.tiles_ = std::make_unique<std::atomic<std::uint16_t*>[]>(layout.tile_has_free.size());
+  t.tile_has_free_ = layout.tile_has_free;
   t.needed_ = layout.free_tiles;
   if (!cache_dir.empty()) {
     t.cache_dir_ = cache_dir;
@@ -243,16 +244,6 @@ ExpectedRangeTable::~ExpectedRangeTable() {
     return;
   for (std::size_t t = 0; t < static_cast<std::size_t>(tiles_x_) * tiles_y_; ++t)
     delete[] tiles_[t].load(std::memory_order_relaxed);
-}
-
-bool ExpectedRangeTable::tile_has_free_sample(int tx, int ty) const {
-  for (int sy = ty * kTile; sy < std::min(samples_y_, (ty + 1) * kTile); ++sy) {
-    for (int sx = tx * kTile; sx < std::min(samples_x_, (tx + 1) * kTile); ++sx) {
-      if (sample_free(sx, sy))
-        return true;
-    }
-  }
-  return false;
 }
 
 std::unique_ptr<std::uint16_t[]> ExpectedRangeTable::make_tile(const Filler& filler,
@@ -337,12 +328,9 @@ void ExpectedRangeTable::fill_all() const {
       return;
   }
   std::vector<std::size_t> missing;
-  for (int ty = 0; ty < tiles_y_; ++ty) {
-    for (int tx = 0; tx < tiles_x_; ++tx) {
-      const std::size_t t = static_cast<std::size_t>(ty) * tiles_x_ + tx;
-      if (!tiles_[t].load(std::memory_order_acquire) && tile_has_free_sample(tx, ty))
-        missing.push_back(t);
-    }
+  for (std::size_t t = 0; t < tile_has_free_.size(); ++t) {
+    if (!tiles_[t].load(std::memory_order_acquire) && tile_has_free_[t])
+      missing.push_back(t);
   }
   fill_tiles(missing);
 }
@@ -374,8 +362,7 @@ void ExpectedRangeTable::prepare(const std::vector<mrpt::math::TPoint2D>& points
   }
   std::vector<std::size_t> missing;
   for (std::size_t t = 0; t < wanted.size(); ++t) {
-    if (wanted[t] && !tiles_[t].load(std::memory_order_acquire) &&
-        tile_has_free_sample(static_cast<int>(t % tiles_x_), static_cast<int>(t / tiles_x_)))
+    if (wanted[t] && !tiles_[t].load(std::memory_order_acquire) && tile_has_free_[t])
       missing.push_back(t);
   }
   fill_tiles(missing);
@@ -547,12 +534,8 @@ bool ExpectedRangeTable::load_tiles(std::istream& in) const {
       !read_array(in, filled.data(), filled.size()))
     return false;
   // Exactly the tiles with a free sample, as a whole table has them.
-  for (std::size_t i = 0; i < tiles; ++i) {
-    const bool wanted =
-        tile_has_free_sample(static_cast<int>(i % tiles_x_), static_cast<int>(i / tiles_x_));
-    if (filled[i] != (wanted ? 1 : 0))
-      return false;
-  }
+  if (filled != tile_has_free_)
+    return false;
   const std::size_t values = tile_values(headings_);
   std::uint64_t hash = TableCache::kDigestStart;
   std::vector<std::unique_ptr<std::uint16_t[]>> read_tiles(tiles);

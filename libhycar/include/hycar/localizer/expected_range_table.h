@@ -157,7 +157,8 @@ class ExpectedRangeTable final : public RangeOracle {
   // nullptr before, and for ever for a tile without a free sample. Published with release
   // order, so a reader that sees the pointer sees the ranges. The table owns them.
   std::unique_ptr<std::atomic<std::uint16_t*>[]> tiles_;
-  std::size_t needed_ = 0;  // tiles with a free sample
+  std::vector<std::uint8_t> tile_has_free_;  // per tile: 1 when it holds a free sample
+  std::size_t needed_ = 0;                   // tiles with a free sample
   mutable std::atomic<std::size_t> filled_{0};
   // Set while tiles are missing, and let go once all are in. Shared with the threads filling a
   // tile at that moment.
@@ -210,7 +211,6 @@ class ExpectedRangeTable final : public RangeOracle {
   void fill_tiles(const std::vector<std::size_t>& missing) const;
   std::shared_ptr<const Filler> filler() const;
   std::unique_ptr<std::uint16_t[]> make_tile(const Filler& filler, std::size_t t) const;
-  bool tile_has_free_sample(int tx, int ty) const;
   // Puts in the missing tiles of a stream `write` made from this very table (same layout,
   // occupancy and parameters, range data intact); false, and nothing changed, otherwise.
   bool load_tiles(std::istream& in) const;
