@@ -19,6 +19,8 @@
 #                                      otherwise it is skipped, naming PATH.
 #     <!-- doc-test: reduce SED -->    the block runs after the sed expression SED, e.g.
 #                                      s/--runs 100/--runs 2/ (a long batch run shorter).
+#     <!-- doc-test: exit N -->        the block must exit with status N (a command shown
+#                                      failing on bad input): it stops at its first failure.
 #     <!-- doc-test: file NAME -->     the block (any info string) is written to NAME in the
 #                                      page's scratch directory for later blocks; not run.
 #
@@ -117,9 +119,10 @@ count_commands() {
   echo "$n"
 }
 
-# Runs one block: $1 page, $2 line of its first command, $3 file holding it, $4 scratch dir.
+# Runs one block: $1 page, $2 line of its first command, $3 file holding it, $4 scratch dir,
+# $5 the exit status it must end with (0 but for an `exit N` marker).
 run_block() {
-  local page=$1 first=$2 body=$3 dir=$4
+  local page=$1 first=$2 body=$3 dir=$4 want=${5:-0}
   local script=$dir/.doc-test-block.sh where=$dir/.doc-test-where log=$dir/.doc-test-log
   local n t0 rc
   n=$(count_commands "$body")
@@ -138,8 +141,19 @@ run_block() {
   commands_run=$((commands_run + n))
   local head
   head=$(grep -v '^[[:space:]]*\(#.*\)\?$' "$body" | head -1)
-  if ((rc == 0)); then
-    echo "ok   $page:$first: $n command(s), ${secs} s: $head"
+  if ((rc == want)); then
+    if ((want == 0)); then
+      echo "ok   $page:$first: $n command(s), ${secs} s: $head"
+    else
+      echo "ok   $page:$first: $n command(s), ${secs} s, exit $rc as shown: $head"
+    fi
+    return
+  fi
+  if ((want != 0)); then
+    fail "$page:$first: exit $rc, the page says $want: $head"
+    echo "---- output (last 30 lines)"
+    tail -n 30 "$log"
+    echo "----"
     return
   fi
   local line=$first cmd=$head
@@ -240,6 +254,12 @@ for page in "${pages[@]}"; do
           echo "     $page:$block_first: reduced by $marker_arg"
         fi
         ;;
+      exit)
+        [[ $marker_arg =~ ^[0-9]+$ ]] || {
+          echo "doc-test: $page:$((block_first - 2)): exit needs a status, got '$marker_arg'" >&2
+          exit 2
+        }
+        ;;
       "") ;;
       *)
         echo "doc-test: $page:$((block_first - 2)): unknown marker '$marker'" >&2
@@ -247,7 +267,11 @@ for page in "${pages[@]}"; do
         ;;
     esac
     ((shell)) || continue
-    run_block "$page" "$block_first" "$body" "$dir"
+    if [[ $marker == exit ]]; then
+      run_block "$page" "$block_first" "$body" "$dir" "$marker_arg"
+    else
+      run_block "$page" "$block_first" "$body" "$dir"
+    fi
   done <"$page"
   if ((in_block)); then
     fail "$page: a code block opened at line $((block_first - 1)) is never closed"
