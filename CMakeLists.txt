@@ -95,6 +95,7 @@ add_subdirectory(libhycar)
 add_subdirectory(simulator)
 add_subdirectory(simulator/scene)
 add_subdirectory(simulator/window)
+add_subdirectory(simulator/view)
 add_subdirectory(app)
 add_subdirectory(tools)
 

@@ -36,5 +36,5 @@ set_target_properties(hycar_controller PROPERTIES PREFIX "lib")
 
 file(GLOB experiment_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/experiment/*.cpp)
 add_library(hycar_experiment ${experiment_sources})
-target_link_libraries(hycar_experiment PUBLIC hycar hycar_abi simrob3d PRIVATE simrob3d_scene ${OpenCV_LIBS})
+target_link_libraries(hycar_experiment PUBLIC hycar hycar_abi simrob3d PRIVATE ${OpenCV_LIBS})
 target_include_directories(hycar_experiment SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

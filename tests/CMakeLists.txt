@@ -44,10 +44,10 @@ target_link_libraries(hycar_bench PRIVATE hycar hycar_experiment simrob3d simrob
 target_compile_definitions(hycar_bench PRIVATE
   CATCH_CONFIG_ENABLE_BENCHMARKING HYCAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   HYCAR_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
-add_dependencies(hycar_bench ${SIMROB3D_CONTROLLERS} hycar_controller)
+add_dependencies(hycar_bench ${SIMROB3D_CONTROLLERS} hycar_controller simrob3d_view)
 
 # The command-line tests run the real executables.
-add_dependencies(hycar_tests hycar_app hycar-dxf2grid hycar-dxf2topo hycar-dxf2model ${SIMROB3D_CONTROLLERS} hycar_controller)
+add_dependencies(hycar_tests hycar_app hycar-dxf2grid hycar-dxf2topo hycar-dxf2model ${SIMROB3D_CONTROLLERS} hycar_controller simrob3d_view)
 
 # The real floor plans beside the project (../shared/floorplans: nine DXF plans with their ground
 # truth), scored by hycar score-plans: the test passes when at least HYCAR_FLOORPLANS_MIN_PASS of

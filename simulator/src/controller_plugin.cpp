@@ -10,25 +10,13 @@
 #include <vector>
 
 #include "hycar/core/input_error.h"
+#include "simrob3d/dl_error.h"
 
 namespace simrob3d {
 namespace {
 
 [[noreturn]] void refuse(const std::filesystem::path& library, const std::string& reason) {
   throw hycar::InputError({.file = library.string()}, reason);
-}
-
-// dlerror() repeats the path and may span lines; the message we print is one line that already
-// names the file.
-std::string loader_reason(const std::filesystem::path& absolute) {
-  const char* raw = dlerror();
-  std::string text = raw != nullptr ? raw : "unknown dlopen error";
-  const std::string prefix = absolute.string() + ": ";
-  if (text.starts_with(prefix))
-    text.erase(0, prefix.size());
-  if (const auto eol = text.find_first_of("\r\n"); eol != std::string::npos)
-    text.resize(eol);
-  return text;
 }
 
 // Closes the library if load() gives up half-way.
@@ -69,7 +57,7 @@ std::unique_ptr<ControllerPlugin> ControllerPlugin::load(const std::filesystem::
   const std::filesystem::path absolute = std::filesystem::absolute(library, ec);
   LibraryHandle handle(dlopen((ec ? library : absolute).c_str(), RTLD_NOW | RTLD_LOCAL));
   if (!handle)
-    refuse(library, "not a loadable shared library (" + loader_reason(absolute) + ")");
+    refuse(library, "not a loadable shared library (" + dl_error_reason(absolute) + ")");
 
   // The version first: a library built for another ABI may name or shape the others differently.
   void* version = lookup(handle.get(), "sr3_controller_api_version");

@@ -23,6 +23,7 @@
 #include "simrob3d/rawlog_recorder.h"
 #include "simrob3d/robot_info.h"
 #include "simrob3d/trajectory_driver.h"
+#include "simrob3d/view_module.h"
 #include "simrob3d/world.h"
 #include "simrob3d/world_builder.h"
 
@@ -70,19 +71,15 @@ std::unique_ptr<Controller> make_controller(const Scenario& sc, const World& wor
 
 // The run's video, if it has one: the simulator's own top-down one, or the 3-D one the host
 // program makes.
-std::unique_ptr<FrameSink> make_video(VideoMode mode, const FrameSinkContext& context,
-                                      const FrameSinkFactory& video_3d) {
+std::unique_ptr<FrameSink> make_video(VideoMode mode, const FrameSinkContext& context) {
   switch (mode) {
     case VideoMode::Off:
       return nullptr;
     case VideoMode::TopDown:
       return std::make_unique<RunVideo>(context.scenario, context.map.grid, context.sensors);
     case VideoMode::ThreeD:
-      if (!video_3d) {
-        throw hycar::InputError({.file = context.scenario.file, .section = "run", .key = "video"},
-                                "3d needs the 3-D scene, which this program was built without");
-      }
-      return video_3d(context);
+      return view_module({.file = context.scenario.file, .section = "run", .key = "video"})
+          .make_video_3d(context);
   }
   return nullptr;
 }
@@ -143,8 +140,7 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
     observers.push_back(o.get());
 
   RunRecorder recorder(sensors, observers, world, sc.obstacles.size(), telemetry_header);
-  const std::unique_ptr<FrameSink> video =
-      make_video(video_mode, {sc, env, sensors, world}, hooks.video_3d);
+  const std::unique_ptr<FrameSink> video = make_video(video_mode, {sc, env, sensors, world});
   std::vector<ObstacleEvent> live_events;  // what a hand did in the live window
   std::vector<SR3_Reading> readings;
   Motion odom{};

@@ -1,7 +1,5 @@
 #include "hycar/experiment/scenario_run.h"
 
-#include "simrob3d/scene/video_3d.h"
-
 #include "hycar/core/progress.h"
 #include "hycar/experiment/builtin_hycar.h"
 #include "hycar/experiment/localization_observer.h"
@@ -58,7 +56,6 @@ simrob3d::Simulation::Metrics run_scenario(const ExperimentScenario& sc, std::ui
   hooks.builtin_controller = [] { return std::make_unique<BuiltinHycarController>(); };
   hooks.rawlog = extra.rawlog;
   hooks.video = extra.video;
-  hooks.video_3d = simrob3d::make_video_3d;
   hooks.live = extra.live;
   return simrob3d::Simulation::run(sc.sim, seed, run_dir, progress, hooks);
 }

@@ -50,8 +50,6 @@ struct RunHooks {
   // Write run.mp4 as [run] video does, likewise without changing the scenario; Off leaves it
   // to the scenario.
   VideoMode video = VideoMode::Off;
-  // Makes the 3-D video of [run] video = 3d, which needs the 3-D scene the host program links.
-  FrameSinkFactory video_3d;
   // A live window on the run (hycar run --view): shown every frame it asks for, and the obstacle
   // moves made in it are scheduled and written into config.ini.
   FrameSinkFactory live;

@@ -3,6 +3,7 @@
 // simulator, only the experiments above both do.
 #include <catch2/catch.hpp>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -32,7 +33,55 @@ std::vector<std::string> includes_matching(const fs::path& dir, const std::regex
   return found;
 }
 
+// The shared libraries an ELF file names as NEEDED, as readelf prints them.
+std::vector<std::string> needed_libraries(const fs::path& elf) {
+  const std::string command = "readelf -d '" + elf.string() + "'";
+  std::vector<std::string> found;
+  FILE* pipe = popen(command.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  char line[512];
+  const std::regex needed(R"(\(NEEDED\).*\[(.*)\])");
+  while (std::fgets(line, sizeof line, pipe) != nullptr) {
+    std::cmatch m;
+    if (std::regex_search(line, m, needed))
+      found.push_back(m[1]);
+  }
+  REQUIRE(pclose(pipe) == 0);
+  return found;
+}
+
+bool names_display_library(const std::vector<std::string>& libraries) {
+  const std::regex display(R"(mrpt-gui|mrpt-opengl|nanogui|glfw|libGL|libEGL|libX11)");
+  for (const auto& l : libraries) {
+    if (std::regex_search(l, display))
+      return true;
+  }
+  return false;
+}
+
 }  // namespace
+
+TEST_CASE("layering: the programs link no display library; the 3-D view library does",
+          "[layering]") {
+  for (const char* program : {"hycar", "hycar-dxf2grid", "hycar-dxf2topo", "hycar-dxf2model"}) {
+    const auto libraries = needed_libraries(fs::path(HYCAR_TOOLS_DIR) / program);
+    INFO(program);
+    CHECK(!libraries.empty());
+    CHECK(!names_display_library(libraries));
+  }
+  const auto view = needed_libraries(fs::path(HYCAR_PLUGIN_DIR) / "libsimrob3d_view.so");
+  CHECK(names_display_library(view));
+  // Nothing but the view library itself and the tests reaches the window or the scene.
+  const std::regex window(R"(#\s*include\s*["<]simrob3d/(window|scene)/)");
+  std::vector<std::string> found;
+  for (const char* dir : {"app", "libhycar", "tools", "simulator/src", "simulator/include"}) {
+    const auto more = includes_matching(kSource / dir, window);
+    found.insert(found.end(), more.begin(), more.end());
+  }
+  for (const auto& f : found)
+    UNSCOPED_INFO(f);
+  CHECK(found.empty());
+}
 
 TEST_CASE(
     "layering: the simulator includes nothing of the localizer, experiments or control "
