@@ -30,7 +30,9 @@
 # (results/...); nothing is written into the source tree or the build tree. The scratch
 # directory is removed at the end unless DOC_TEST_KEEP=1.
 #
-# Also checked: README.md holds at most 250 lines.
+# Also checked: README.md holds at most 250 lines, and every relative link of the pages names a
+# file that exists and, with a #fragment into a Markdown page, one of its headings (GitHub's
+# anchors).
 #
 # Exit status: 0 when every block that ran exited 0; 1 when one failed (its page, its line and
 # its command are printed); 2 for bad usage or a malformed marker.
@@ -84,6 +86,45 @@ if ((readme_lines > 250)); then
   fail "README.md: $readme_lines lines, more than 250"
 else
   echo "ok   README.md: $readme_lines lines (at most 250)"
+fi
+
+# Relative links: the file exists; a #fragment into a page is one of its headings' anchors.
+link_problems=$(python3 - "${pages[@]}" <<'PY'
+import os, re, sys
+
+def anchors(path):
+    out, fenced = set(), False
+    for line in open(path, encoding="utf-8"):
+        if line.startswith("```"):
+            fenced = not fenced
+        m = None if fenced else re.match(r"#+ (.*)", line)
+        if m:
+            text = re.sub(r"[^\w\- ]", "", m.group(1).strip().lower())
+            out.add(text.replace(" ", "-"))
+    return out
+
+for page in sys.argv[1:]:
+    fenced = False
+    for n, line in enumerate(open(page, encoding="utf-8"), 1):
+        if line.startswith("```"):
+            fenced = not fenced
+        if fenced:
+            continue
+        for target in re.findall(r"\]\(([^)\s]+)\)", line):
+            if re.match(r"[a-z]+:", target):
+                continue
+            path, _, frag = target.partition("#")
+            full = os.path.normpath(os.path.join(os.path.dirname(page), path)) if path else page
+            if not os.path.exists(full):
+                print(f"{page}:{n}: link to {target}: no such file")
+            elif frag and full.endswith(".md") and frag not in anchors(full):
+                print(f"{page}:{n}: link to {target}: no heading with that anchor")
+PY
+)
+if [[ -n $link_problems ]]; then
+  while IFS= read -r problem; do fail "$problem"; done <<<"$link_problems"
+else
+  echo "ok   links of ${#pages[@]} pages"
 fi
 
 # A fresh scratch directory for one page.
