@@ -84,3 +84,11 @@ add_test(NAME navigation-matrix
                  ${CMAKE_CURRENT_BINARY_DIR}/matrix-runs)
 set_tests_properties(navigation-matrix PROPERTIES SKIP_RETURN_CODE 77 LABELS navigation
                      ENVIRONMENT HYCAR=$<TARGET_FILE:hycar_app>)
+
+# The doc-test: every command of README.md and docs/*.md, run against this build in scratch
+# copies of the inputs (tools/doc-test.sh says how commands are marked), and README.md at most
+# 250 lines.
+add_test(NAME docs
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tools/doc-test.sh ${CMAKE_BINARY_DIR}
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(docs PROPERTIES LABELS docs TIMEOUT 600)
