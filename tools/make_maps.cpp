@@ -4,6 +4,8 @@
 //                every wall a closed outline, so polygon maps can be read straight off it.
 //   trinity-modified.dxf  the arena with a wall taken out and boxes put in: the world of the
 //                localization runs whose map is out of date.
+//   arena3d.obj, arena3d.dxf  the 3-D test arena (table, shelf, step, doorway) and the robot's
+//                map of it (tools/arena3d.cpp).
 //   office.dxf   a large office floor drawn the way CAD plans really arrive (double-line walls,
 //                door swings on the wall layer, blocks, hatches, joints that do not quite meet),
 //                to exercise the importer on more than the easy case.
@@ -20,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include "arena3d.h"
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/input_error.h"
 #include "hycar/maps/dxf_writer.h"
@@ -652,6 +655,7 @@ int main(int argc, char** argv) {
     trinity::make().save(out / "trinity.dxf");
     trinity::make_modified().save(out / "trinity-modified.dxf");
     office::make().save(out / "office.dxf");
+    write_arena3d(out);
   } catch (const hycar::InputError& e) {
     std::cerr << "hycar-make-maps: " << e.what() << "\n";
     return 2;

@@ -31,13 +31,8 @@ namespace fs = std::filesystem;
 // rounding of float model coordinates (about 1e-7 m at a few metres).
 constexpr double kWeld = 1e-6;
 
-struct P3 {
-  double x, y, z;
-};
-
-struct Triangle {
-  P3 p[3];
-};
+using P3 = ModelPoint;
+using Triangle = ModelTriangle;
 
 [[noreturn]] void fail(const fs::path& model, const std::string& problem) {
   throw hycar::InputError({.file = model.string()}, problem);
@@ -424,7 +419,54 @@ std::vector<Ring> rings_from_bytes(const std::string& bytes) {
   return rings;
 }
 
+// The mesh as the bounded child hands it over: CBOR keeps every double bit for bit.
+std::string mesh_to_bytes(const ModelMesh& mesh) {
+  std::vector<double> flat{mesh.floor};
+  flat.reserve(1 + 9 * mesh.triangles.size());
+  for (const auto& t : mesh.triangles) {
+    for (const auto& p : t.p)
+      flat.insert(flat.end(), {p.x, p.y, p.z});
+  }
+  const std::vector<std::uint8_t> cbor = nlohmann::json::to_cbor(nlohmann::json(flat));
+  return {cbor.begin(), cbor.end()};
+}
+
+ModelMesh mesh_from_bytes(const std::string& bytes) {
+  const auto flat = nlohmann::json::from_cbor(bytes).get<std::vector<double>>();
+  ModelMesh mesh{.triangles = {}, .floor = flat.at(0)};
+  for (std::size_t i = 1; i + 8 < flat.size(); i += 9) {
+    mesh.triangles.push_back({{{flat[i], flat[i + 1], flat[i + 2]},
+                               {flat[i + 3], flat[i + 4], flat[i + 5]},
+                               {flat[i + 6], flat[i + 7], flat[i + 8]}}});
+  }
+  return mesh;
+}
+
+void check_options(const fs::path& model, const ModelImportOptions& options) {
+  if (!(options.slice_height > 0) || !std::isfinite(options.slice_height))
+    fail(model, "slice height must be > 0 m, got " + metres(options.slice_height));
+  if (!(options.metres_per_unit > 0) || !std::isfinite(options.metres_per_unit))
+    fail(model, "metres per unit must be > 0, got " + std::to_string(options.metres_per_unit));
+}
+
+ModelMesh import_model_unbounded(const fs::path& model, const ModelImportOptions& options) {
+  check_options(model, options);
+  ModelMesh mesh{.triangles = load_triangles(model, options),
+                 .floor = std::numeric_limits<double>::infinity()};
+  for (const auto& t : mesh.triangles) {
+    for (const auto& p : t.p)
+      mesh.floor = std::min(mesh.floor, p.z);
+  }
+  return mesh;
+}
+
 }  // namespace
+
+ModelMesh import_model(const fs::path& model, const ModelImportOptions& options) {
+  return mesh_from_bytes(hycar::read_within_memory_cap(model, options.memory, [&] {
+    return mesh_to_bytes(import_model_unbounded(model, options));
+  }));
+}
 
 std::vector<Ring> slice_model(const fs::path& model, const ModelImportOptions& options) {
   return rings_from_bytes(hycar::read_within_memory_cap(model, options.memory, [&] {
@@ -432,29 +474,14 @@ std::vector<Ring> slice_model(const fs::path& model, const ModelImportOptions& o
   }));
 }
 
-std::vector<Ring> slice_model_unbounded(const fs::path& model, const ModelImportOptions& options) {
-  if (!(options.slice_height > 0) || !std::isfinite(options.slice_height))
-    fail(model, "slice height must be > 0 m, got " + metres(options.slice_height));
-  if (!(options.metres_per_unit > 0) || !std::isfinite(options.metres_per_unit))
-    fail(model, "metres per unit must be > 0, got " + std::to_string(options.metres_per_unit));
-
-  const std::vector<Triangle> triangles = load_triangles(model, options);
-  double floor = std::numeric_limits<double>::infinity();
-  for (const auto& t : triangles) {
-    for (const auto& p : t.p)
-      floor = std::min(floor, p.z);
-  }
-  const double z0 = floor + options.slice_height;
-  const std::string where = " at " + metres(options.slice_height) + " m above the floor";
-
+std::vector<Ring> slice_mesh(const ModelMesh& mesh, double height, int* open_chains) {
   Welder welder;
-  const std::vector<Segment> segments = cut_all(triangles, z0, welder);
-  if (segments.empty())
-    fail(model, "no geometry crosses the plane" + where);
-
+  const std::vector<Segment> segments = cut_all(mesh.triangles, mesh.floor + height, welder);
   const auto& pts = welder.points();
   int open = 0;
   const auto id_rings = Chainer(pts, segments).rings(open);
+  if (open_chains != nullptr)
+    *open_chains = open;
 
   std::vector<Ring> rings;
   std::set<std::vector<std::uint32_t>> distinct;
@@ -479,6 +506,14 @@ std::vector<Ring> slice_model_unbounded(const fs::path& model, const ModelImport
       continue;
     rings.push_back(std::move(ring));
   }
+  return rings;
+}
+
+std::vector<Ring> slice_model_unbounded(const fs::path& model, const ModelImportOptions& options) {
+  const ModelMesh mesh = import_model_unbounded(model, options);
+  const std::string where = " at " + metres(options.slice_height) + " m above the floor";
+  int open = 0;
+  std::vector<Ring> rings = slice_mesh(mesh, options.slice_height, &open);
   if (rings.empty()) {
     if (open > 0) {
       fail(model, "no outline closes" + where + " (" + std::to_string(open) + " open chain" +

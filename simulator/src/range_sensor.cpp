@@ -32,6 +32,8 @@ void RangeSensorSpec::validate(const std::string& section) const {
   if (kind == SR3_LASER && !(aperture > 0 && aperture <= 2 * kPi)) {
     bad(section, "aperture_deg", "a laser scan must span more than 0 and at most 360 degrees");
   }
+  if (!(vertical_aperture >= 0 && vertical_aperture < kPi))
+    bad(section, "vertical_aperture_deg", "must be at least 0 and narrower than 180 degrees");
   if (kind == SR3_LASER && beams < 1)
     bad(section, "beams", "must be at least 1");
 }
@@ -64,7 +66,8 @@ void read_sensor(const World& world, const mrpt::math::TPose2D& robot,
     if (sensor.kind == SR3_LASER && beams > 1) {
       axis = heading - sensor.aperture / 2 + sensor.aperture * b / (beams - 1);
     }
-    const double truth = world.nearest_in_cone(origin, axis, cone, sensor.max_range, self);
+    const double truth = world.nearest_in_3d_cone(origin, sensor.z, axis, cone,
+                                                  sensor.vertical_aperture, sensor.max_range, self);
     double range = sensor.max_range;
     if (truth < sensor.max_range) {
       std::normal_distribution<double> noise(0.0, sensor.noise * truth);

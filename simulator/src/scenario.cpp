@@ -123,6 +123,12 @@ const SectionSchema<RobotOptions>& RobotOptions::schema() {
         {"ackermann", "differential"}},
        {"length", &RobotOptions::length, "m", Range::above(0), "footprint along x"},
        {"width", &RobotOptions::width, "m", Range::above(0), "footprint along y"},
+       {"height", &RobotOptions::height, "m", Range::at_least(0),
+        "top of the body above the floor, up to which it meets a 3-D model world; 0: the "
+        "height of its highest sensor"},
+       {"ground_clearance", &RobotOptions::ground_clearance, "m", Range::at_least(0),
+        "what it drives over in a 3-D model world (thresholds, a floor's own thickness); 0: a "
+        "fifth of its height"},
        {"wheelbase", &RobotOptions::wheelbase, "m", Range::above(0),
         "axle distance (Ackermann) or wheel separation (differential)"},
        {"max_speed", &RobotOptions::max_speed, "m/s", Range::above(0), "speed limit"},
@@ -155,6 +161,19 @@ KinematicsSpec RobotOptions::kinematics_spec() const {
   return k;
 }
 
+double RobotOptions::body_top(const std::vector<RangeSensorSpec>& sensors, double bare) const {
+  if (height > 0)
+    return height;
+  double top = 0;
+  for (const auto& s : sensors)
+    top = std::max(top, s.z);
+  return top > 0 ? top : bare;
+}
+
+double RobotOptions::body_bottom(const std::vector<RangeSensorSpec>& sensors, double bare) const {
+  return ground_clearance > 0 ? ground_clearance : body_top(sensors, bare) / 5;
+}
+
 const SectionSchema<SonarOptions>& SonarOptions::schema() {
   static const SectionSchema<SonarOptions> s{
       "sonar",
@@ -163,6 +182,12 @@ const SectionSchema<SonarOptions>& SonarOptions::schema() {
        {"mount_radius", &SonarOptions::mount_radius, "m", Range::at_least(0),
         "distance of each sonar from the robot's centre"},
        {"aperture_deg", &SonarOptions::aperture_deg, "deg", Range::open(0, 180), "cone width"},
+       {"vertical_aperture_deg", &SonarOptions::vertical_aperture_deg, "deg",
+        Range::between(0, 179),
+        "cone height, up and down from the mount (a 3-D model world); 0: aperture_deg, a round "
+        "cone"},
+       {"mount_height", &SonarOptions::mount_height, "m", Range::at_least(0),
+        "height above the floor (a 3-D model world); 0: [world] sensor_height"},
        {"min_range", &SonarOptions::min_range, "m", Range::at_least(0), "closest echo reported"},
        {"max_range", &SonarOptions::max_range, "m", Range::above(0), "range when nothing answers"},
        {"noise", &SonarOptions::noise, "fraction", Range::at_least(0),
@@ -179,8 +204,8 @@ const SectionSchema<SonarOptions>& SonarOptions::schema() {
         &SonarOptions::poses,
         "m, m, deg",
         {},
-        "one 'x y theta_deg' mounting pose per sensor; when given, count and angles_deg are "
-        "ignored"}}};
+        "one 'x y theta_deg' or 'x y theta_deg height' mounting pose per sensor; when given, "
+        "count and angles_deg are ignored"}}};
   return s;
 }
 
@@ -191,6 +216,11 @@ const SectionSchema<InfraredOptions>& InfraredOptions::schema() {
       {{"count", &InfraredOptions::count, "", Range::between(0, 256), "number of sensors"},
        {"mount_radius", &InfraredOptions::mount_radius, "m", Range::at_least(0),
         "distance from the robot's centre"},
+       {"vertical_aperture_deg", &InfraredOptions::vertical_aperture_deg, "deg",
+        Range::between(0, 179),
+        "spread of the beam up and down from the mount (a 3-D model world); 0: a beam"},
+       {"mount_height", &InfraredOptions::mount_height, "m", Range::at_least(0),
+        "height above the floor (a 3-D model world); 0: [world] sensor_height"},
        {"min_range", &InfraredOptions::min_range, "m", Range::at_least(0), "closest reading"},
        {"max_range", &InfraredOptions::max_range, "m", Range::above(0), "longest reading"},
        {"noise", &InfraredOptions::noise, "fraction", Range::at_least(0),
@@ -207,8 +237,8 @@ const SectionSchema<InfraredOptions>& InfraredOptions::schema() {
         &InfraredOptions::poses,
         "m, m, deg",
         {},
-        "one 'x y theta_deg' mounting pose per sensor; when given, count and angles_deg are "
-        "ignored"}}};
+        "one 'x y theta_deg' or 'x y theta_deg height' mounting pose per sensor; when given, "
+        "count and angles_deg are ignored"}}};
   return s;
 }
 
@@ -226,7 +256,10 @@ const SectionSchema<LaserOptions>& LaserOptions::schema() {
         "read every this many cycles (the sensor's rate)"},
        {"x", &LaserOptions::x, "m", {}, "mounting position along the robot's x"},
        {"y", &LaserOptions::y, "m", {}, "mounting position along the robot's y"},
-       {"theta_deg", &LaserOptions::theta_deg, "deg", {}, "mounting direction"}}};
+       {"theta_deg", &LaserOptions::theta_deg, "deg", {}, "mounting direction"},
+       {"mount_height", &LaserOptions::mount_height, "m", Range::at_least(0),
+        "height of the scan plane above the floor (a 3-D model world); 0: [world] "
+        "sensor_height"}}};
   return s;
 }
 
@@ -384,11 +417,16 @@ Scenario Scenario::from_file(const hycar::config::ConfigFile& file,
     const auto& list = std::string(section) == "sonar" ? sc.sonar.poses : sc.infrared.poses;
     for (const auto& p : list) {
       std::istringstream in(p);
-      double x = 0, y = 0, t = 0;
+      double x = 0, y = 0, t = 0, height = 0;
       std::string rest;
-      if (!(in >> x >> y >> t) || (in >> rest)) {
-        file.fail(section, "poses", "'" + p + "' is not an 'x y theta_deg' triple");
+      const bool pose = static_cast<bool>(in >> x >> y >> t);
+      const bool with_height = pose && static_cast<bool>(in >> height);
+      if (!pose || (with_height && (in >> rest)) || (!with_height && !in.eof())) {
+        file.fail(section, "poses",
+                  "'" + p + "' is not an 'x y theta_deg' or 'x y theta_deg height' pose");
       }
+      if (with_height && !(height > 0))
+        file.fail(section, "poses", "'" + p + "': the mount height must be above 0 m");
     }
   }
   for (const auto& s : sc.sensors()) {
@@ -473,44 +511,92 @@ std::vector<double> radians(const std::vector<std::string>& degrees) {
 
 }  // namespace
 
+namespace {
+
+// What a [sonar] or [infrared] section says of all its sensors.
+struct SensorGroup {
+  SR3_SensorKind kind;
+  int count;
+  const std::vector<std::string>& angles_deg;
+  const std::vector<std::string>& poses;
+  double mount_radius, aperture, vertical_aperture, mount_height;
+  double min_range, max_range, noise;
+  int period_cycles;
+};
+
+// The group's sensors, numbered on from `all`: a ring, or one per "x y theta_deg [height]" pose.
+void add_group(const SensorGroup& g, std::vector<RangeSensorSpec>& all) {
+  auto ring = sonar_ring(g.count, radians(g.angles_deg), g.mount_radius, g.aperture, g.min_range,
+                         g.max_range, g.noise);
+  if (!g.poses.empty())
+    ring = sonar_ring(static_cast<int>(g.poses.size()), {}, 0.0, g.aperture, g.min_range,
+                      g.max_range, g.noise);
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    RangeSensorSpec& sensor = ring[i];
+    sensor.z = g.mount_height;
+    if (!g.poses.empty()) {
+      std::istringstream in(g.poses[i]);
+      double theta_deg = 0;
+      in >> sensor.x >> sensor.y >> theta_deg;
+      sensor.theta = theta_deg * kDeg;
+      if (double height = 0; in >> height)
+        sensor.z = height;
+    }
+    sensor.id = static_cast<int>(all.size());
+    sensor.kind = g.kind;
+    sensor.vertical_aperture = g.vertical_aperture;
+    sensor.period_cycles = g.period_cycles;
+    all.push_back(sensor);
+  }
+}
+
+// A mount height of 0 is the world's sensor height.
+double mount_height(double given, const WorldOptions& world) {
+  return given > 0 ? given : world.sensor_height;
+}
+
+}  // namespace
+
 std::vector<RangeSensorSpec> Scenario::sensors() const {
   std::vector<RangeSensorSpec> all;
-  // A ring, or one sensor per "x y theta_deg" pose when poses are given.
-  auto add = [&](SR3_SensorKind kind, int count, const std::vector<std::string>& angles,
-                 const std::vector<std::string>& poses, double mount_radius, double aperture,
-                 double min_range, double max_range, double noise, int period) {
-    auto ring =
-        sonar_ring(count, radians(angles), mount_radius, aperture, min_range, max_range, noise);
-    if (!poses.empty()) {
-      ring = sonar_ring(static_cast<int>(poses.size()), {}, 0.0, aperture, min_range, max_range,
-                        noise);
-      for (std::size_t i = 0; i < poses.size(); ++i) {
-        std::istringstream in(poses[i]);
-        double theta_deg = 0;
-        in >> ring[i].x >> ring[i].y >> theta_deg;
-        ring[i].theta = theta_deg * kDeg;
-      }
-    }
-    for (auto& sensor : ring) {
-      sensor.id = static_cast<int>(all.size());
-      sensor.kind = kind;
-      sensor.period_cycles = period;
-      all.push_back(sensor);
-    }
-  };
-  add(SR3_SONAR, sonar.count, sonar.angles_deg, sonar.poses, sonar.mount_radius,
-      sonar.aperture_deg * kDeg, sonar.min_range, sonar.max_range, sonar.noise,
-      sonar.period_cycles);
-  add(SR3_INFRARED, infrared.count, infrared.angles_deg, infrared.poses, infrared.mount_radius, 0.0,
-      infrared.min_range, infrared.max_range, infrared.noise, infrared.period_cycles);
+  add_group({.kind = SR3_SONAR,
+             .count = sonar.count,
+             .angles_deg = sonar.angles_deg,
+             .poses = sonar.poses,
+             .mount_radius = sonar.mount_radius,
+             .aperture = sonar.aperture_deg * kDeg,
+             .vertical_aperture = (sonar.vertical_aperture_deg > 0 ? sonar.vertical_aperture_deg
+                                                                   : sonar.aperture_deg) *
+                                  kDeg,
+             .mount_height = mount_height(sonar.mount_height, world),
+             .min_range = sonar.min_range,
+             .max_range = sonar.max_range,
+             .noise = sonar.noise,
+             .period_cycles = sonar.period_cycles},
+            all);
+  add_group({.kind = SR3_INFRARED,
+             .count = infrared.count,
+             .angles_deg = infrared.angles_deg,
+             .poses = infrared.poses,
+             .mount_radius = infrared.mount_radius,
+             .aperture = 0.0,
+             .vertical_aperture = infrared.vertical_aperture_deg * kDeg,
+             .mount_height = mount_height(infrared.mount_height, world),
+             .min_range = infrared.min_range,
+             .max_range = infrared.max_range,
+             .noise = infrared.noise,
+             .period_cycles = infrared.period_cycles},
+            all);
   if (laser.beams > 0) {
     RangeSensorSpec l;
     l.id = static_cast<int>(all.size());
     l.kind = SR3_LASER;
     l.x = laser.x;
     l.y = laser.y;
+    l.z = mount_height(laser.mount_height, world);
     l.theta = laser.theta_deg * kDeg;
     l.aperture = laser.aperture_deg * kDeg;
+    l.vertical_aperture = 0;
     l.beams = laser.beams;
     l.min_range = laser.min_range;
     l.max_range = laser.max_range;

@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 
 #include "hycar/core/input_error.h"
 #include "hycar/maps/polygon_with_holes.h"
+#include "simrob3d/triangle_bvh.h"
 
 namespace simrob3d {
 namespace {
@@ -123,7 +125,25 @@ struct World::Impl : public b2ContactListener {
   std::vector<b2Body*> obstacles;
   std::vector<std::size_t> next_waypoint;
   std::vector<std::pair<TPoint2D, TPoint2D>> wall_edges;
+  std::set<Ring> wall_outlines;
+  // A world from a 3-D model: its cut at each sensor's mount height, which the sensors at that
+  // height see instead of the walls (which are what the body meets), each in a Box2D world of
+  // its own that is never stepped, for its broad phase; and the model's surface, for the rays
+  // that leave that plane.
+  struct Plane {
+    double height = 0;
+    std::unique_ptr<b2World> world;
+    std::vector<std::pair<TPoint2D, TPoint2D>> edges;
+  };
+  std::vector<Plane> planes;
+  std::shared_ptr<const TriangleBvh> surface;
+  double floor = 0;
   std::size_t next_event = 0;
+
+  // The nearest echo in a 2-D cone: of the walls, or of `plane` instead when given, and of the
+  // obstacles and the robots other than `self`.
+  double nearest_in_plane(const TPoint2D& from, double heading, double aperture, double max_range,
+                          std::size_t self, const Plane* plane) const;
   World* owner = nullptr;
 
   // Box2D calls this while stepping, before the solver: the bodies' velocities are the ones
@@ -199,25 +219,63 @@ World::World() : impl_(std::make_unique<Impl>()) {
 
 World::~World() = default;
 
+namespace {
+
+// Each ring's edges as two-sided Box2D edges on `body`, tagged with their index in `edges`.
+void add_edges(b2Body* body, const Ring& ring, std::vector<std::pair<TPoint2D, TPoint2D>>& edges) {
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const TPoint2D& a = ring[i];
+    const TPoint2D& b = ring[(i + 1) % ring.size()];
+    if (std::hypot(b.x - a.x, b.y - a.y) < 1e-6)
+      continue;
+    b2EdgeShape edge;
+    edge.SetTwoSided(to_b2(a), to_b2(b));
+    b2FixtureDef fd;
+    fd.shape = &edge;
+    fd.userData.pointer = tag(Kind::Wall, edges.size());
+    body->CreateFixture(&fd);
+    edges.emplace_back(a, b);
+  }
+}
+
+}  // namespace
+
 void World::add_walls(const std::vector<Ring>& rings) {
+  wall_groups_.push_back(walls_.size());
   for (const auto& ring : rings) {
     if (ring.size() < 2)
       continue;
     walls_.push_back(ring);
-    for (std::size_t i = 0; i < ring.size(); ++i) {
-      const TPoint2D& a = ring[i];
-      const TPoint2D& b = ring[(i + 1) % ring.size()];
-      if (std::hypot(b.x - a.x, b.y - a.y) < 1e-6)
-        continue;
-      b2EdgeShape edge;
-      edge.SetTwoSided(to_b2(a), to_b2(b));
-      b2FixtureDef fd;
-      fd.shape = &edge;
-      fd.userData.pointer = tag(Kind::Wall, impl_->wall_edges.size());
-      impl_->walls->CreateFixture(&fd);
-      impl_->wall_edges.emplace_back(a, b);
-    }
+    // The same outline in two groups (a wall cut at two heights) is one body to meet.
+    if (impl_->wall_outlines.insert(ring).second)
+      add_edges(impl_->walls, ring, impl_->wall_edges);
   }
+}
+
+void World::set_bounds(const TPoint2D& lo, const TPoint2D& hi) {
+  bounds_ = Ring{lo, {hi.x, lo.y}, hi, {lo.x, hi.y}};
+}
+
+void World::add_sensing_plane(double height, const std::vector<Ring>& rings) {
+  Impl::Plane plane{
+      .height = height, .world = std::make_unique<b2World>(b2Vec2(0, 0)), .edges = {}};
+  b2BodyDef def;
+  def.type = b2_staticBody;
+  b2Body* body = plane.world->CreateBody(&def);
+  for (const auto& ring : rings) {
+    if (ring.size() >= 2)
+      add_edges(body, ring, plane.edges);
+  }
+  impl_->planes.push_back(std::move(plane));
+}
+
+void World::set_surface(std::shared_ptr<const TriangleBvh> surface, double floor) {
+  impl_->surface = std::move(surface);
+  impl_->floor = floor;
+}
+
+bool World::has_surface() const {
+  return impl_->surface != nullptr;
 }
 
 void World::add_obstacle(const ObstacleSpec& spec) {
@@ -252,11 +310,15 @@ void World::schedule(const ObstacleEvent& event) {
 }
 
 bool World::inside_walls_or_obstacles(const TPoint2D& p) const {
-  int crossings = 0;
-  for (const auto& ring : walls_)
-    crossings += ring_contains(ring, p) ? 1 : 0;
-  if (crossings % 2 == 1)
-    return true;
+  // Inside an odd number of one group's outlines: inside that group's solid.
+  for (std::size_t g = 0; g < wall_groups_.size(); ++g) {
+    const std::size_t end = g + 1 < wall_groups_.size() ? wall_groups_[g + 1] : walls_.size();
+    int crossings = 0;
+    for (std::size_t i = wall_groups_[g]; i < end; ++i)
+      crossings += ring_contains(walls_[i], p) ? 1 : 0;
+    if (crossings % 2 == 1)
+      return true;
+  }
   for (std::size_t i = 0; i < impl_->obstacles.size(); ++i) {
     if (!obstacle_present(i))
       continue;
@@ -271,7 +333,7 @@ bool World::inside_walls_or_obstacles(const TPoint2D& p) const {
 std::string World::footprint_problem(double length, double width, const TPose2D& pose,
                                      std::size_t skip) const {
   const double c = std::cos(pose.phi), s = std::sin(pose.phi);
-  bool inside_any = false;
+  bool inside_any = !bounds_.empty() && ring_contains(bounds_, {pose.x, pose.y});
   for (const auto& ring : walls_)
     inside_any = inside_any || ring_contains(ring, {pose.x, pose.y});
   if (!inside_any)
@@ -409,12 +471,10 @@ void World::step(const std::vector<Motion>& motions, double dt) {
   time_ += dt;
 }
 
-double World::nearest_in_cone(const TPoint2D& from, double heading, double aperture,
-                              double max_range, std::size_t self) const {
-  const bool beam = aperture <= 0;
-  const TPoint2D r{std::cos(heading - aperture / 2), std::sin(heading - aperture / 2)};
-  const TPoint2D l{std::cos(heading + aperture / 2), std::sin(heading + aperture / 2)};
-  // The cone's bounding box: apex, both edge ends, and the axis-aligned extremes it spans.
+namespace {
+
+// The cone's bounding box: apex, both edge ends, and the axis-aligned extremes it spans.
+b2AABB cone_box(const TPoint2D& from, double heading, double aperture, double max_range) {
   double x0 = from.x, x1 = from.x, y0 = from.y, y1 = from.y;
   auto cover = [&](double angle) {
     const double px = from.x + max_range * std::cos(angle),
@@ -431,6 +491,13 @@ double World::nearest_in_cone(const TPoint2D& from, double heading, double apert
     if (std::abs(std::remainder(axis - heading, 2 * kPi)) < aperture / 2)
       cover(axis);
   }
+  b2AABB box;
+  box.lowerBound = to_b2({x0, y0});
+  box.upperBound = to_b2({x1, y1});
+  return box;
+}
+
+std::vector<b2Fixture*> fixtures_in(const b2World& world, const b2AABB& box) {
   struct Query : b2QueryCallback {
     std::vector<b2Fixture*> found;
     bool ReportFixture(b2Fixture* f) override {
@@ -438,17 +505,44 @@ double World::nearest_in_cone(const TPoint2D& from, double heading, double apert
       return true;
     }
   } query;
-  b2AABB box;
-  box.lowerBound = to_b2({x0, y0});
-  box.upperBound = to_b2({x1, y1});
-  impl_->world.QueryAABB(&query, box);
+  world.QueryAABB(&query, box);
+  return std::move(query.found);
+}
+
+// The rays a sensor's cone sends off its mount plane: elevations up to half the vertical
+// aperture either way, about every 5 degrees and always its edges, each across the horizontal
+// aperture likewise (one azimuth for a beam). The plane itself is the exact 2-D cone's.
+constexpr double kRayStep = 5 * kPi / 180;
+
+}  // namespace
+
+double World::nearest_in_cone(const TPoint2D& from, double heading, double aperture,
+                              double max_range, std::size_t self) const {
+  return impl_->nearest_in_plane(from, heading, aperture, max_range, self, nullptr);
+}
+
+double World::Impl::nearest_in_plane(const TPoint2D& from, double heading, double aperture,
+                                     double max_range, std::size_t self, const Plane* plane) const {
+  const bool beam = aperture <= 0;
+  const TPoint2D r{std::cos(heading - aperture / 2), std::sin(heading - aperture / 2)};
+  const TPoint2D l{std::cos(heading + aperture / 2), std::sin(heading + aperture / 2)};
+  const b2AABB box = cone_box(from, heading, aperture, max_range);
 
   double best = max_range;
-  for (b2Fixture* f : query.found) {
+  if (plane != nullptr) {
+    for (b2Fixture* f : fixtures_in(*plane->world, box)) {
+      const auto& [a, b] = plane->edges[index_of(f)];
+      best = std::min(best, segment_in_cone(from, r, l, beam, a, b));
+    }
+  }
+  for (b2Fixture* f : fixtures_in(world, box)) {
     double d = std::numeric_limits<double>::infinity();
     switch (kind_of(f)) {
       case Kind::Wall: {
-        const auto& [a, b] = impl_->wall_edges[index_of(f)];
+        // With a model, the walls are the body's band; the sensors see their own plane.
+        if (plane != nullptr)
+          continue;
+        const auto& [a, b] = wall_edges[index_of(f)];
         d = segment_in_cone(from, r, l, beam, a, b);
         break;
       }
@@ -478,6 +572,50 @@ double World::nearest_in_cone(const TPoint2D& from, double heading, double apert
       }
     }
     best = std::min(best, d);
+  }
+  return best;
+}
+
+double World::nearest_in_3d_cone(const TPoint2D& from, double height, double heading,
+                                 double aperture, double vertical_aperture, double max_range,
+                                 std::size_t self) const {
+  if (!impl_->surface)
+    return nearest_in_cone(from, heading, aperture, max_range, self);
+  const Impl::Plane* plane = nullptr;
+  for (const auto& p : impl_->planes) {
+    if (p.height == height)
+      plane = &p;
+  }
+  double best = impl_->nearest_in_plane(from, heading, aperture, max_range, self, plane);
+  if (!(vertical_aperture > 0))
+    return best;
+  const int ups = std::max(1, static_cast<int>(std::ceil(vertical_aperture / 2 / kRayStep)));
+  const int across =
+      aperture > 0 ? std::max(2, 1 + static_cast<int>(std::ceil(aperture / kRayStep))) : 1;
+  const mrpt::math::TPoint3D origin{from.x, from.y, impl_->floor + height};
+  // Each triangle's own nearest point, when the cone holds it: exact for an edge or a face
+  // facing the sensor, which the rays would find only between their elevations.
+  const double rise = std::tan(vertical_aperture / 2);
+  best = impl_->surface->nearest_point(origin, best, [&](const mrpt::math::TPoint3D& q) {
+    const double dx = q.x - origin.x, dy = q.y - origin.y;
+    const double across = std::hypot(dx, dy);
+    const bool in_azimuth =
+        aperture > 0
+            ? std::abs(std::remainder(std::atan2(dy, dx) - heading, 2 * kPi)) <= aperture / 2
+            : false;
+    return in_azimuth && std::abs(q.z - origin.z) <= rise * across;
+  });
+  for (int k = 1; k <= ups; ++k) {
+    const double elevation = vertical_aperture / 2 * k / ups;
+    for (const double e : {elevation, -elevation}) {
+      for (int j = 0; j < across; ++j) {
+        const double phi =
+            across == 1 ? heading : heading - aperture / 2 + aperture * j / (across - 1);
+        const mrpt::math::TPoint3D dir{std::cos(e) * std::cos(phi), std::cos(e) * std::sin(phi),
+                                       std::sin(e)};
+        best = std::min(best, impl_->surface->ray(origin, dir, best));
+      }
+    }
   }
   return best;
 }

@@ -21,6 +21,27 @@ struct ModelImportOptions {
   hycar::MemoryCap memory{.mib = 1024, .setting = "[world] model_max_memory_mib"};
 };
 
+// A model's surface in metres, in the world frame (z up), as triangles; `floor` is its lowest
+// point, the height everything else is measured from.
+struct ModelPoint {
+  double x, y, z;
+};
+struct ModelTriangle {
+  ModelPoint p[3];
+};
+struct ModelMesh {
+  std::vector<ModelTriangle> triangles;
+  double floor = 0;
+};
+
+// Reads the model as slice_model does (in a child under options.memory), without cutting it.
+ModelMesh import_model(const std::filesystem::path& model, const ModelImportOptions& options);
+
+// The closed outlines where the plane `height` above the mesh's floor cuts it, as slice_model
+// finds them; none when nothing crosses the plane or no outline closes (`open_chains` counts
+// those that did not).
+std::vector<Ring> slice_mesh(const ModelMesh& mesh, double height, int* open_chains = nullptr);
+
 // Reads any model assimp can (.3ds, .obj, .dae, .stl, .ply, ...) and cuts every mesh with the
 // horizontal plane at slice_height into closed outlines; geometry that does not reach the plane
 // is ignored. Throws hycar::InputError naming the file for a missing or unreadable model, or one

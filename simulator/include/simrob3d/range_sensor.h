@@ -20,7 +20,9 @@ struct RangeSensorSpec {
   int id = 0;
   SR3_SensorKind kind = SR3_SONAR;
   double x = 0, y = 0, theta = 0;        // mounting pose on the robot
+  double z = 0.10;                       // mount height above the floor, m
   double aperture = 0.5235987755982988;  // rad; sonar cone width, laser scan width
+  double vertical_aperture = 0;          // rad, full height of the cone (0: in its plane)
   double min_range = 0.01, max_range = 1.0;
   double noise = 0.05;
   int beams = 1;

@@ -60,6 +60,8 @@ struct RobotOptions {
   KinematicsModel kinematics = KinematicsModel::Ackermann;
   double length = 0.08;
   double width = 0.06;
+  double height = 0;            // 0: as high as its highest sensor
+  double ground_clearance = 0;  // 0: a fifth of its height
   double wheelbase = 0.06;
   double max_speed = 0.2;
   double max_acceleration = 1.0;
@@ -71,6 +73,10 @@ struct RobotOptions {
   double start_y = 1.14;
   double start_theta_deg = 90.0;
   static const hycar::config::SectionSchema<RobotOptions>& schema();
+  // The body's band in a 3-D model world, from the floor: what it runs into lies between these.
+  // A robot without sensors stands `bare` high.
+  double body_top(const std::vector<RangeSensorSpec>& sensors, double bare) const;
+  double body_bottom(const std::vector<RangeSensorSpec>& sensors, double bare) const;
   KinematicsSpec kinematics_spec() const;
 };
 
@@ -79,12 +85,14 @@ struct SonarOptions {
   int count = 16;
   double mount_radius = 0.04;
   double aperture_deg = 30.0;
+  double vertical_aperture_deg = 0;  // 0: aperture_deg, a round cone
+  double mount_height = 0;           // 0: [world] sensor_height
   double min_range = 0.01;
   double max_range = 1.0;
   double noise = 0.05;
   int period_cycles = 1;
   std::vector<std::string> angles_deg = {};
-  std::vector<std::string> poses = {};  // "x y theta_deg" each; overrides the ring
+  std::vector<std::string> poses = {};  // "x y theta_deg [height]" each; overrides the ring
   static const hycar::config::SectionSchema<SonarOptions>& schema();
 };
 
@@ -92,12 +100,14 @@ struct SonarOptions {
 struct InfraredOptions {
   int count = 0;
   double mount_radius = 0.04;
+  double vertical_aperture_deg = 0;  // 0: a beam
+  double mount_height = 0;           // 0: [world] sensor_height
   double min_range = 0.01;
   double max_range = 0.3;
   double noise = 0.02;
   int period_cycles = 1;
   std::vector<std::string> angles_deg = {};
-  std::vector<std::string> poses = {};  // "x y theta_deg" each; overrides the ring
+  std::vector<std::string> poses = {};  // "x y theta_deg [height]" each; overrides the ring
   static const hycar::config::SectionSchema<InfraredOptions>& schema();
 };
 
@@ -110,6 +120,7 @@ struct LaserOptions {
   double noise = 0.01;
   int period_cycles = 1;
   double x = 0, y = 0, theta_deg = 0;  // mounting pose on the robot
+  double mount_height = 0;             // 0: [world] sensor_height
   static const hycar::config::SectionSchema<LaserOptions>& schema();
 };
 

@@ -15,6 +15,8 @@ class b2Body;
 
 namespace simrob3d {
 
+class TriangleBvh;
+
 enum class ObstacleShape { Box, Circle };
 
 // An obstacle the robot's map may not contain. It moves along `waypoints` (world frame, m) at
@@ -73,7 +75,13 @@ class World {
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
+  // One group of closed outlines, nested as a cut through solids nests them: a point inside an
+  // odd number of a group's outlines is inside that group's solid. Several groups (the cuts of
+  // a 3-D model at several heights) make the union of their solids.
   void add_walls(const std::vector<Ring>& rings);
+  // Where the world ends, when no outline encloses it (a model of separate wall pieces): poses
+  // outside are refused.
+  void set_bounds(const mrpt::math::TPoint2D& lo, const mrpt::math::TPoint2D& hi);
   void add_obstacle(const ObstacleSpec& spec);
   void schedule(const ObstacleEvent& event);
   // Adds a robot and returns its index (0 for the first). Throws hycar::InputError (section
@@ -107,10 +115,27 @@ class World {
                          double max_range, std::size_t self = 0) const;
   bool inside_walls_or_obstacles(const mrpt::math::TPoint2D& p) const;
 
+  // 3-D sensing, in a world built from a 3-D model (a blueprint's walls stand to any height and
+  // need none of it). The walls are then what the body meets; a sensor sees instead the model's
+  // cut at its own mount height (one plane per height, added before the run), and, off that
+  // plane, the model's surface, whose heights count from `floor`.
+  void add_sensing_plane(double height, const std::vector<Ring>& rings);
+  void set_surface(std::shared_ptr<const TriangleBvh> surface, double floor);
+  bool has_surface() const;
+  // The nearest echo for a sensor `height` above the floor: nearest_in_cone against its plane,
+  // and rays against the surface over vertical_aperture (full width, 0: the plane alone) up and
+  // down across the cone, about every 5 degrees and at its edges. Without a surface, exactly
+  // nearest_in_cone.
+  double nearest_in_3d_cone(const mrpt::math::TPoint2D& from, double height, double heading,
+                            double aperture, double vertical_aperture, double max_range,
+                            std::size_t self = 0) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::vector<Ring> walls_;
+  std::vector<std::size_t> wall_groups_;  // where each add_walls group starts in walls_
+  Ring bounds_;
   std::vector<ObstacleSpec> obstacle_specs_;
   std::vector<ObstacleEvent> events_;
   std::vector<Collision> collisions_;
