@@ -8,8 +8,6 @@ namespace simrob3d {
 
 namespace {
 
-constexpr std::uint32_t kLeafSize = 4;
-
 double coord(const ModelPoint& p, int axis) {
   return axis == 0 ? p.x : axis == 1 ? p.y : p.z;
 }
@@ -42,7 +40,9 @@ double hit(const ModelTriangle& t, const mrpt::math::TPoint3D& o, const mrpt::ma
 
 }  // namespace
 
-TriangleBvh::TriangleBvh(std::vector<ModelTriangle> triangles) : triangles_(std::move(triangles)) {
+TriangleBvh::TriangleBvh(std::vector<ModelTriangle> triangles, std::size_t leaf_size)
+    : triangles_(std::move(triangles)),
+      leaf_size_(static_cast<std::uint32_t>(std::max<std::size_t>(1, leaf_size))) {
   if (!triangles_.empty())
     build(0, static_cast<std::uint32_t>(triangles_.size()));
 }
@@ -60,7 +60,7 @@ std::uint32_t TriangleBvh::build(std::uint32_t first, std::uint32_t count) {
     }
   }
   nodes_[index].box = box;
-  if (count <= kLeafSize) {
+  if (count <= leaf_size_) {
     nodes_[index].first = first;
     nodes_[index].count = count;
     return index;
@@ -88,8 +88,10 @@ double TriangleBvh::ray(const mrpt::math::TPoint3D& from, const mrpt::math::TPoi
     return best;
   const double inv[3] = {1 / dir.x, 1 / dir.y, 1 / dir.z};
   const double o[3] = {from.x, from.y, from.z};
-  // The slab test: where the ray enters and leaves the box, against the best hit so far.
-  auto crosses = [&](const Box& b) {
+  // The slab test: where the ray enters the box, or infinity when it misses it or enters it
+  // beyond the best hit so far.
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  auto entry = [&](const Box& b) {
     double t0 = 0, t1 = best;
     for (int a = 0; a < 3; ++a) {
       double near = (b.lo[a] - o[a]) * inv[a], far = (b.hi[a] - o[a]) * inv[a];
@@ -100,24 +102,40 @@ double TriangleBvh::ray(const mrpt::math::TPoint3D& from, const mrpt::math::TPoi
         continue;
       t0 = std::max(t0, near);
       t1 = std::min(t1, far);
+      if (t0 > t1)
+        return inf;
     }
-    return t0 <= t1;
+    return t0;
   };
-  std::uint32_t stack[64];
+  if (entry(nodes_[0].box) == inf)
+    return best;
+  // Nodes to visit with where the ray enters them: one entered beyond a hit found since it was
+  // pushed is skipped.
+  struct Pending {
+    std::uint32_t node;
+    double enters;
+  };
+  Pending stack[64];
   int top = 0;
-  stack[top++] = 0;
+  stack[top++] = {0, 0.0};
   while (top > 0) {
-    const Node& node = nodes_[stack[--top]];
-    if (!crosses(node.box))
+    const auto [at, enters] = stack[--top];
+    if (enters > best)
       continue;
+    const Node& node = nodes_[at];
     if (node.count > 0) {
       for (std::uint32_t i = node.first; i < node.first + node.count; ++i)
         best = std::min(best, hit(triangles_[i], from, dir));
       continue;
     }
-    const auto self = static_cast<std::uint32_t>(&node - nodes_.data());
-    stack[top++] = node.right;
-    stack[top++] = self + 1;
+    // The nearer child first, so that its hit prunes the other.
+    const double left = entry(nodes_[at + 1].box), right = entry(nodes_[node.right].box);
+    const std::uint32_t first = left <= right ? at + 1 : node.right;
+    const std::uint32_t second = left <= right ? node.right : at + 1;
+    if (std::max(left, right) != inf)
+      stack[top++] = {second, std::max(left, right)};
+    if (std::min(left, right) != inf)
+      stack[top++] = {first, std::min(left, right)};
   }
   return best;
 }

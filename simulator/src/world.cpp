@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <set>
+#include <map>
 
 #include "hycar/core/input_error.h"
 #include "hycar/maps/polygon_with_holes.h"
@@ -125,7 +125,7 @@ struct World::Impl : public b2ContactListener {
   std::vector<b2Body*> obstacles;
   std::vector<std::size_t> next_waypoint;
   std::vector<std::pair<TPoint2D, TPoint2D>> wall_edges;
-  std::set<Ring> wall_outlines;
+  std::map<Ring, std::size_t> wall_outlines;  // each outline's index in walls_
   // A world from a 3-D model: its cut at each sensor's mount height, which the sensors at that
   // height see instead of the walls (which are what the body meets), each in a Box2D world of
   // its own that is never stepped, for its broad phase; and the model's surface, for the rays
@@ -241,14 +241,17 @@ void add_edges(b2Body* body, const Ring& ring, std::vector<std::pair<TPoint2D, T
 }  // namespace
 
 void World::add_walls(const std::vector<Ring>& rings) {
-  wall_groups_.push_back(walls_.size());
+  std::vector<std::size_t>& group = wall_groups_.emplace_back();
   for (const auto& ring : rings) {
     if (ring.size() < 2)
       continue;
-    walls_.push_back(ring);
     // The same outline in two groups (a wall cut at two heights) is one body to meet.
-    if (impl_->wall_outlines.insert(ring).second)
+    const auto [at, added] = impl_->wall_outlines.emplace(ring, walls_.size());
+    if (added) {
+      walls_.push_back(ring);
       add_edges(impl_->walls, ring, impl_->wall_edges);
+    }
+    group.push_back(at->second);
   }
 }
 
@@ -311,10 +314,9 @@ void World::schedule(const ObstacleEvent& event) {
 
 bool World::inside_walls_or_obstacles(const TPoint2D& p) const {
   // Inside an odd number of one group's outlines: inside that group's solid.
-  for (std::size_t g = 0; g < wall_groups_.size(); ++g) {
-    const std::size_t end = g + 1 < wall_groups_.size() ? wall_groups_[g + 1] : walls_.size();
+  for (const auto& group : wall_groups_) {
     int crossings = 0;
-    for (std::size_t i = wall_groups_[g]; i < end; ++i)
+    for (const std::size_t i : group)
       crossings += ring_contains(walls_[i], p) ? 1 : 0;
     if (crossings % 2 == 1)
       return true;
@@ -605,16 +607,32 @@ double World::nearest_in_3d_cone(const TPoint2D& from, double height, double hea
             : false;
     return in_azimuth && std::abs(q.z - origin.z) <= rise * across;
   });
-  for (int k = 1; k <= ups; ++k) {
-    const double elevation = vertical_aperture / 2 * k / ups;
-    for (const double e : {elevation, -elevation}) {
-      for (int j = 0; j < across; ++j) {
-        const double phi =
-            across == 1 ? heading : heading - aperture / 2 + aperture * j / (across - 1);
-        const mrpt::math::TPoint3D dir{std::cos(e) * std::cos(phi), std::cos(e) * std::sin(phi),
-                                       std::sin(e)};
-        best = std::min(best, impl_->surface->ray(origin, dir, best));
-      }
+  // The rays along the cone's boundary: where the nearest point of a surface lies when the
+  // cone does not hold the nearest point of any of its triangles (a table top above, whose
+  // nearest point in the cone is where the upper edge meets it). Inside, the triangles' own
+  // nearest points and the mount plane answer.
+  auto cast = [&](double e, double phi) {
+    const mrpt::math::TPoint3D dir{std::cos(e) * std::cos(phi), std::cos(e) * std::sin(phi),
+                                   std::sin(e)};
+    best = std::min(best, impl_->surface->ray(origin, dir, best));
+  };
+  const double top = vertical_aperture / 2;
+  for (int j = 0; j < across; ++j) {
+    const double phi = across == 1 ? heading : heading - aperture / 2 + aperture * j / (across - 1);
+    cast(top, phi);
+    cast(-top, phi);
+  }
+  if (across > 1) {
+    for (int k = 1 - ups; k < ups; ++k) {
+      if (k == 0)
+        continue;  // in the mount plane
+      cast(top * k / ups, heading - aperture / 2);
+      cast(top * k / ups, heading + aperture / 2);
+    }
+  } else {
+    for (int k = 1; k < ups; ++k) {
+      cast(top * k / ups, heading);
+      cast(-top * k / ups, heading);
     }
   }
   return best;

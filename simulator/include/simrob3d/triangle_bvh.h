@@ -11,12 +11,15 @@
 namespace simrob3d {
 
 // A bounding-volume hierarchy over a model's triangles, for the rays of 3-D sensing: each ray
-// visits only the boxes it crosses. Chosen over MRPT's scene ray tracing, which tests every
-// triangle of an object (tests/bench/sensing_3d_bench.cpp times both), and over Embree, a
-// dependency whose speed a few hundred triangles do not need.
+// visits only the boxes it crosses. Not MRPT's scene ray tracing: in MRPT 2.5,
+// CSetOfTriangles::traceRay throws on every triangle (tests/bench/sensing_3d_bench.cpp counts
+// them, and times this against testing every triangle). Not Embree: a new dependency for models
+// of a few thousand triangles, which this casts in well under the cycle's budget.
 class TriangleBvh {
  public:
-  explicit TriangleBvh(std::vector<ModelTriangle> triangles);
+  // Leaves hold up to `leaf_size` triangles (a leaf_size of at least their number: one leaf,
+  // each ray against every triangle).
+  explicit TriangleBvh(std::vector<ModelTriangle> triangles, std::size_t leaf_size = 4);
 
   // Distance along the unit direction `dir` from `from` to the first triangle it meets, either
   // face, up to `max_range`; max_range when none is nearer.
@@ -44,6 +47,7 @@ class TriangleBvh {
   static double box_distance(const Box& b, const mrpt::math::TPoint3D& p);
 
   std::vector<ModelTriangle> triangles_;
+  std::uint32_t leaf_size_;
   std::vector<Node> nodes_;
 };
 

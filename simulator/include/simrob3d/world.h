@@ -122,10 +122,10 @@ class World {
   void add_sensing_plane(double height, const std::vector<Ring>& rings);
   void set_surface(std::shared_ptr<const TriangleBvh> surface, double floor);
   bool has_surface() const;
-  // The nearest echo for a sensor `height` above the floor: nearest_in_cone against its plane,
-  // and rays against the surface over vertical_aperture (full width, 0: the plane alone) up and
-  // down across the cone, about every 5 degrees and at its edges. Without a surface, exactly
-  // nearest_in_cone.
+  // The nearest echo for a sensor `height` above the floor, in a cone `aperture` across and
+  // `vertical_aperture` high (full widths; 0 high: the plane alone): nearest_in_cone against its
+  // plane, each surface triangle's nearest point when the cone holds it, and rays along the
+  // cone's boundary about every 5 degrees. Without a surface, exactly nearest_in_cone.
   double nearest_in_3d_cone(const mrpt::math::TPoint2D& from, double height, double heading,
                             double aperture, double vertical_aperture, double max_range,
                             std::size_t self = 0) const;
@@ -134,7 +134,7 @@ class World {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::vector<Ring> walls_;
-  std::vector<std::size_t> wall_groups_;  // where each add_walls group starts in walls_
+  std::vector<std::vector<std::size_t>> wall_groups_;  // each add_walls group's outlines
   Ring bounds_;
   std::vector<ObstacleSpec> obstacle_specs_;
   std::vector<ObstacleEvent> events_;
