@@ -185,10 +185,10 @@ void RunScene::show_readings(const CycleRecord& c, const FrameDrawing& drawing) 
     const double range = std::max(0.0, r.range);
     if (s.kind == SR3_SONAR && s.aperture > 0) {
       const auto& colour = left_out ? kLeftOut : r.range < s.max_range ? kEcho : kNoEcho;
-      readings_->insert(cone(origin, sensor_height_, axis, s.aperture / 2, range, colour));
+      readings_->insert(cone(origin, s.z, axis, s.aperture / 2, range, colour));
     } else {
-      beams->appendLine(origin.x, origin.y, sensor_height_, origin.x + range * std::cos(axis),
-                        origin.y + range * std::sin(axis), sensor_height_);
+      beams->appendLine(origin.x, origin.y, s.z, origin.x + range * std::cos(axis),
+                        origin.y + range * std::sin(axis), s.z);
     }
   }
   readings_->insert(beams);
