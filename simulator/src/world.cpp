@@ -511,10 +511,9 @@ std::vector<b2Fixture*> fixtures_in(const b2World& world, const b2AABB& box) {
   return std::move(query.found);
 }
 
-// The rays a sensor's cone sends off its mount plane: elevations up to half the vertical
-// aperture either way, about every 5 degrees and always its edges, each across the horizontal
-// aperture likewise (one azimuth for a beam). The plane itself is the exact 2-D cone's.
-constexpr double kRayStep = 5 * kPi / 180;
+// The rays a sensor's cone sends along its boundary off its mount plane: about every 7.5
+// degrees, and always at its corners.
+constexpr double kRayStep = 7.5 * kPi / 180;
 
 }  // namespace
 
@@ -598,15 +597,27 @@ double World::nearest_in_3d_cone(const TPoint2D& from, double height, double hea
   // Each triangle's own nearest point, when the cone holds it: exact for an edge or a face
   // facing the sensor, which the rays would find only between their elevations.
   const double rise = std::tan(vertical_aperture / 2);
-  best = impl_->surface->nearest_point(origin, best, [&](const mrpt::math::TPoint3D& q) {
-    const double dx = q.x - origin.x, dy = q.y - origin.y;
-    const double across = std::hypot(dx, dy);
-    const bool in_azimuth =
-        aperture > 0
-            ? std::abs(std::remainder(std::atan2(dy, dx) - heading, 2 * kPi)) <= aperture / 2
-            : false;
-    return in_azimuth && std::abs(q.z - origin.z) <= rise * across;
-  });
+  // A beam's azimuth holds no triangle's nearest point but by chance: rays only.
+  if (aperture > 0) {
+    const TPoint2D r{std::cos(heading - aperture / 2), std::sin(heading - aperture / 2)};
+    const TPoint2D l{std::cos(heading + aperture / 2), std::sin(heading + aperture / 2)};
+    auto inside = [&](const mrpt::math::TPoint3D& q) {
+      const double dx = q.x - origin.x, dy = q.y - origin.y;
+      return cross(r.x, r.y, dx, dy) >= 0 && cross(dx, dy, l.x, l.y) >= 0 &&
+             dx * (r.x + l.x) + dy * (r.y + l.y) >= 0 &&
+             std::abs(q.z - origin.z) <= rise * std::hypot(dx, dy);
+    };
+    // A box wholly beyond either side of the cone holds none of it: the largest value over the
+    // box of the side's linear test, at the corner the test's signs pick.
+    auto may_hold = [&](const std::array<double, 3>& lo, const std::array<double, 3>& hi) {
+      auto most = [&](double nx, double ny) {
+        return (nx > 0 ? hi[0] : lo[0]) * nx + (ny > 0 ? hi[1] : lo[1]) * ny -
+               (origin.x * nx + origin.y * ny);
+      };
+      return most(-r.y, r.x) >= 0 && most(l.y, -l.x) >= 0;
+    };
+    best = impl_->surface->nearest_point(origin, best, inside, may_hold);
+  }
   // The rays along the cone's boundary: where the nearest point of a surface lies when the
   // cone does not hold the nearest point of any of its triangles (a table top above, whose
   // nearest point in the cone is where the upper edge meets it). Inside, the triangles' own

@@ -28,9 +28,10 @@ class TriangleBvh {
 
   // The distance from `from` to the nearest triangle point that `inside` accepts, among each
   // triangle's own nearest point to `from`, up to `max_range`; max_range when none is nearer.
-  template <class Inside>
-  double nearest_point(const mrpt::math::TPoint3D& from, double max_range,
-                       const Inside& inside) const;
+  // Boxes (lo, hi corners) that `may_hold` rules out are not opened.
+  template <class Inside, class MayHold>
+  double nearest_point(const mrpt::math::TPoint3D& from, double max_range, const Inside& inside,
+                       const MayHold& may_hold) const;
 
   std::size_t size() const { return triangles_.size(); }
 
@@ -54,9 +55,9 @@ class TriangleBvh {
 // The point of `t` nearest to `p` (Ericson, Real-Time Collision Detection, 5.1.5).
 mrpt::math::TPoint3D closest_point(const ModelTriangle& t, const mrpt::math::TPoint3D& p);
 
-template <class Inside>
+template <class Inside, class MayHold>
 double TriangleBvh::nearest_point(const mrpt::math::TPoint3D& from, double max_range,
-                                  const Inside& inside) const {
+                                  const Inside& inside, const MayHold& may_hold) const {
   double best = max_range;
   if (nodes_.empty())
     return best;
@@ -66,7 +67,7 @@ double TriangleBvh::nearest_point(const mrpt::math::TPoint3D& from, double max_r
   while (top > 0) {
     const std::uint32_t at = stack[--top];
     const Node& node = nodes_[at];
-    if (box_distance(node.box, from) >= best)
+    if (box_distance(node.box, from) >= best || !may_hold(node.box.lo, node.box.hi))
       continue;
     if (node.count == 0) {
       stack[top++] = node.right;

@@ -125,7 +125,7 @@ class World {
   // The nearest echo for a sensor `height` above the floor, in a cone `aperture` across and
   // `vertical_aperture` high (full widths; 0 high: the plane alone): nearest_in_cone against its
   // plane, each surface triangle's nearest point when the cone holds it, and rays along the
-  // cone's boundary about every 5 degrees. Without a surface, exactly nearest_in_cone.
+  // cone's boundary about every 7.5 degrees. Without a surface, exactly nearest_in_cone.
   double nearest_in_3d_cone(const mrpt::math::TPoint2D& from, double height, double heading,
                             double aperture, double vertical_aperture, double max_range,
                             std::size_t self = 0) const;
