@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "arena3d.h"
+#include "generator_main.h"
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/input_error.h"
 #include "hycar/maps/dxf_writer.h"
@@ -645,23 +646,10 @@ DxfWriter make() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: hycar-make-maps OUTDIR\n";
-    return 2;
-  }
-  try {
-    const std::filesystem::path out = argv[1];
-    hycar::ensure_writable_directory(out);
+  return run_generator("hycar-make-maps", argc, argv, [](const std::filesystem::path& out) {
     trinity::make().save(out / "trinity.dxf");
     trinity::make_modified().save(out / "trinity-modified.dxf");
     office::make().save(out / "office.dxf");
     write_arena3d(out);
-  } catch (const hycar::InputError& e) {
-    std::cerr << "hycar-make-maps: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "hycar-make-maps: internal error: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+  });
 }

@@ -18,6 +18,7 @@
 #include <string_view>
 #include <vector>
 
+#include "generator_main.h"
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/input_error.h"
 #include "hycar/maps/dxf_writer.h"
@@ -409,26 +410,5 @@ void make_all(const std::filesystem::path& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string_view arg = argc == 2 ? argv[1] : "";
-  if (arg == "-h" || arg == "--help") {
-    std::cout << "usage: hycar-make-plans OUTDIR\n";
-    return 0;
-  }
-  // An option is not a directory name: "--help" once became a directory of plans.
-  if (argc != 2 || arg.starts_with('-')) {
-    std::cerr << "usage: hycar-make-plans OUTDIR\n";
-    return 2;
-  }
-  try {
-    const std::filesystem::path out = argv[1];
-    hycar::ensure_writable_directory(out);
-    make_all(out);
-  } catch (const hycar::InputError& e) {
-    std::cerr << "hycar-make-plans: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "hycar-make-plans: internal error: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+  return run_generator("hycar-make-plans", argc, argv, make_all);
 }
