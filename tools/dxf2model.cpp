@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cli_support.h"
+#include "hycar/core/atomic_file.h"
 #include "hycar/core/input_error.h"
 #include "hycar/maps/dxf_drawing.h"
 #include "hycar/maps/polygon_map.h"
@@ -55,6 +56,9 @@ int main(int argc, char** argv) {
       where.file = dxf;
       throw hycar::InputError(where, e.problem());
     }
+    // A missing directory is made once the model exists, as the other map tools make theirs.
+    if (const auto parent = std::filesystem::path(out).parent_path(); !parent.empty())
+      hycar::ensure_writable_directory(parent);
     simrob3d::write_model(model, out);
 
     for (const auto& w : drawing.warnings)
