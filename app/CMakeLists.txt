@@ -1,9 +1,15 @@
 find_package(CLI11 2 REQUIRED)
 
-# Command-line glue shared by the hycar executable and the tools in tools/.
+# Command-line glue of the map tools (tools/) and the hycar program: exit codes, map options,
+# the map tool's body. It knows the map layer only: hycar-dxf2grid and hycar-dxf2topo link
+# neither the simulator (Box2D, assimp) nor the experiments.
+add_library(hycar_map_cli STATIC map_cli.cpp)
+target_include_directories(hycar_map_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hycar_map_cli PUBLIC hycar::hycar CLI11::CLI11)
+
+# What only the hycar program adds: every section it understands, for checking whole files.
 add_library(hycar_cli STATIC cli_support.cpp)
-target_include_directories(hycar_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hycar_cli PUBLIC hycar::hycar hycar_experiment simrob3d CLI11::CLI11)
+target_link_libraries(hycar_cli PUBLIC hycar_map_cli hycar_experiment simrob3d)
 
 add_executable(hycar_app main.cpp localize_command.cpp plan_command.cpp reproduce_command.cpp
                score_command.cpp live_view.cpp)

@@ -33,7 +33,7 @@ int run_maps(const std::string& dxf_arg, const std::string& out_arg, const cli::
              bool explain) {
   const fs::path dxf = cli::shipped_file(dxf_arg);
   const fs::path out = out_arg.empty() ? fs::path("results/maps") / dxf.stem() : fs::path(out_arg);
-  const maps::MapsConfig config = cli::load_maps_config(mo);
+  const maps::MapsConfig config = cli::load_checked_maps_config(mo);
   check_directory_creatable(out);
 
   Progress progress("maps", 5);
@@ -67,7 +67,7 @@ int run_maps(const std::string& dxf_arg, const std::string& out_arg, const cli::
 // `hycar maps --views`: the separate drawings of a file, as [dxf] view numbers them.
 int list_drawing_views(const std::string& dxf_arg, const cli::MapOptions& mo) {
   const fs::path dxf = cli::shipped_file(dxf_arg);
-  maps::MapsConfig config = cli::load_maps_config(mo);
+  maps::MapsConfig config = cli::load_checked_maps_config(mo);
   config.dxf.view = 0;
   const auto views = maps::find_views(maps::read_dxf(dxf, config.dxf, false));
   std::cout << dxf.string() << ": " << views.size() << " separate drawings\n";
@@ -320,7 +320,7 @@ int main(int argc, char** argv) {
       }
       cli::MapOptions mo;
       mo.config = config_file;
-      cli::load_maps_config(mo).write(std::cout);
+      cli::load_checked_maps_config(mo).write(std::cout);
       return 0;
     }
     if (*run_cmd) {

@@ -55,7 +55,7 @@ struct PlanSetup {
 PlanSetup load_setup(const PlanArgs& args) {
   config::ConfigFile file;
   PlanSetup s;
-  s.maps = load_maps_config(args.map_options, &file);
+  s.maps = load_checked_maps_config(args.map_options, &file);
   s.planner = deliberative::PlannerOptions::schema().load(file);
   if (args.planner)
     s.planner.type = deliberative::planner_type_from(*args.planner);

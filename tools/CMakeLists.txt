@@ -1,7 +1,7 @@
 # Command-line tools; each is a thin front end over libhycar.
 foreach(tool dxf2grid dxf2topo)
   add_executable(hycar-${tool} ${tool}.cpp)
-  target_link_libraries(hycar-${tool} PRIVATE hycar_cli)
+  target_link_libraries(hycar-${tool} PRIVATE hycar_map_cli)
 endforeach()
 
 # Generates the shipped blueprints maps/trinity.dxf and maps/office.dxf (see maps/README.md).
@@ -16,4 +16,4 @@ target_link_libraries(hycar-make-plans PRIVATE hycar PkgConfig::DXFLIB)
 # assimp's imported target is local to simulator/, where it was found; find it here too.
 find_package(assimp REQUIRED)
 add_executable(hycar-dxf2model dxf2model.cpp)
-target_link_libraries(hycar-dxf2model PRIVATE hycar_cli simrob3d assimp::assimp)
+target_link_libraries(hycar-dxf2model PRIVATE hycar_map_cli simrob3d assimp::assimp)

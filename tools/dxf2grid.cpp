@@ -1,5 +1,5 @@
 // hycar-dxf2grid: a DXF blueprint to an occupancy grid (PNG, MRPT .gridmap.gz, ROS PGM + YAML).
-#include "cli_support.h"
+#include "map_cli.h"
 
 int main(int argc, char** argv) {
   return hycar::cli::run_map_tool(

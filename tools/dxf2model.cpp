@@ -5,7 +5,7 @@
 #include <iostream>
 #include <string>
 
-#include "cli_support.h"
+#include "map_cli.h"
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/input_error.h"
 #include "hycar/maps/dxf_drawing.h"

@@ -1,5 +1,5 @@
 // hycar-dxf2topo: a DXF blueprint to a topological map (JSON, Graphviz DOT, PNG).
-#include "cli_support.h"
+#include "map_cli.h"
 
 int main(int argc, char** argv) {
   return hycar::cli::run_map_tool(
