@@ -6,17 +6,17 @@
 // Run: ./build/bin/hycar_bench "[floor]" --benchmark-samples 3
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <numbers>
 #include <random>
 #include <vector>
 
 #include "hycar/localizer/expected_range_table.h"
 #include "hycar/maps/dxf_writer.h"
 #include "hycar/maps/environment.h"
+#include "scratch.h"
 
 using hycar::localizer::ExpectedRangeTable;
 
@@ -24,8 +24,7 @@ namespace {
 
 constexpr double kWidth = 95, kHeight = 59;
 constexpr double kRoom = 6, kDoor = 1;
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kAperture = 30 * kPi / 180, kRange = 3.0;
+constexpr double kAperture = 30 * std::numbers::pi / 180, kRange = 3.0;
 constexpr int kHeadings = 72;
 constexpr std::size_t kCap = std::size_t{1} << 30;
 
@@ -64,11 +63,6 @@ void write_floor(const std::filesystem::path& path) {
   w.save(path);
 }
 
-std::filesystem::path scratch(const char* name) {
-  return std::filesystem::temp_directory_path() /
-         ("hycar-bench-" + std::to_string(::getpid()) + "-" + name);
-}
-
 // A known start's first cloud: 1000 particles within 10 cm of a corridor pose.
 std::vector<mrpt::math::TPoint2D> start_cloud() {
   std::mt19937 rng(5);
@@ -86,7 +80,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 TEST_CASE("expected-range tables on a 95 x 59 m floor at 5 cm", "[bench][localizer][floor]") {
-  const auto dxf = scratch("floor95.dxf");
+  const auto dxf = hycar::test::scratch("floor95.dxf");
   write_floor(dxf);
   hycar::maps::MapsConfig config;
   config.grid.resolution = 0.05;
@@ -108,7 +102,7 @@ TEST_CASE("expected-range tables on a 95 x 59 m floor at 5 cm", "[bench][localiz
               local->bytes() / 1048576.0,
               local->expected(10.1, 19.4, 0.3) == whole->expected(10.1, 19.4, 0.3) ? "yes" : "NO");
 
-  const auto cache = scratch("tables");
+  const auto cache = hycar::test::scratch("tables");
   {
     const auto kept =
         ExpectedRangeTable::on_demand(grid, kAperture, kRange, kHeadings, kCap, cache);

@@ -5,14 +5,13 @@
 // wall and once with double-line walls of closed outlines, 0.15 m thick.
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <functional>
 
 #include "hycar/maps/dxf_writer.h"
 #include "hycar/maps/environment.h"
+#include "scratch.h"
 
 using namespace hycar::maps;
 
@@ -78,22 +77,17 @@ void convert(const char* what, const std::filesystem::path& dxf) {
   };
 }
 
-std::filesystem::path scratch(const char* name) {
-  return std::filesystem::temp_directory_path() /
-         ("hycar-bench-" + std::to_string(::getpid()) + "-" + name);
-}
-
 }  // namespace
 
 TEST_CASE("40 single-line rooms joined by wall gaps, at 5 cm", "[bench][maps][gaps]") {
-  const auto dxf = scratch("single40.dxf");
+  const auto dxf = hycar::test::scratch("single40.dxf");
   write_single_line(dxf);
   convert("40 rooms, single-line walls, 5 cm", dxf);
   std::filesystem::remove(dxf);
 }
 
 TEST_CASE("40 double-line rooms joined by wall gaps, at 5 cm", "[bench][maps][gaps]") {
-  const auto dxf = scratch("double40.dxf");
+  const auto dxf = hycar::test::scratch("double40.dxf");
   write_double_line(dxf);
   convert("40 rooms, double-line walls, 5 cm", dxf);
   std::filesystem::remove(dxf);

@@ -11,18 +11,17 @@
 #include "hycar/controller/controller_drawing.h"
 #include "hycar/experiment/experiment_scenario.h"
 #include "simrob3d/robot_info.h"
+#include "support/paths.h"
 
 using hycar::controller::ControllerDrawing;
 
 namespace {
 
-const std::string kSource = HYCAR_SOURCE_DIR;
-
 // The tour's robot as the simulator describes it, started with `drawn` by a host of `version`,
 // and the drawing after its first step (every sonar reading 0.3 m).
 ControllerDrawing first_drawing(uint32_t version, int32_t drawn) {
-  const auto sc =
-      hycar::experiment::ExperimentScenario::load(kSource + "/config/navigation/trinity-tour.ini");
+  const auto sc = hycar::experiment::ExperimentScenario::load(hycar::test::kSourceDir /
+                                                              "config/navigation/trinity-tour.ini");
   std::vector<SR3_SensorInfo> sensors;
   for (const auto& s : sc.sim.sensors())
     sensors.push_back(s.info());
@@ -47,8 +46,8 @@ ControllerDrawing first_drawing(uint32_t version, int32_t drawn) {
 
 TEST_CASE("ABI controller: a host that draws the run gets a subsample of the particles",
           "[abi][video]") {
-  const auto sc =
-      hycar::experiment::ExperimentScenario::load(kSource + "/config/navigation/trinity-tour.ini");
+  const auto sc = hycar::experiment::ExperimentScenario::load(hycar::test::kSourceDir /
+                                                              "config/navigation/trinity-tour.ini");
   const ControllerDrawing drawing = first_drawing(SR3_CONTROLLER_API_VERSION, 1);
   // Every 4th of the tour's 1000 particles, drawn round the known start.
   REQUIRE(drawing.particles.size() == 250);

@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "support/paths.h"
 #include "support/read_file.h"
 #include "support/temp_dir.h"
 
@@ -26,18 +27,15 @@ extern char** environ;
 namespace {
 
 namespace fs = std::filesystem;
+using hycar::test::kHycarExecutable;
 using hycar::test::read_file;
 using hycar::test::TempDir;
 
-const fs::path kHycar = fs::path(HYCAR_TOOLS_DIR) / "hycar";
-const fs::path kSource = HYCAR_SOURCE_DIR;
 constexpr int kRuns = 6;
 
-void write_scenario(const fs::path& file) {
+void write_long_drive(const fs::path& file) {
   std::ofstream out(file);
-  out << "@include " << (kSource / "config/defaults/paper-robot.ini").string() << "\n"
-      << "[world]\nmap = " << (kSource / "maps/trinity.dxf").string() << "\n"
-      << "[run]\ncycles = 3000\n"
+  out << hycar::test::paper_robot_in_trinity() << "[run]\ncycles = 3000\n"
       << "[controller]\ntype = trajectory\nwaypoints = 2.23 1.60, 2.23 2.23\n";
   REQUIRE(out.good());
 }
@@ -49,7 +47,7 @@ pid_t start_batch(const fs::path& scenario, const fs::path& out, const fs::path&
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  const std::vector<std::string> args{kHycar.string(),
+  const std::vector<std::string> args{kHycarExecutable.string(),
                                       "batch",
                                       scenario.string(),
                                       "--runs",
@@ -63,7 +61,8 @@ pid_t start_batch(const fs::path& scenario, const fs::path& out, const fs::path&
     argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   pid_t pid = -1;
-  const int rc = ::posix_spawn(&pid, kHycar.c_str(), &actions, nullptr, argv.data(), environ);
+  const int rc =
+      ::posix_spawn(&pid, kHycarExecutable.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   REQUIRE(rc == 0);
   return pid;
@@ -95,7 +94,7 @@ TEST_CASE("a batch killed with SIGKILL and started again loses and duplicates no
           "[cli][batch][kill]") {
   TempDir box;
   const fs::path scenario = box.file("scenario.ini");
-  write_scenario(scenario);
+  write_long_drive(scenario);
   const fs::path log = box.file("batch.log");
 
   // The batch as it comes out when nothing interrupts it.

@@ -18,20 +18,24 @@
 #include "hycar/maps/dxf_writer.h"
 #include "support/blueprints.h"
 #include "support/dir_entries.h"
+#include "support/paths.h"
 #include "support/read_file.h"
 #include "support/shell.h"
 #include "support/temp_dir.h"
+#include "support/write_file.h"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
+using hycar::test::count_lines;
 using hycar::test::entries_of;
+using hycar::test::kHycarExecutable;
+using hycar::test::kSourceDir;
+using hycar::test::kToolsDir;
 using hycar::test::shell_quote;
 using hycar::test::TempDir;
+using hycar::test::write_file;
 
 namespace {
-
-const fs::path kTools = HYCAR_TOOLS_DIR;
-const fs::path kSource = HYCAR_SOURCE_DIR;
 
 enum class Tool { Grid, Topo, Maps };
 
@@ -45,17 +49,6 @@ const char* tool_name(Tool t) {
       return "hycar maps";
   }
   return "?";
-}
-
-void write_text(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-  REQUIRE(out.good());
-}
-
-std::size_t line_count(const std::string& s) {
-  return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')) +
-         (!s.empty() && s.back() != '\n' ? 1 : 0);
 }
 
 struct Result {
@@ -103,7 +96,7 @@ class Sandbox {
 };
 
 std::string exe(const std::string& name) {
-  return shell_quote((kTools / name).string());
+  return shell_quote((kToolsDir / name).string());
 }
 
 // The command line of `tool` converting `dxf` into the sandbox's output directory.
@@ -134,7 +127,7 @@ void report(const Result& r) {
 void check_bad_input(const Result& r, const Sandbox& box, const std::vector<std::string>& names) {
   report(r);
   CHECK(r.exit_code == 2);
-  CHECK(line_count(r.err) == 1);
+  CHECK(count_lines(r.err) == 1);
   for (const std::string& n : names)
     CHECK_THAT(r.err, Contains(n));
   CHECK(r.out.empty());
@@ -153,11 +146,11 @@ void check_tools(const std::vector<Tool>& tools, const Sandbox& box, const fs::p
 const std::vector<Tool> kAllTools = {Tool::Grid, Tool::Topo, Tool::Maps};
 const std::vector<Tool> kConverters = {Tool::Grid, Tool::Topo};
 
-fs::path trinity() {
-  return kSource / "maps" / "trinity.dxf";
+fs::path trinity_dxf() {
+  return kSourceDir / "maps" / "trinity.dxf";
 }
 
-fs::path two_rooms(const Sandbox& box, const hycar::test::TwoRooms& spec = {}) {
+fs::path two_rooms_dxf(const Sandbox& box, const hycar::test::TwoRooms& spec = {}) {
   const fs::path p = box.in("two_rooms.dxf");
   hycar::test::write_two_rooms(p, spec);
   return p;
@@ -165,14 +158,9 @@ fs::path two_rooms(const Sandbox& box, const hycar::test::TwoRooms& spec = {}) {
 
 // Two parallel walls 1 m apart, which enclose nothing; with `door_line`, a door line across one
 // end as well.
-fs::path two_lines(const Sandbox& box, bool door_line) {
+fs::path two_lines_dxf(const Sandbox& box, bool door_line) {
   const fs::path p = box.in("two_lines.dxf");
-  hycar::maps::DxfWriter w(6);
-  w.line("WALLS", 0, 0, 5, 0);
-  w.line("WALLS", 0, 1, 5, 1);
-  if (door_line)
-    w.line("DOORS", 5, 0, 5, 1);
-  w.save(p);
+  hycar::test::write_two_lines(p, door_line);
   return p;
 }
 
@@ -187,23 +175,23 @@ TEST_CASE("cli: a missing DXF is named", "[cli]") {
 TEST_CASE("cli: an empty DXF is named", "[cli]") {
   Sandbox box;
   const fs::path dxf = box.in("empty.dxf");
-  write_text(dxf, "");
+  write_file(dxf, "");
   check_tools(kAllTools, box, dxf, "", {dxf.string()});
 }
 
 TEST_CASE("cli: a truncated DXF is named", "[cli]") {
   Sandbox box;
-  const std::string whole = hycar::test::read_file(two_rooms(box));
+  const std::string whole = hycar::test::read_file(two_rooms_dxf(box));
   REQUIRE(whole.size() > 100);
   const fs::path dxf = box.in("half.dxf");
-  write_text(dxf, whole.substr(0, whole.size() / 2));
+  write_file(dxf, whole.substr(0, whole.size() / 2));
   check_tools(kAllTools, box, dxf, "", {dxf.string(), "truncated"});
 }
 
 TEST_CASE("cli: a text file is not a DXF", "[cli]") {
   Sandbox box;
   const fs::path dxf = box.in("notes.dxf");
-  write_text(dxf, "Shopping list\n- milk\n- bread\n");
+  write_file(dxf, "Shopping list\n- milk\n- bread\n");
   check_tools(kAllTools, box, dxf, "", {dxf.string()});
 }
 
@@ -219,19 +207,19 @@ TEST_CASE("cli: a DXF without usable wall geometry is named", "[cli]") {
 
 TEST_CASE("cli: walls that enclose no free space are named", "[cli]") {
   Sandbox box;
-  const fs::path dxf = two_lines(box, false);
+  const fs::path dxf = two_lines_dxf(box, false);
   check_tools(kAllTools, box, dxf, "", {dxf.string()});
 }
 
 TEST_CASE("cli: --explain tells what was inferred from a plan that then fails", "[cli]") {
   Sandbox box;
-  const fs::path dxf = two_lines(box, true);
+  const fs::path dxf = two_lines_dxf(box, true);
   for (Tool t : kAllTools) {
     INFO(tool_name(t));
     const Result r = box.run(command(t, dxf, box, " --explain"));
     report(r);
     CHECK(r.exit_code == 2);
-    CHECK(line_count(r.err) == 1);
+    CHECK(count_lines(r.err) == 1);
     CHECK_THAT(r.err, Contains(dxf.string()) && Contains("enclose no free space"));
     CHECK_THAT(
         r.out,
@@ -247,7 +235,7 @@ TEST_CASE("cli: --explain tells what was inferred from a plan that then fails", 
 TEST_CASE("cli: unknown drawing units are named", "[cli]") {
   Sandbox box;
   // $INSUNITS 3 is miles, which HyCAR does not take.
-  const fs::path dxf = two_rooms(box, {.insunits = 3});
+  const fs::path dxf = two_rooms_dxf(box, {.insunits = 3});
   check_tools(kAllTools, box, dxf, "", {dxf.string(), "INSUNITS"});
 }
 
@@ -255,51 +243,53 @@ TEST_CASE("cli: a resolution of zero or below is a usage error", "[cli]") {
   Sandbox box;
   for (const char* value : {"0", "-1"}) {
     INFO("--resolution " << value);
-    check_tools(kAllTools, box, trinity(), std::string(" --resolution ") + value, {"--resolution"});
+    check_tools(kAllTools, box, trinity_dxf(), std::string(" --resolution ") + value,
+                {"--resolution"});
   }
 }
 
 TEST_CASE("cli: resolution 0 in a config file names file, section, key and line", "[cli]") {
   Sandbox box;
   const fs::path ini = box.in("zero.ini");
-  write_text(ini, "; coarse\n[grid]\nresolution = 0\n");
-  check_tools(kAllTools, box, trinity(), " --config " + shell_quote(ini.string()),
+  write_file(ini, "; coarse\n[grid]\nresolution = 0\n");
+  check_tools(kAllTools, box, trinity_dxf(), " --config " + shell_quote(ini.string()),
               {ini.string() + ":3:", "[grid]", "resolution"});
 }
 
 TEST_CASE("cli: an unknown config key names the nearest valid one", "[cli]") {
   Sandbox box;
   const fs::path ini = box.in("typo.ini");
-  write_text(ini, "[grid]\nresolutoin = 0.02\n");
-  check_tools(kAllTools, box, trinity(), " --config " + shell_quote(ini.string()),
+  write_file(ini, "[grid]\nresolutoin = 0.02\n");
+  check_tools(kAllTools, box, trinity_dxf(), " --config " + shell_quote(ini.string()),
               {ini.string() + ":2:", "resolutoin", "did you mean 'resolution'"});
 }
 
 TEST_CASE("cli: an unknown config section names the nearest valid one", "[cli]") {
   Sandbox box;
   const fs::path ini = box.in("section.ini");
-  write_text(ini, "[dxf]\nunits = m\n[gird]\nresolution = 0.02\n");
-  check_tools(kAllTools, box, trinity(), " --config " + shell_quote(ini.string()),
+  write_file(ini, "[dxf]\nunits = m\n[gird]\nresolution = 0.02\n");
+  check_tools(kAllTools, box, trinity_dxf(), " --config " + shell_quote(ini.string()),
               {ini.string() + ":3:", "[gird]", "[grid]"});
 }
 
 TEST_CASE("cli: a missing config file is named", "[cli]") {
   Sandbox box;
   const fs::path ini = box.in("absent.ini");
-  check_tools(kAllTools, box, trinity(), " --config " + shell_quote(ini.string()), {ini.string()});
+  check_tools(kAllTools, box, trinity_dxf(), " --config " + shell_quote(ini.string()),
+              {ini.string()});
 }
 
 // The grid-size check knows the key; the line must also name the blueprint it was for.
 TEST_CASE("cli: a grid over the memory cap is refused naming the file", "[cli]") {
   Sandbox box;
   const fs::path ini = box.in("small.ini");
-  write_text(ini, "[grid]\nmax_memory_mib = 1\n");
+  write_file(ini, "[grid]\nmax_memory_mib = 1\n");
   for (Tool t : kAllTools) {
     INFO(tool_name(t));
     const Result r = box.run(command(
-        t, trinity(), box, " --config " + shell_quote(ini.string()) + " --resolution 0.001"));
+        t, trinity_dxf(), box, " --config " + shell_quote(ini.string()) + " --resolution 0.001"));
     check_bad_input(r, box, {"max_memory_mib"});
-    const bool names_a_file = r.err.find(trinity().string()) != std::string::npos ||
+    const bool names_a_file = r.err.find(trinity_dxf().string()) != std::string::npos ||
                               r.err.find(ini.string()) != std::string::npos;
     CHECK(names_a_file);
   }
@@ -308,11 +298,11 @@ TEST_CASE("cli: a grid over the memory cap is refused naming the file", "[cli]")
 TEST_CASE("cli: a grid over the memory cap is refused before anything is written", "[cli]") {
   Sandbox box;
   const fs::path ini = box.in("small.ini");
-  write_text(ini, "[grid]\nmax_memory_mib = 1\n");
+  write_file(ini, "[grid]\nmax_memory_mib = 1\n");
   for (Tool t : kAllTools) {
     INFO(tool_name(t));
     const Result r = box.run(command(
-        t, trinity(), box, " --config " + shell_quote(ini.string()) + " --resolution 0.001"));
+        t, trinity_dxf(), box, " --config " + shell_quote(ini.string()) + " --resolution 0.001"));
     check_bad_input(r, box, {"[grid] max_memory_mib"});
   }
 }
@@ -324,7 +314,7 @@ TEST_CASE("cli: an output prefix in a missing directory makes it", "[cli]") {
     const fs::path dir = box.out("new") / "deeper";
     const std::string program = t == Tool::Maps ? exe("hycar") + " maps" : exe(tool_name(t));
     const fs::path out = t == Tool::Maps ? dir : dir / "x";
-    const Result r = box.run(program + " " + shell_quote(trinity().string()) + " -o " +
+    const Result r = box.run(program + " " + shell_quote(trinity_dxf().string()) + " -o " +
                              shell_quote(out.string()));
     report(r);
     CHECK(r.exit_code == 0);
@@ -351,15 +341,15 @@ TEST_CASE("cli: an output directory that cannot be made is refused before the co
           "[cli]") {
   Sandbox box;
   // A file where a directory of the prefix should be.
-  write_text(box.out("file"), "not a directory\n");
+  write_file(box.out("file"), "not a directory\n");
   const fs::path prefix = box.out("file") / "sub" / "x";
   for (const Tool t : kConverters) {
     INFO(tool_name(t));
-    const Result r = box.run(exe(tool_name(t)) + " " + shell_quote(trinity().string()) + " -o " +
-                             shell_quote(prefix.string()));
+    const Result r = box.run(exe(tool_name(t)) + " " + shell_quote(trinity_dxf().string()) +
+                             " -o " + shell_quote(prefix.string()));
     report(r);
     CHECK(r.exit_code == 2);
-    CHECK(line_count(r.err) == 1);
+    CHECK(count_lines(r.err) == 1);
     CHECK_THAT(r.err, Contains(prefix.string()) && Contains("is not a directory"));
     CHECK(r.out.empty());
     CHECK(entries_of(box.out()) == std::set<std::string>{"file"});
@@ -370,12 +360,12 @@ TEST_CASE("cli: an output prefix under /proc is refused", "[cli]") {
   Sandbox box;
   for (const char* tool : {"hycar-dxf2grid", "hycar-dxf2topo"}) {
     INFO(tool);
-    const Result r = box.run(exe(tool) + " " + shell_quote(trinity().string()) + " -o /proc/x");
+    const Result r = box.run(exe(tool) + " " + shell_quote(trinity_dxf().string()) + " -o /proc/x");
     check_bad_input(r, box, {"/proc/x"});
   }
   // `hycar maps -o` names a directory to create; /proc refuses that too.
   const Result r =
-      box.run(exe("hycar") + " maps " + shell_quote(trinity().string()) + " -o /proc/x");
+      box.run(exe("hycar") + " maps " + shell_quote(trinity_dxf().string()) + " -o /proc/x");
   check_bad_input(r, box, {"/proc/x"});
 }
 
@@ -395,11 +385,11 @@ TEST_CASE("cli: a run failing on a later output leaves none of the earlier ones"
     // A directory where an output file must go makes that one write fail.
     fs::create_directories(box.out(c.blocker));
     const std::string program = c.program == "hycar maps" ? exe("hycar") + " maps" : exe(c.program);
-    const Result r = box.run(program + " " + shell_quote(trinity().string()) + " -o " +
+    const Result r = box.run(program + " " + shell_quote(trinity_dxf().string()) + " -o " +
                              shell_quote(box.out(c.output).string()));
     report(r);
     CHECK(r.exit_code == 2);
-    CHECK(line_count(r.err) == 1);
+    CHECK(count_lines(r.err) == 1);
     CHECK_THAT(r.err, Contains(box.out(c.blocker).string()));
     CHECK_THAT(r.err, !Contains("Success"));
     const fs::path dir = box.out(c.blocker).parent_path();
@@ -411,17 +401,18 @@ TEST_CASE("cli: a run failing on a later output leaves none of the earlier ones"
 TEST_CASE("cli: a config preprocessing error is one line", "[cli]") {
   Sandbox box;
   const fs::path ini = box.in("vars.ini");
-  write_text(ini, "[grid]\nresolution = ${UNDEFINED}\n");
-  check_tools(kAllTools, box, trinity(), " --config " + shell_quote(ini.string()), {ini.string()});
+  write_file(ini, "[grid]\nresolution = ${UNDEFINED}\n");
+  check_tools(kAllTools, box, trinity_dxf(), " --config " + shell_quote(ini.string()),
+              {ini.string()});
 }
 
 TEST_CASE("cli: hycar-dxf2grid converts trinity.dxf", "[cli]") {
   Sandbox box;
-  const Result r = box.run(exe("hycar-dxf2grid") + " " + shell_quote(trinity().string()) + " -o " +
-                           shell_quote(box.out("t").string()));
+  const Result r = box.run(exe("hycar-dxf2grid") + " " + shell_quote(trinity_dxf().string()) +
+                           " -o " + shell_quote(box.out("t").string()));
   report(r);
   REQUIRE(r.exit_code == 0);
-  CHECK(line_count(r.out) == 1);
+  CHECK(count_lines(r.out) == 1);
   CHECK_THAT(r.out, Contains("extent") && Contains("cells"));
   // The grid tool builds no topology.
   CHECK_THAT(r.out, !Contains("regions"));
@@ -436,8 +427,8 @@ TEST_CASE("cli: hycar-dxf2grid converts trinity.dxf", "[cli]") {
 
 TEST_CASE("cli: hycar-dxf2grid writes no configuration space at robot radius 0", "[cli]") {
   Sandbox box;
-  const Result r = box.run(exe("hycar-dxf2grid") + " " + shell_quote(trinity().string()) + " -o " +
-                           shell_quote(box.out("t").string()) + " --robot-radius 0");
+  const Result r = box.run(exe("hycar-dxf2grid") + " " + shell_quote(trinity_dxf().string()) +
+                           " -o " + shell_quote(box.out("t").string()) + " --robot-radius 0");
   report(r);
   REQUIRE(r.exit_code == 0);
   CHECK(entries_of(box.out()) == std::set<std::string>{"t.png", "t.gridmap.gz", "t.pgm", "t.yaml"});
@@ -445,11 +436,11 @@ TEST_CASE("cli: hycar-dxf2grid writes no configuration space at robot radius 0",
 
 TEST_CASE("cli: hycar-dxf2topo converts trinity.dxf", "[cli]") {
   Sandbox box;
-  const Result r = box.run(exe("hycar-dxf2topo") + " " + shell_quote(trinity().string()) + " -o " +
-                           shell_quote(box.out("t").string()));
+  const Result r = box.run(exe("hycar-dxf2topo") + " " + shell_quote(trinity_dxf().string()) +
+                           " -o " + shell_quote(box.out("t").string()));
   report(r);
   REQUIRE(r.exit_code == 0);
-  CHECK(line_count(r.out) == 1);
+  CHECK(count_lines(r.out) == 1);
   CHECK_THAT(r.out, Contains("regions") && Contains("edges") && Contains("portals"));
   CHECK(entries_of(box.out()) == std::set<std::string>{"t.topo.json", "t.dot", "t.topo.png"});
   CHECK(entries_of(box.cwd()).empty());
@@ -460,7 +451,7 @@ TEST_CASE("cli: hycar-dxf2topo converts trinity.dxf", "[cli]") {
 TEST_CASE("cli: hycar-dxf2topo output is byte-identical from run to run", "[cli]") {
   Sandbox box;
   for (const char* prefix : {"a", "b"}) {
-    const Result r = box.run(exe("hycar-dxf2topo") + " " + shell_quote(trinity().string()) +
+    const Result r = box.run(exe("hycar-dxf2topo") + " " + shell_quote(trinity_dxf().string()) +
                              " -o " + shell_quote(box.out(prefix).string()));
     report(r);
     REQUIRE(r.exit_code == 0);
@@ -475,7 +466,7 @@ TEST_CASE("cli: hycar maps with no DXF converts the shipped arena", "[cli]") {
   Sandbox box;
   // From the source tree, where the default maps/trinity.dxf resolves, but writing elsewhere.
   const Result r =
-      box.run(exe("hycar") + " maps -o " + shell_quote(box.out("outdir").string()), kSource);
+      box.run(exe("hycar") + " maps -o " + shell_quote(box.out("outdir").string()), kSourceDir);
   report(r);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.out, Contains("regions") && Contains("trinity"));
@@ -494,7 +485,7 @@ TEST_CASE("cli: --version of each program exits 0 with the version", "[cli]") {
     const Result r = box.run(exe(tool) + " --version");
     report(r);
     CHECK(r.exit_code == 0);
-    CHECK(line_count(r.out) == 1);
+    CHECK(count_lines(r.out) == 1);
     CHECK_THAT(r.out, Catch::StartsWith("hycar "));
     CHECK(r.err.empty());
   }
@@ -523,7 +514,7 @@ TEST_CASE("cli: a converter without its arguments is a usage error", "[cli]") {
     const Result r = box.run(exe(tool));
     report(r);
     CHECK(r.exit_code == 2);
-    CHECK(line_count(r.err) == 1);
+    CHECK(count_lines(r.err) == 1);
     CHECK(entries_of(box.cwd()).empty());
   }
 }
@@ -535,7 +526,7 @@ TEST_CASE("cli: the effective configuration hycar prints loads back", "[cli]") {
   report(dump);
   REQUIRE(dump.exit_code == 0);
   const fs::path ini = box.in("effective.ini");
-  write_text(ini, dump.out);
+  write_file(ini, dump.out);
   const Result again = box.run(exe("hycar") + " config --config " + shell_quote(ini.string()));
   report(again);
   CHECK(again.exit_code == 0);
@@ -545,9 +536,8 @@ TEST_CASE("cli: the effective configuration hycar prints loads back", "[cli]") {
 namespace {
 
 std::string scenario_text(const std::string& extra) {
-  return "@include " + (kSource / "config/defaults/paper-robot.ini").string() +
-         "\n[world]\nmap = " + (kSource / "maps/trinity.dxf").string() +
-         "\n[run]\ncycles = 100\n[controller]\ntype = trajectory\nwaypoints = 2.23 1.60, 2.23 "
+  return hycar::test::paper_robot_in_trinity() +
+         "[run]\ncycles = 100\n[controller]\ntype = trajectory\nwaypoints = 2.23 1.60, 2.23 "
          "2.23\n" +
          extra;
 }
@@ -556,7 +546,7 @@ std::string scenario_text(const std::string& extra) {
 
 TEST_CASE("cli: hycar run records a run and refuses bad scenarios in one line", "[cli]") {
   Sandbox box;
-  write_text(box.in("good.ini"), scenario_text(""));
+  write_file(box.in("good.ini"), scenario_text(""));
   const Result ok = box.run(exe("hycar") + " run " + shell_quote(box.in("good.ini").string()) +
                             " --seed 4 -o " + shell_quote(box.out("r").string()));
   CHECK(ok.exit_code == 0);
@@ -578,11 +568,11 @@ TEST_CASE("cli: hycar run records a run and refuses bad scenarios in one line", 
        "nonexistent.so"}};
   for (const auto& c : cases) {
     INFO(c.name);
-    write_text(box.in(c.name), c.text);
+    write_file(box.in(c.name), c.text);
     const Result r = box.run(exe("hycar") + " run " + shell_quote(box.in(c.name).string()) +
                              " -o " + shell_quote(box.out(std::string("bad-") + c.name).string()));
     CHECK(r.exit_code == 2);
-    CHECK(line_count(r.err) == 1);
+    CHECK(count_lines(r.err) == 1);
     CHECK_THAT(r.err, Contains(c.needle));
     CHECK_FALSE(fs::exists(box.out(std::string("bad-") + c.name)));
   }
@@ -593,7 +583,7 @@ TEST_CASE("cli: hycar run records a run and refuses bad scenarios in one line", 
 
 TEST_CASE("cli: hycar batch summarises and skips finished runs", "[cli]") {
   Sandbox box;
-  write_text(box.in("good.ini"), scenario_text(""));
+  write_file(box.in("good.ini"), scenario_text(""));
   const std::string cmd = exe("hycar") + " batch " + shell_quote(box.in("good.ini").string()) +
                           " --runs 3 --jobs 2 -o " + shell_quote(box.out("b").string());
   const Result first = box.run(cmd);
@@ -610,8 +600,8 @@ TEST_CASE("cli: hycar batch summarises and skips finished runs", "[cli]") {
 namespace {
 
 std::string plan_cmd(const std::string& args) {
-  return shell_quote((kTools / "hycar").string()) + " plan " +
-         shell_quote((kSource / "maps/trinity.dxf").string()) + " " + args;
+  return shell_quote(kHycarExecutable.string()) + " plan " + shell_quote(trinity_dxf().string()) +
+         " " + args;
 }
 
 }  // namespace
@@ -642,7 +632,7 @@ TEST_CASE("cli: hycar plan exits 3 naming the regions cut off", "[cli][plan]") {
   const auto r = box.run(plan_cmd("--from 2.23,1.14 --to 'Room 3' --block 1.15,0.30,1.35,0.95 -o " +
                                   shell_quote(box.out().string())));
   CHECK(r.exit_code == 3);
-  CHECK(line_count(r.err) == 1);
+  CHECK(count_lines(r.err) == 1);
   CHECK_THAT(r.err, Contains("cut off") && Contains("Room 3"));
   const auto j = nlohmann::json::parse(hycar::test::read_file(box.out("plan.json")));
   CHECK(j["found"] == false);
@@ -662,7 +652,7 @@ TEST_CASE("cli: hycar plan refuses bad places in one line, writing nothing", "[c
     const auto r = box.run(plan_cmd(args + " -o " + shell_quote(box.out().string())));
     INFO(args << ": " << r.err);
     CHECK(r.exit_code == 2);
-    CHECK(line_count(r.err) == 1);
+    CHECK(count_lines(r.err) == 1);
     CHECK_THAT(r.err, Contains(message));
     CHECK(entries_of(box.out()).empty());
   }
@@ -674,11 +664,11 @@ TEST_CASE("cli: hycar plan refuses bad places in one line, writing nothing", "[c
 
 TEST_CASE("cli: hycar plan-batch reports every planner on every task", "[cli][plan]") {
   Sandbox box;
-  write_text(box.in("tiny.ini"), "[planning]\nmap = " + (kSource / "maps/trinity.dxf").string() +
+  write_file(box.in("tiny.ini"), "[planning]\nmap = " + trinity_dxf().string() +
                                      "\nstart = 2.23 1.14\ngoals = Room 1, 0.12 1.55\n"
                                      "pairs = Room 4 -> Room 3\nrepeat = 2\n");
   const auto r =
-      box.run(shell_quote((kTools / "hycar").string()) + " plan-batch " +
+      box.run(shell_quote(kHycarExecutable.string()) + " plan-batch " +
               shell_quote(box.in("tiny.ini").string()) + " -o " + shell_quote(box.out().string()));
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
@@ -694,13 +684,13 @@ TEST_CASE("cli: hycar plan-batch reports every planner on every task", "[cli][pl
 
 TEST_CASE("cli: hycar plan-batch names a bad task's key", "[cli][plan]") {
   Sandbox box;
-  write_text(box.in("bad.ini"), "[planning]\nmap = " + (kSource / "maps/trinity.dxf").string() +
+  write_file(box.in("bad.ini"), "[planning]\nmap = " + trinity_dxf().string() +
                                     "\nstart = 2.23 1.14\ngoals = Room 1, Room 9\n");
   const auto r =
-      box.run(shell_quote((kTools / "hycar").string()) + " plan-batch " +
+      box.run(shell_quote(kHycarExecutable.string()) + " plan-batch " +
               shell_quote(box.in("bad.ini").string()) + " -o " + shell_quote(box.out().string()));
   CHECK(r.exit_code == 2);
-  CHECK(line_count(r.err) == 1);
+  CHECK(count_lines(r.err) == 1);
   CHECK_THAT(r.err, Contains("[planning] goals goal 2") && Contains("Room 9"));
   CHECK(entries_of(box.out()).empty());
 }
@@ -723,13 +713,13 @@ namespace {
 std::string refused_tour_run(const std::string& extra) {
   Sandbox box;
   const fs::path ini = box.in("bad.ini");
-  write_text(
-      ini, "@include " + (kSource / "config/navigation/trinity-tour.ini").string() + "\n" + extra);
+  write_file(ini, "@include " + (kSourceDir / "config/navigation/trinity-tour.ini").string() +
+                      "\n" + extra);
   const Result r = box.run(exe("hycar") + " run " + shell_quote(ini.string()) + " -o " +
                            shell_quote(box.out("run").string()));
   report(r);
   CHECK(r.exit_code == 2);
-  CHECK(line_count(r.err) == 1);
+  CHECK(count_lines(r.err) == 1);
   CHECK(entries_of(box.out()).empty());
   return r.err;
 }

@@ -17,15 +17,13 @@
 #include <string>
 #include <vector>
 
+#include "support/paths.h"
 #include "support/read_file.h"
 #include "support/temp_dir.h"
 
 namespace fs = std::filesystem;
 
 namespace {
-
-const fs::path kTools = HYCAR_TOOLS_DIR;
-const fs::path kSource = HYCAR_SOURCE_DIR;
 
 // The value of `key` in `[section]` of an effective config.ini.
 std::string ini_value(const std::string& text, const std::string& section, const std::string& key) {
@@ -44,29 +42,29 @@ std::string ini_value(const std::string& text, const std::string& section, const
   return {};
 }
 
-struct Run {
+struct BatchRun {
   nlohmann::json metrics;
   std::string config;
 };
 
 // `hycar batch` of a shipped Table 1 scenario, seeds 1..runs, two at a time.
-std::vector<Run> batch(const std::string& scenario, int runs) {
+std::vector<BatchRun> batch(const std::string& scenario, int runs) {
   hycar::test::TempDir dir;
   const fs::path out = dir.file("out");
   std::ostringstream cmd;
-  cmd << "'" << (kTools / "hycar").string() << "' batch '"
-      << (kSource / "config/localization" / (scenario + ".ini")).string() << "' --runs " << runs
-      << " --jobs 2 --seed 1 -o '" << out.string() << "' >'" << dir.file("log").string()
-      << "' 2>&1";
+  cmd << "'" << hycar::test::kHycarExecutable.string() << "' batch '"
+      << (hycar::test::kSourceDir / "config/localization" / (scenario + ".ini")).string()
+      << "' --runs " << runs << " --jobs 2 --seed 1 -o '" << out.string() << "' >'"
+      << dir.file("log").string() << "' 2>&1";
   const int status = std::system(cmd.str().c_str());
   INFO(hycar::test::read_file(dir.file("log")));
   REQUIRE(WIFEXITED(status));
   REQUIRE(WEXITSTATUS(status) == 0);
-  std::vector<Run> result;
+  std::vector<BatchRun> result;
   for (const auto& entry : fs::directory_iterator(out)) {
     if (!entry.is_directory())
       continue;
-    Run r;
+    BatchRun r;
     r.metrics =
         nlohmann::json::parse(hycar::test::read_file(entry.path() / "metrics.json"))["metrics"];
     r.config = hycar::test::read_file(entry.path() / "config.ini");
@@ -76,7 +74,7 @@ std::vector<Run> batch(const std::string& scenario, int runs) {
   return result;
 }
 
-void check_paper_noise(const Run& r) {
+void check_paper_noise(const BatchRun& r) {
   CHECK(std::stod(ini_value(r.config, "sonar", "noise")) == 0.05);
   CHECK(std::stod(ini_value(r.config, "robot", "encoder_noise")) == 0.10);
   CHECK(std::stod(ini_value(r.config, "robot", "command_noise")) == 0.01);

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "support/dir_entries.h"
+#include "support/paths.h"
 #include "support/read_file.h"
 #include "support/shell.h"
 #include "support/temp_dir.h"
@@ -26,12 +27,10 @@ namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 using hycar::test::count_lines;
 using hycar::test::entries_of;
+using hycar::test::kHycarExecutable;
 using hycar::test::read_file;
 using hycar::test::shell_quote;
 using hycar::test::TempDir;
-
-const fs::path kHycar = fs::path(HYCAR_TOOLS_DIR) / "hycar";
-const fs::path kSource = HYCAR_SOURCE_DIR;
 
 struct Outcome {
   int exit_code = -1;
@@ -43,7 +42,7 @@ struct Outcome {
 Outcome run_hycar(const TempDir& box, const std::string& args, const std::string& as = {}) {
   const std::string prefix =
       as.empty() ? "" : "setpriv --reuid=" + as + " --regid=" + as + " --clear-groups -- ";
-  const std::string cmd = prefix + shell_quote(kHycar.string()) + " " + args + " >" +
+  const std::string cmd = prefix + shell_quote(kHycarExecutable.string()) + " " + args + " >" +
                           shell_quote(box.file("stdout").string()) + " 2>" +
                           shell_quote(box.file("stderr").string()) + " </dev/null";
   const int status = std::system(cmd.c_str());
@@ -54,12 +53,10 @@ Outcome run_hycar(const TempDir& box, const std::string& args, const std::string
   return o;
 }
 
-fs::path write_scenario(const TempDir& box) {
+fs::path write_short_drive(const TempDir& box) {
   const fs::path file = box.file("scenario.ini");
   std::ofstream out(file);
-  out << "@include " << (kSource / "config/defaults/paper-robot.ini").string() << "\n"
-      << "[world]\nmap = " << (kSource / "maps/trinity.dxf").string() << "\n"
-      << "[run]\ncycles = 300\n"
+  out << hycar::test::paper_robot_in_trinity() << "[run]\ncycles = 300\n"
       << "[controller]\ntype = trajectory\nwaypoints = 2.23 1.60, 2.23 2.23\n";
   return file;
 }
@@ -110,7 +107,7 @@ std::string unprivileged(const TempDir& box) {
 TEST_CASE("a full disk gives one clear error and leaves no half-written run",
           "[cli][batch][disk]") {
   TempDir box;
-  const fs::path scenario = write_scenario(box);
+  const fs::path scenario = write_short_drive(box);
   // Room for the files a run creates, not for what they hold (its cycles.csv alone is larger).
   const SmallDisk disk(box.file("disk"), 64);
   if (!disk.mounted()) {
@@ -137,7 +134,7 @@ TEST_CASE("a full disk gives one clear error and leaves no half-written run",
 TEST_CASE("an output directory that cannot be written or read is reported in one line",
           "[cli][batch][disk]") {
   TempDir box;
-  const fs::path scenario = write_scenario(box);
+  const fs::path scenario = write_short_drive(box);
   const std::string user = unprivileged(box);
   const std::string quoted = shell_quote(scenario.string());
 

@@ -9,7 +9,8 @@
 #include <fstream>
 #include <string>
 
-#include "hycar/maps/dxf_writer.h"
+#include "support/blueprints.h"
+#include "support/paths.h"
 #include "support/read_file.h"
 #include "support/shell.h"
 #include "support/temp_dir.h"
@@ -24,10 +25,7 @@ using hycar::test::TempDir;
 
 namespace {
 
-const fs::path kPlans = fs::path(HYCAR_TEST_DATA_DIR) / "plans";
-const fs::path kHycar = fs::path(HYCAR_TOOLS_DIR) / "hycar";
-
-struct Run {
+struct ScoreRun {
   int exit_code = -1;
   std::string out, err;
 };
@@ -40,11 +38,8 @@ class Corpus {
   Corpus() {
     fs::create_directories(plans());
     for (const char* f : {"layer0.dxf", "german.dxf"})
-      fs::copy_file(kPlans / f, plans() / f);
-    hycar::maps::DxfWriter w(6);
-    w.line("WALLS", 0, 0, 5, 0);
-    w.line("WALLS", 0, 1, 5, 1);
-    w.save(plans() / "two-lines.dxf");
+      fs::copy_file(hycar::test::kTestPlansDir / f, plans() / f);
+    hycar::test::write_two_lines(plans() / "two-lines.dxf");
     write_manifest(R"([
  {"file": "layer0.dxf", "verdict": "yes",
   "check": {"extent_m": [10, 8], "free_area_m2": [60, 76], "min_regions": 3,
@@ -63,15 +58,15 @@ class Corpus {
   fs::path file(const std::string& name) const { return dir_.file(name); }
 
   // hycar score-plans MANIFEST PLANS `extra`, stdout and stderr apart.
-  Run score(const std::string& extra = {}) const { return score_with(manifest(), extra); }
-  Run score_with(const fs::path& manifest, const std::string& extra) const {
+  ScoreRun score(const std::string& extra = {}) const { return score_with(manifest(), extra); }
+  ScoreRun score_with(const fs::path& manifest, const std::string& extra) const {
     const fs::path out = dir_.file("stdout"), err = dir_.file("stderr");
-    const std::string cmd = shell_quote(kHycar.string()) + " score-plans " +
+    const std::string cmd = shell_quote(hycar::test::kHycarExecutable.string()) + " score-plans " +
                             shell_quote(manifest.string()) + " " + shell_quote(plans().string()) +
                             extra + " >" + shell_quote(out.string()) + " 2>" +
                             shell_quote(err.string()) + " </dev/null";
     const int status = std::system(cmd.c_str());
-    Run r;
+    ScoreRun r;
     if (status != -1 && WIFEXITED(status))
       r.exit_code = WEXITSTATUS(status);
     r.out = hycar::test::read_file(out);
@@ -105,7 +100,7 @@ std::string row(const std::string& out, const std::string& file) {
 
 TEST_CASE("score-plans: one row per plan and the count that pass", "[cli][score-plans]") {
   Corpus c;
-  const Run r = c.score();
+  const ScoreRun r = c.score();
   CHECK(r.exit_code == 1);  // by default every plan must pass
   CHECK_THAT(row(r.out, "layer0.dxf"),
              StartsWith("PASS") && Contains(" yes ") && Contains(" 1/1 "));
@@ -122,18 +117,18 @@ TEST_CASE("score-plans: --min-pass sets how many must pass", "[cli][score-plans]
   Corpus c;
   CHECK(c.score(" --min-pass 2").exit_code == 0);
   CHECK(c.score(" --min-pass 3").exit_code == 1);
-  const Run over = c.score(" --min-pass 4");
+  const ScoreRun over = c.score(" --min-pass 4");
   CHECK(over.exit_code == 2);
   CHECK_THAT(over.err, Contains("--min-pass"));
 }
 
 TEST_CASE("score-plans: --only scores the plans named", "[cli][score-plans]") {
   Corpus c;
-  const Run r = c.score(" --only layer0.dxf,two-lines.dxf");
+  const ScoreRun r = c.score(" --only layer0.dxf,two-lines.dxf");
   CHECK(r.exit_code == 0);
   CHECK_THAT(r.out, EndsWith("\n2/2 plans pass\n"));
   CHECK_THAT(row(r.out, "german.dxf"), StartsWith("no row"));
-  const Run unknown = c.score(" --only nowhere.dxf");
+  const ScoreRun unknown = c.score(" --only nowhere.dxf");
   CHECK(unknown.exit_code == 2);
   CHECK_THAT(unknown.err, Contains("--only") && Contains("nowhere.dxf"));
 }
@@ -142,7 +137,7 @@ TEST_CASE("score-plans: -o writes each converted plan's maps into a directory of
           "[cli][score-plans]") {
   Corpus c;
   const fs::path work = c.file("work") / "deeper";
-  const Run r = c.score(" --min-pass 2 -o " + shell_quote(work.string()));
+  const ScoreRun r = c.score(" --min-pass 2 -o " + shell_quote(work.string()));
   CHECK(r.exit_code == 0);
   CHECK(fs::exists(work / "layer0" / "layer0.topo.json"));
   CHECK(fs::exists(work / "layer0" / "layer0.topo.png"));
@@ -155,7 +150,7 @@ TEST_CASE("score-plans: a bad manifest key is one line naming it, exit 2", "[cli
   Corpus c;
   c.write_manifest(R"([{"file": "layer0.dxf", "verdict": "yes",
                         "check": {"extent_m": [10, 8], "free_area_m2": "lots"}}])");
-  const Run r = c.score();
+  const ScoreRun r = c.score();
   CHECK(r.exit_code == 2);
   CHECK(count_lines(r.err) == 1);
   CHECK_THAT(r.err, Contains(c.manifest().string()) && Contains("entry 1 (layer0.dxf)") &&
@@ -167,12 +162,12 @@ TEST_CASE("score-plans: a missing manifest is bad input, or skipped with --skip-
           "[cli][score-plans]") {
   Corpus c;
   const fs::path missing = c.file("no-such-dir") / "manifest.json";
-  const Run bad = c.score_with(missing, "");
+  const ScoreRun bad = c.score_with(missing, "");
   CHECK(bad.exit_code == 2);
   CHECK(count_lines(bad.err) == 1);
   CHECK_THAT(bad.err, Contains(missing.string()));
 
-  const Run skipped = c.score_with(missing, " --skip-missing");
+  const ScoreRun skipped = c.score_with(missing, " --skip-missing");
   CHECK(skipped.exit_code == 77);
   CHECK_THAT(skipped.out, Contains("skipped"));
   // With the manifest there, --skip-missing changes nothing.

@@ -12,19 +12,15 @@
 
 #include "hycar/core/input_error.h"
 #include "support/temp_dir.h"
+#include "support/write_file.h"
 
 namespace fs = std::filesystem;
 using hycar::InputError;
 using hycar::config::ConfigFile;
 using hycar::test::TempDir;
+using hycar::test::write_file;
 
 namespace {
-
-void write_file(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  REQUIRE(out.good());
-}
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -32,7 +28,7 @@ std::string lower(std::string s) {
 }
 
 template <class F>
-std::optional<InputError> error_of(F&& f) {
+std::optional<InputError> input_error_of(F&& f) {
   try {
     f();
   } catch (const InputError& e) {
@@ -80,7 +76,7 @@ TEST_CASE("config: ConfigFile::from_text lists sections, keys and trimmed values
 TEST_CASE("config: ConfigFile::from_text without a name still names its source", "[config]") {
   const ConfigFile f = ConfigFile::from_text("[a]\nb = 1\n");
   CHECK_FALSE(f.name().empty());
-  const auto e = error_of([&] { f.fail("a", "b", "bad"); });
+  const auto e = input_error_of([&] { f.fail("a", "b", "bad"); });
   REQUIRE(e.has_value());
   CHECK_THAT(std::string(e->what()), Catch::StartsWith(f.name()));
 }
@@ -111,7 +107,7 @@ TEST_CASE("config: where() gives the line of a section or key", "[config]") {
 TEST_CASE("config: fail() throws one InputError line with file, line, section and key",
           "[config]") {
   const ConfigFile f = ConfigFile::from_text("[grid]\n\nresolution = 7\n", "f.ini");
-  const auto e = error_of([&] { f.fail("grid", "resolution", "is too coarse"); });
+  const auto e = input_error_of([&] { f.fail("grid", "resolution", "is too coarse"); });
   REQUIRE(e.has_value());
   CHECK(std::string(e->what()) == "f.ini:3: [grid] resolution: is too coarse");
   CHECK(e->problem() == "is too coarse");
@@ -194,7 +190,7 @@ TEST_CASE("config: ConfigFile::load reads a file and names it", "[config]") {
   // CConfigFile, like the in-memory variant, ignores case.
   CHECK(f.value("GRID", "Resolution") == std::optional<std::string>("0.05"));
   CHECK(f.where("grid", "margin").line == 4);
-  const auto e = error_of([&] { f.fail("grid", "margin", "x"); });
+  const auto e = input_error_of([&] { f.fail("grid", "margin", "x"); });
   REQUIRE(e.has_value());
   CHECK_THAT(std::string(e->what()), Catch::StartsWith(path.string() + ":4: [grid] margin"));
 }
@@ -208,7 +204,7 @@ TEST_CASE("config: ConfigFile::load of an empty file has no sections", "[config]
 TEST_CASE("config: ConfigFile::load of a missing file is an InputError naming it", "[config]") {
   TempDir dir;
   const fs::path path = dir.file("absent.ini");
-  const auto e = error_of([&] { (void)ConfigFile::load(path); });
+  const auto e = input_error_of([&] { (void)ConfigFile::load(path); });
   REQUIRE(e.has_value());
   CHECK(e->where().file == path.string());
   CHECK_THAT(std::string(e->what()), Catch::Contains(path.string()));
@@ -220,7 +216,7 @@ TEST_CASE("config: ConfigFile::load of a directory is an InputError naming it", 
   TempDir dir;
   const fs::path path = dir.file("conf.d");
   fs::create_directories(path);
-  const auto e = error_of([&] { (void)ConfigFile::load(path); });
+  const auto e = input_error_of([&] { (void)ConfigFile::load(path); });
   REQUIRE(e.has_value());
   CHECK(e->where().file == path.string());
   CHECK_THAT(std::string(e->what()), Catch::Contains(path.string()));
@@ -261,7 +257,7 @@ TEST_CASE("config: an @include of a device is refused at once, naming the line",
   // It was read until memory ran out: /dev/zero never ends.
   TempDir dir;
   write_file(dir.file("main.ini"), "[grid]\nmargin = 0.5\n@include /dev/zero\n");
-  const auto e = error_of([&] { (void)ConfigFile::load(dir.file("main.ini")); });
+  const auto e = input_error_of([&] { (void)ConfigFile::load(dir.file("main.ini")); });
   REQUIRE(e.has_value());
   CHECK(std::string(e->what()) ==
         dir.file("main.ini").string() +
@@ -273,7 +269,7 @@ TEST_CASE("config: a preprocessing error is one InputError line naming the file"
   TempDir dir;
   const fs::path path = dir.file("vars.ini");
   write_file(path, "[grid]\nresolution = ${UNDEFINED}\n");
-  const auto e = error_of([&] { (void)ConfigFile::load(path); });
+  const auto e = input_error_of([&] { (void)ConfigFile::load(path); });
   REQUIRE(e.has_value());
   const std::string msg = e->what();
   CHECK_THAT(msg, Catch::Contains(path.string()));
@@ -284,7 +280,7 @@ TEST_CASE("config: a preprocessing error is one InputError line naming the file"
 
 TEST_CASE("config: check_sections names an unknown section and the nearest known one", "[config]") {
   const ConfigFile f = ConfigFile::from_text("[grid]\nresolution = 1\n\n[topolgy]\n", "s.ini");
-  const auto e = error_of([&] { f.check_sections({"dxf", "grid", "topology"}); });
+  const auto e = input_error_of([&] { f.check_sections({"dxf", "grid", "topology"}); });
   REQUIRE(e.has_value());
   const std::string msg = e->what();
   CHECK_THAT(msg, Catch::StartsWith("s.ini:4: [topolgy]"));
@@ -295,7 +291,7 @@ TEST_CASE("config: check_sections names an unknown section and the nearest known
 
 TEST_CASE("config: check_sections without a near name just says unknown", "[config]") {
   const ConfigFile f = ConfigFile::from_text("[zzzzzzzzzz]\n", "s.ini");
-  const auto e = error_of([&] { f.check_sections({"dxf", "grid"}); });
+  const auto e = input_error_of([&] { f.check_sections({"dxf", "grid"}); });
   REQUIRE(e.has_value());
   CHECK_THAT(std::string(e->what()), Catch::Contains("[zzzzzzzzzz]"));
   CHECK_THAT(std::string(e->what()), !Catch::Contains("did you mean"));
@@ -305,7 +301,7 @@ TEST_CASE("config: check_sections without a near name just says unknown", "[conf
 // still name the key and its line.
 TEST_CASE("config: a key before any section is named with its line", "[config]") {
   const ConfigFile f = ConfigFile::from_text("resolution = 1\n[grid]\n", "k.ini");
-  const auto e = error_of([&] { f.check_sections({"grid"}); });
+  const auto e = input_error_of([&] { f.check_sections({"grid"}); });
   REQUIRE(e.has_value());
   const std::string msg = e->what();
   INFO(msg);

@@ -15,34 +15,28 @@
 
 #include "hycar/controller/overlay_trace.h"
 #include "hycar/core/input_error.h"
-#include "hycar/experiment/experiment_scenario.h"
-#include "hycar/experiment/scenario_run.h"
+#include "support/paths.h"
 #include "support/read_file.h"
+#include "support/run_metrics.h"
 #include "support/temp_dir.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kSource = HYCAR_SOURCE_DIR;
-const fs::path kPlugins = HYCAR_PLUGIN_DIR;
-
 // The paper's robot from its start pose to Room 3 and back out to the middle hallway.
 std::string mission(const std::string& controller, bool threaded) {
-  return "@include " + (kSource / "config/defaults/paper-robot.ini").string() +
-         "\n[world]\nmap = " + (kSource / "maps/trinity.dxf").string() +
-         "\n[run]\ncycles = 900\n[controller]\n" + controller +
-         "\n[mission]\ngoals = Room 3, 1.80 1.13\n[hycar]\nthreaded = " +
+  return hycar::test::paper_robot_in_trinity() + "[run]\ncycles = 900\n[controller]\n" +
+         controller + "\n[mission]\ngoals = Room 3, 1.80 1.13\n[hycar]\nthreaded = " +
          (threaded ? "true" : "false") + "\n";
 }
 
-nlohmann::json run(const hycar::test::TempDir& dir, const std::string& name,
-                   const std::string& text, std::uint64_t seed = 4) {
+// `text` written into `dir` as NAME.ini and run into the run directory NAME; its metrics.json.
+nlohmann::json run_text(const hycar::test::TempDir& dir, const std::string& name,
+                        const std::string& text, std::uint64_t seed = 4) {
   const fs::path ini = dir.file(name + ".ini");
   std::ofstream(ini) << text;
-  const auto sc = hycar::experiment::ExperimentScenario::load(ini);
-  hycar::experiment::run_scenario(sc, seed, dir.file(name));
-  return nlohmann::json::parse(hycar::test::read_file(dir.file(name) / "metrics.json"));
+  return hycar::test::run_metrics(ini, dir.file(name), seed);
 }
 
 }  // namespace
@@ -52,8 +46,8 @@ TEST_CASE(
     "[controller]") {
   hycar::test::TempDir dir;
   const std::string plugin =
-      "type = plugin\nlibrary = " + (kPlugins / "libhycar_controller.so").string();
-  const auto built_in = run(dir, "builtin", mission("type = hycar", true));
+      "type = plugin\nlibrary = " + (hycar::test::kPluginDir / "libhycar_controller.so").string();
+  const auto built_in = run_text(dir, "builtin", mission("type = hycar", true));
   const auto& m = built_in["metrics"];
   CHECK(m["nav_goals"] == 2);
   CHECK(m["nav_reached"] == 2);
@@ -62,8 +56,8 @@ TEST_CASE(
   // The mission over, the controller says so and the run ends before its 900 cycles.
   CHECK(m["nav_finished"] == 1);
   CHECK(m["cycles"].get<double>() < 900);
-  run(dir, "sequential", mission("type = hycar", false));
-  run(dir, "plugin", mission(plugin, true));
+  run_text(dir, "sequential", mission("type = hycar", false));
+  run_text(dir, "plugin", mission(plugin, true));
   const std::string cycles = hycar::test::read_file(dir.file("builtin") / "cycles.csv");
   CHECK(cycles.find(",state,active,command_by,") != std::string::npos);
   CHECK(cycles.find(",following,") != std::string::npos);
@@ -81,7 +75,7 @@ TEST_CASE("HyCAR controller: free-running in real time on a paced run, it drives
   text.replace(text.find("cycles = 900"), 12, "cycles = 120\npace = realtime");
   text.replace(text.find("Room 3, 1.80 1.13"), 17, "2.23 1.60");
   text += "timing = realtime\n";
-  const auto m = run(dir, "realtime", text)["metrics"];
+  const auto m = run_text(dir, "realtime", text)["metrics"];
   CHECK(m["collisions"] == 0);
   CHECK(m["nav_goals"] == 1);
   // The last true pose (TUM: time x y ...) is nearer the goal than the start, 0.46 m from it.
@@ -103,7 +97,7 @@ TEST_CASE("HyCAR controller: a goal in a wall or an unknown room is refused, nam
   std::string text = mission("type = hycar", true);
   text.replace(text.find("Room 3, 1.80 1.13"), 17, "Room 3, Room 9");
   try {
-    run(dir, "unknown", text);
+    run_text(dir, "unknown", text);
     FAIL("an unknown room was accepted");
   } catch (const hycar::InputError& e) {
     CHECK(std::string(e.what()).find("goal 2") != std::string::npos);
@@ -112,7 +106,7 @@ TEST_CASE("HyCAR controller: a goal in a wall or an unknown room is refused, nam
   CHECK_FALSE(fs::exists(dir.file("unknown")));
   text = mission("type = hycar", true);
   text.replace(text.find("Room 3, 1.80 1.13"), 17, "1.24 0.20");
-  CHECK_THROWS_AS(run(dir, "wall", text), hycar::InputError);
+  CHECK_THROWS_AS(run_text(dir, "wall", text), hycar::InputError);
   CHECK_FALSE(fs::exists(dir.file("wall") / "metrics.json"));
 }
 
@@ -120,10 +114,10 @@ TEST_CASE("HyCAR controller: its sections without it, or an unknown behaviour, a
           "[controller]") {
   hycar::test::TempDir dir;
   const std::string trajectory = "type = trajectory\nwaypoints = 2.23 1.60, 2.23 2.23";
-  CHECK_THROWS_WITH(run(dir, "orphan", mission(trajectory, true)),
+  CHECK_THROWS_WITH(run_text(dir, "orphan", mission(trajectory, true)),
                     Catch::Contains("[controller] type = hycar"));
   std::string text = mission("type = hycar", true) + "[vital]\npriority = stop, wandr\n";
-  CHECK_THROWS_WITH(run(dir, "typo", text), Catch::Contains("did you mean 'wander'"));
+  CHECK_THROWS_WITH(run_text(dir, "typo", text), Catch::Contains("did you mean 'wander'"));
 }
 
 TEST_CASE("HyCAR controller: a box the map lacks enters the overlay and is driven round",
@@ -132,7 +126,7 @@ TEST_CASE("HyCAR controller: a box the map lacks enters the overlay and is drive
   std::string text = mission("type = hycar", true);
   text.replace(text.find("Room 3, 1.80 1.13"), 17, "Room 3, 2.10 1.13");
   text += "[obstacle.box]\nx = 1.75\ny = 1.13\nlength = 0.10\nwidth = 0.10\n";
-  const auto m = run(dir, "box", text)["metrics"];
+  const auto m = run_text(dir, "box", text)["metrics"];
   CHECK(m["collisions"] == 0);
   CHECK(m["nav_goal1_reached"] == 1);
   CHECK(m["nav_replans"].get<double>() >= 1);

@@ -10,6 +10,7 @@
 #include "hycar/deliberative/path_geometry.h"
 #include "hycar/deliberative/planning_map.h"
 #include "hycar/maps/environment.h"
+#include "support/planning_maps.h"
 
 namespace fs = std::filesystem;
 using namespace hycar;
@@ -19,22 +20,10 @@ using mrpt::math::TPoint2D;
 
 namespace {
 
-std::shared_ptr<const deliberative::PlanningMap> load_map(const std::string& dxf,
-                                                          const std::string& config) {
-  const auto file = config.empty() ? config::ConfigFile()
-                                   : config::ConfigFile::load(fs::path(HYCAR_SOURCE_DIR) / config);
-  const auto env = std::make_shared<const maps::Environment>(maps::Environment::build(
-      fs::path(HYCAR_SOURCE_DIR) / dxf, maps::MapsConfig::load(file), true));
-  return std::make_shared<const deliberative::PlanningMap>(env);
-}
+using hycar::test::trinity_planning_map;
 
-const std::shared_ptr<const deliberative::PlanningMap>& trinity() {
-  static const auto map = load_map("maps/trinity.dxf", "");
-  return map;
-}
-
-const std::shared_ptr<const deliberative::PlanningMap>& office() {
-  static const auto map = load_map("maps/office.dxf", "config/office.ini");
+const std::shared_ptr<const deliberative::PlanningMap>& office_planning_map() {
+  static const auto map = test::planning_map("maps/office.dxf", "config/office.ini");
   return map;
 }
 
@@ -97,30 +86,30 @@ TEST_CASE(
     "planners: hierarchical finds a path exactly when A* does, within 5 % of its length "
     "(trinity)",
     "[deliberative]") {
-  property_check(trinity(), 300, 11, nullptr, nullptr);
+  property_check(trinity_planning_map(), 300, 11, nullptr, nullptr);
 }
 
 TEST_CASE(
     "planners: hierarchical finds a path exactly when A* does, within 5 % of its length "
     "(office)",
     "[deliberative]") {
-  property_check(office(), 60, 12, nullptr, nullptr);
+  property_check(office_planning_map(), 60, 12, nullptr, nullptr);
 }
 
 TEST_CASE("planners: the same holds with unmapped obstacles in the overlay", "[deliberative]") {
   // Boxes dropped at random into the office's corridors and rooms, some closing doorways.
-  auto overlay = std::make_shared<deliberative::ObstacleOverlay>(office()->grid());
+  auto overlay = std::make_shared<deliberative::ObstacleOverlay>(office_planning_map()->grid());
   std::mt19937 rng(5);
   for (int i = 0; i < 40; ++i) {
-    const TPoint2D c = random_free(*office(), rng);
+    const TPoint2D c = random_free(*office_planning_map(), rng);
     overlay->add_box({c.x - 0.6, c.y - 0.6}, {c.x + 0.6, c.y + 0.6});
   }
-  property_check(office(), 40, 13, overlay.get(), overlay);
+  property_check(office_planning_map(), 40, 13, overlay.get(), overlay);
 }
 
 TEST_CASE("planners: an overlay that closes the short way makes the route go round the island",
           "[deliberative]") {
-  const auto& map = trinity();
+  const auto& map = trinity_planning_map();
   const TPoint2D start{2.23, 1.14}, goal{2.3, 2.3};
   auto hierarchical = make(PlannerType::Hierarchical, map);
   const auto open = hierarchical->plan({start, goal, nullptr});
@@ -143,7 +132,7 @@ TEST_CASE("planners: an overlay that closes the short way makes the route go rou
 }
 
 TEST_CASE("planners: a portal the overlay closes leaves the region graph", "[deliberative]") {
-  const auto& map = trinity();
+  const auto& map = trinity_planning_map();
   // Room 3's doorway: the one portal into that region, closed across its whole width.
   int room3 = -1;
   for (const auto& r : map->topology().regions()) {
@@ -168,7 +157,7 @@ TEST_CASE("planners: a portal the overlay closes leaves the region graph", "[del
 }
 
 TEST_CASE("planners: the MRPT reference finds a path exactly when A* does", "[deliberative]") {
-  const auto& map = trinity();
+  const auto& map = trinity_planning_map();
   auto mrpt = make(PlannerType::Mrpt, map);
   auto astar = make(PlannerType::Astar, map);
   std::mt19937 rng(3);
@@ -185,8 +174,8 @@ TEST_CASE("planners: the MRPT reference finds a path exactly when A* does", "[de
 }
 
 TEST_CASE("planners: a plan is the same whatever was planned before", "[deliberative]") {
-  auto h1 = make(PlannerType::Hierarchical, trinity());
-  auto h2 = make(PlannerType::Hierarchical, trinity());
+  auto h1 = make(PlannerType::Hierarchical, trinity_planning_map());
+  auto h2 = make(PlannerType::Hierarchical, trinity_planning_map());
   const TPoint2D a{2.23, 1.14}, b{0.15, 0.15};
   (void)h1->plan({{0.15, 2.3}, {2.3, 0.15}, nullptr});
   const auto p1 = h1->plan({a, b, nullptr});

@@ -19,6 +19,7 @@
 #include "hycar/experiment/batch_shards.h"
 #include "hycar/experiment/experiment_scenario.h"
 #include "support/dir_entries.h"
+#include "support/paths.h"
 #include "support/read_file.h"
 #include "support/shell.h"
 #include "support/temp_dir.h"
@@ -30,21 +31,21 @@ using hycar::test::shell_quote;
 
 namespace {
 
-const fs::path kTools = HYCAR_TOOLS_DIR;
-const fs::path kSource = HYCAR_SOURCE_DIR;
+using hycar::test::kHycarExecutable;
+using hycar::test::kSourceDir;
 
 const std::vector<std::string> kSummaryFiles = {"summary.json", "summary.csv", "REPORT.md",
                                                 "localization.png"};
 
 std::string hycar_exe() {
-  return shell_quote((kTools / "hycar").string());
+  return shell_quote(kHycarExecutable.string());
 }
 
 // A small localization scenario in `dir`; `cycles` tells two versions of it apart.
-fs::path write_scenario(const hycar::test::TempDir& dir, int cycles = 20,
-                        const std::string& name = "small.ini") {
+fs::path write_small_localization(const hycar::test::TempDir& dir, int cycles = 20,
+                                  const std::string& name = "small.ini") {
   const fs::path path = dir.file(name);
-  std::ofstream(path) << "@include " << (kSource / "config/localization/local.ini").string()
+  std::ofstream(path) << "@include " << (kSourceDir / "config/localization/local.ini").string()
                       << "\n[run]\ncycles = " << cycles
                       << "\n[grid]\nresolution = 0.04\n[localizer]\nparticles = 100\n"
                          "table_headings = 8\n";
@@ -99,12 +100,12 @@ TEST_CASE("GNU parallel recipe: two shards, merged, give one batch's summary byt
   INFO("GNU parallel is missing: tools/install-deps.sh installs Debian's 'parallel'");
   REQUIRE(gnu.exit_code == 0);
 
-  const std::string scenario = shell_quote(write_scenario(box.dir).string());
+  const std::string scenario = shell_quote(write_small_localization(box.dir).string());
   const auto one = box.run(hycar_exe() + " batch " + scenario + " --runs 4 --jobs 2 -o one");
   REQUIRE(one.exit_code == 0);
   const auto sharded = box.run("HYCAR=" + hycar_exe() + " " +
-                               shell_quote((kSource / "tools/batch-parallel.sh").string()) + " " +
-                               scenario + " --runs 4 --shards 2 -o two");
+                               shell_quote((kSourceDir / "tools/batch-parallel.sh").string()) +
+                               " " + scenario + " --runs 4 --shards 2 -o two");
   REQUIRE(sharded.exit_code == 0);
   CHECK_THAT(sharded.output, Contains("shard 1/2: 2 runs done") &&
                                  Contains("shard 2/2: 2 runs done") && Contains("4 of 4 runs"));
@@ -153,7 +154,7 @@ std::string merge_refusal(const std::vector<fs::path>& dirs, const fs::path& out
 
 TEST_CASE("hycar merge joins shard directories and refuses what is not one batch", "[shard]") {
   Box box;
-  const fs::path path = write_scenario(box.dir);
+  const fs::path path = write_small_localization(box.dir);
   const std::string scenario = shell_quote(path.string());
   const auto batch = [&](const std::string& args) {
     return box.run(hycar_exe() + " batch " + scenario + " --runs 4 " + args);
@@ -194,9 +195,9 @@ TEST_CASE("hycar merge joins shard directories and refuses what is not one batch
   CHECK_THAT(merge_refusal({box / "a", box / "empty"}, refused), Contains("holds no shard record"));
   CHECK_THAT(merge_refusal({box / "a", box / "nowhere"}, refused), Contains("no such directory"));
   // A shard of the same file edited in between is another scenario's.
-  write_scenario(box.dir, 21);
+  write_small_localization(box.dir, 21);
   shard_in_process(path, "2/2", box / "edited");
-  write_scenario(box.dir, 20);
+  write_small_localization(box.dir, 20);
   CHECK_THAT(merge_refusal({box / "a", box / "edited"}, refused),
              Contains("another scenario") && Contains("[run] cycles: '21' against '20'"));
   // Another base seed, another run count: the records say so.
@@ -232,7 +233,7 @@ TEST_CASE("hycar merge joins shard directories and refuses what is not one batch
 
 TEST_CASE("hycar batch --shard refuses a bad K/M in one line, running nothing", "[shard]") {
   Box box;
-  const std::string scenario = shell_quote(write_scenario(box.dir).string());
+  const std::string scenario = shell_quote(write_small_localization(box.dir).string());
   for (const char* bad : {"3/2", "half"}) {
     const auto r = box.run(hycar_exe() + " batch " + scenario + " --runs 4 --shard " +
                            shell_quote(bad) + " -o out 2>&1 >/dev/null");
@@ -247,9 +248,8 @@ TEST_CASE("hycar merge lists the shards' failed runs as hycar batch does, and ex
   Box box;
   // The plug-in refuses its parameters, so every run fails at its start.
   const fs::path path = box / "failing.ini";
-  std::ofstream(path) << "@include " << (kSource / "config/defaults/paper-robot.ini").string()
-                      << "\n[world]\nmap = " << (kSource / "maps/trinity.dxf").string()
-                      << "\n[grid]\nresolution = 0.04\n[run]\ncycles = 5\n[controller]\ntype = "
+  std::ofstream(path) << hycar::test::paper_robot_in_trinity()
+                      << "[grid]\nresolution = 0.04\n[run]\ncycles = 5\n[controller]\ntype = "
                          "plugin\nlibrary = "
                       << HYCAR_PLUGIN_DIR << "/libwall_follower.so\nparameters = distance=abc\n";
   const auto scenario = ExperimentScenario::load(path);

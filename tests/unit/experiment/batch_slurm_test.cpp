@@ -23,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "support/paths.h"
 #include "support/read_file.h"
 #include "support/shell.h"
 #include "support/temp_dir.h"
@@ -33,8 +34,8 @@ using hycar::test::shell_quote;
 
 namespace {
 
-const fs::path kTools = HYCAR_TOOLS_DIR;
-const fs::path kSource = HYCAR_SOURCE_DIR;
+using hycar::test::kHycarExecutable;
+using hycar::test::kSourceDir;
 
 // A loopback port that nothing listens on now.
 int free_port() {
@@ -210,10 +211,10 @@ TEST_CASE("Slurm recipe: a job array of shards and a dependent merge give one ba
   const std::string cd = "cd " + shell_quote(dir.path().string()) + " && ";
   const fs::path scenario = dir.file("small.ini");
   // The Table 1 local run cut down, as in the [shard] tests: about 0.4 s a run.
-  std::ofstream(scenario) << "@include " << (kSource / "config/localization/local.ini").string()
+  std::ofstream(scenario) << "@include " << (kSourceDir / "config/localization/local.ini").string()
                           << "\n[run]\ncycles = 20\n[grid]\nresolution = 0.04\n[localizer]\n"
                              "particles = 100\ntable_headings = 8\n";
-  const std::string hycar = shell_quote((kTools / "hycar").string());
+  const std::string hycar = shell_quote(kHycarExecutable.string());
   const auto one = hycar::test::run_shell(
       cd + hycar + " batch " + shell_quote(scenario.string()) + " --runs 4 --jobs 2 -o one",
       dir.file("one.log"));
@@ -225,7 +226,7 @@ TEST_CASE("Slurm recipe: a job array of shards and a dependent merge give one ba
   // keeps a stuck cluster from holding the test.
   const auto sharded = hycar::test::run_shell(
       cd + cluster.env() + " HYCAR=" + hycar + " timeout 120 " +
-          shell_quote((kSource / "tools/batch-slurm.sh").string()) + " " +
+          shell_quote((kSourceDir / "tools/batch-slurm.sh").string()) + " " +
           shell_quote(scenario.string()) + " --runs 4 --shards 2 -o two --wait -- --output=" +
           shell_quote(dir.file("slurm-%x-%A_%a.out").string()),
       dir.file("slurm.log"));

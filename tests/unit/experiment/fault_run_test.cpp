@@ -8,9 +8,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "hycar/experiment/experiment_scenario.h"
-#include "hycar/experiment/scenario_run.h"
+#include "support/paths.h"
 #include "support/read_file.h"
+#include "support/run_metrics.h"
 #include "support/temp_dir.h"
 
 using namespace hycar;
@@ -18,15 +18,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kSource = HYCAR_SOURCE_DIR;
-
 // The paper's robot on `waypoints` for `cycles` cycles, tracked by a localizer told its start.
-fs::path scenario(const test::TempDir& dir, int cycles, const std::string& waypoints,
-                  const std::string& extra) {
+fs::path fault_scenario(const test::TempDir& dir, int cycles, const std::string& waypoints,
+                        const std::string& extra) {
   const fs::path path = dir.file("faults.ini");
-  std::ofstream(path) << "@include " << kSource << "/config/defaults/paper-robot.ini\n"
-                      << "[world]\nmap = " << kSource << "/maps/trinity.dxf\n"
-                      << "[run]\ncycles = " << cycles << "\n"
+  std::ofstream(path) << test::paper_robot_in_trinity() << "[run]\ncycles = " << cycles << "\n"
                       << "[controller]\ntype = trajectory\nspeed = 0.1\nwaypoints = " << waypoints
                       << "\n[localizer]\nenabled = true\nparticles = 500\ninit = local\n"
                       << "init_pose = 2.23 1.14 90\n"
@@ -51,22 +47,17 @@ std::map<std::string, std::vector<double>> columns(const fs::path& csv) {
   return out;
 }
 
-nlohmann::json run(const fs::path& file, const fs::path& dir, std::uint64_t seed) {
-  experiment::run_scenario(experiment::ExperimentScenario::load(file), seed, dir);
-  return nlohmann::json::parse(test::read_file(dir / "metrics.json"));
-}
-
-const std::string kLoop = "2.23 1.60, 2.23 2.23, 1.00 2.23, 1.00 1.13, 2.23 1.13";
+const std::string kLoopWaypoints = "2.23 1.60, 2.23 2.23, 1.00 2.23, 1.00 1.13, 2.23 1.13";
 
 }  // namespace
 
 TEST_CASE("a run applies its faults in their windows and logs them", "[experiment][faults]") {
   test::TempDir dir;
-  const auto file = scenario(dir, 300, kLoop,
-                             "[fault.deaf]\ntype = dead_sonar\nsensor = 12\nstart_s = 5\n"
-                             "duration_s = 20\n"
-                             "[fault.spin]\ntype = spinning\nstart_s = 10\nduration_s = 5\n");
-  const auto j = run(file, dir.file("run"), 3);
+  const auto file = fault_scenario(dir, 300, kLoopWaypoints,
+                                   "[fault.deaf]\ntype = dead_sonar\nsensor = 12\nstart_s = 5\n"
+                                   "duration_s = 20\n"
+                                   "[fault.spin]\ntype = spinning\nstart_s = 10\nduration_s = 5\n");
+  const auto j = test::run_metrics(file, dir.file("run"), 3);
   CHECK(test::read_file(dir.file("run") / "faults.csv") ==
         "name,type,sensor,start_s,duration_s,onset_cycle,end_cycle,applied_cycles\n"
         "deaf,dead_sonar,12,5,20,50,250,200\n"
@@ -97,9 +88,9 @@ TEST_CASE("the localizer keeps its pose while the robot is pressed against a wal
   // North from the start into the arena's top wall at 2.46 m, reached at cycle 128; the wheels
   // then spin against it for the rest of the run.
   test::TempDir dir;
-  const auto file = scenario(dir, 600, "2.23 1.60, 2.23 2.60", "");
+  const auto file = fault_scenario(dir, 600, "2.23 1.60, 2.23 2.60", "");
   for (std::uint64_t seed : {1, 2, 3}) {
-    const auto j = run(file, dir.file("run" + std::to_string(seed)), seed);
+    const auto j = test::run_metrics(file, dir.file("run" + std::to_string(seed)), seed);
     const auto& m = j.at("metrics");
     CHECK(m.at("collisions").get<double>() >= 1);
     CHECK(m.at("odometry_final_error_m").get<double>() > 3);  // 3 m of odometry into the wall

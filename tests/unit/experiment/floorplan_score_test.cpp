@@ -8,6 +8,7 @@
 #include "hycar/maps/dxf_writer.h"
 #include "hycar/maps/environment.h"
 #include "support/blueprints.h"
+#include "support/paths.h"
 #include "support/temp_dir.h"
 
 using namespace hycar;
@@ -17,8 +18,6 @@ using Catch::Matchers::StartsWith;
 namespace fs = std::filesystem;
 
 namespace {
-
-const fs::path kPlans = fs::path(HYCAR_TEST_DATA_DIR) / "plans";
 
 FloorplanCheck house_check() {
   FloorplanCheck c;
@@ -49,16 +48,6 @@ FloorplanEntry layer0() {
   e.check = house_check();
   e.check.paths = {{{2.5, 1.0}, {5.0, 6.0}}, {{2.5, 1.0}, {7.5, 1.0}}};
   return e;
-}
-
-// Two parallel walls 1 m apart: they enclose nothing, which the conversion refuses.
-fs::path two_lines(const test::TempDir& dir) {
-  const fs::path p = dir.file("two_lines.dxf");
-  maps::DxfWriter w(6);
-  w.line("WALLS", 0, 0, 5, 0);
-  w.line("WALLS", 0, 1, 5, 1);
-  w.save(p);
-  return p;
 }
 
 // Two rooms of 3.0 and 1.5 m2, each sealed by its walls: no door joins them.
@@ -146,7 +135,7 @@ TEST_CASE("[floorplans] the connected share is the largest set of joined regions
 
 TEST_CASE("[floorplans] a plan of the corpus that meets its check passes",
           "[experiment][floorplans]") {
-  const FloorplanScore s = score_floorplan(layer0(), kPlans);
+  const FloorplanScore s = score_floorplan(layer0(), test::kTestPlansDir);
   INFO("failed: " << Catch::Detail::stringify(s.failed) << "; error: " << s.error);
   CHECK(s.converted);
   CHECK_FALSE(s.refused);
@@ -166,7 +155,7 @@ TEST_CASE("[floorplans] a plan whose check its conversion misses fails on that c
     FloorplanEntry e = layer0();
     e.check.free_area_min = 10;
     e.check.free_area_max = 20;
-    const FloorplanScore s = score_floorplan(e, kPlans);
+    const FloorplanScore s = score_floorplan(e, test::kTestPlansDir);
     CHECK(s.converted);
     CHECK_FALSE(s.pass);
     REQUIRE(s.failed.size() == 1);
@@ -175,7 +164,7 @@ TEST_CASE("[floorplans] a plan whose check its conversion misses fails on that c
   SECTION("a path to a point outside the house") {
     FloorplanEntry e = layer0();
     e.check.paths.push_back({{2.5, 1.0}, {-5.0, -5.0}});
-    const FloorplanScore s = score_floorplan(e, kPlans);
+    const FloorplanScore s = score_floorplan(e, test::kTestPlansDir);
     CHECK_FALSE(s.pass);
     CHECK(s.measured.paths_ok == 2);
     CHECK(s.failed == std::vector<std::string>{"paths 2/3"});
@@ -196,7 +185,7 @@ TEST_CASE("[floorplans] a plan whose check its conversion misses fails on that c
     FloorplanEntry e = layer0();
     e.verdict = FloorplanVerdict::Unreasonable;
     e.check.min_regions = 100;
-    const FloorplanScore s = score_floorplan(e, kPlans);
+    const FloorplanScore s = score_floorplan(e, test::kTestPlansDir);
     CHECK_FALSE(s.pass);
     CHECK_FALSE(s.refused);
     CHECK(s.failed.size() == 1);
@@ -207,7 +196,8 @@ TEST_CASE("[floorplans] a refused conversion passes an unreasonable plan only",
           "[experiment][floorplans]") {
   test::TempDir dir;
   FloorplanEntry e = layer0();
-  e.file = two_lines(dir).filename().string();
+  test::write_two_lines(dir.file("two_lines.dxf"));
+  e.file = "two_lines.dxf";
   SECTION("unreasonable: refused cleanly, a pass") {
     e.verdict = FloorplanVerdict::Unreasonable;
     const FloorplanScore s = score_floorplan(e, dir.path());
@@ -242,7 +232,8 @@ TEST_CASE("[floorplans] a plan missing from the plan directory fails", "[experim
 TEST_CASE("[floorplans] with outputs, the map's grid and topology files are written",
           "[experiment][floorplans]") {
   test::TempDir dir;
-  const FloorplanScore s = score_floorplan(layer0(), kPlans, dir.path() / "layer0" / "layer0");
+  const FloorplanScore s =
+      score_floorplan(layer0(), test::kTestPlansDir, dir.path() / "layer0" / "layer0");
   CHECK(s.pass);
   for (const char* suffix : {".topo.json", ".topo.png", ".dot", ".gridmap.gz", ".pgm", ".png"})
     CHECK(fs::exists(dir.path() / "layer0" / ("layer0" + std::string(suffix))));

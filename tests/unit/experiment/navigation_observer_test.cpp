@@ -22,6 +22,7 @@
 #include "hycar/experiment/navigation_observer.h"
 #include "hycar/experiment/particle_layer.h"
 #include "simrob3d/simulation.h"
+#include "support/paths.h"
 #include "support/read_file.h"
 #include "support/sonar_robot.h"
 #include "support/temp_dir.h"
@@ -92,9 +93,6 @@ long pairs(const std::string& content) {
   return std::count(content.begin(), content.end(), ';');
 }
 
-const std::string kSource = HYCAR_SOURCE_DIR;
-const std::string kPlugins = HYCAR_PLUGIN_DIR;
-
 // What a run's video frames got from the observers before it, with the readings of each frame's
 // cycle; and the cycles on which the host handed the observers the controller's drawing.
 struct Filmed {
@@ -142,9 +140,11 @@ class FrameSpy final : public simrob3d::CycleObserver {
 Filmed film(const hycar::test::TempDir& dir, const std::string& name, const std::string& controller,
             bool video) {
   const std::filesystem::path ini = dir.file("tour.ini");
-  std::ofstream(ini) << "@include " << kSource << "/config/navigation/trinity-tour-global.ini\n"
-                     << "[run]\ncycles = 60\nvideo_period_cycles = 10\n[controller]\n"
-                     << controller << "\n";
+  std::ofstream(ini)
+      << "@include "
+      << (hycar::test::kSourceDir / "config/navigation/trinity-tour-global.ini").string() << "\n"
+      << "[run]\ncycles = 60\nvideo_period_cycles = 10\n[controller]\n"
+      << controller << "\n";
   const auto sc = experiment::ExperimentScenario::load(ini);
   REQUIRE(sc.hycar);
   Filmed filmed;
@@ -330,9 +330,11 @@ TEST_CASE("Video frame: the HyCAR controller's particles and the readings its fi
 
   // The plug-in crosses the same ABI, and lock-step modules in one thread publish the same: the
   // same drawings.
-  same_drawings(
-      film(dir, "plugin", "type = plugin\nlibrary = " + kPlugins + "/libhycar_controller.so", true),
-      built_in);
+  same_drawings(film(dir, "plugin",
+                     "type = plugin\nlibrary = " +
+                         (hycar::test::kPluginDir / "libhycar_controller.so").string(),
+                     true),
+                built_in);
   same_drawings(film(dir, "sequential", "type = hycar\n[hycar]\nthreaded = false", true), built_in);
 }
 

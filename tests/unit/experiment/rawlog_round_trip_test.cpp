@@ -13,6 +13,7 @@
 #include "hycar/experiment/scenario_run.h"
 #include "hycar/localizer/rawlog_localization.h"
 #include "simrob3d/rawlog_recorder.h"
+#include "support/paths.h"
 #include "support/read_file.h"
 #include "support/temp_dir.h"
 
@@ -20,8 +21,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kSource = HYCAR_SOURCE_DIR;
-constexpr int kCycles = 150;
+constexpr int kRunCycles = 150;
 
 // The columns of a CSV file by header name.
 struct Table {
@@ -56,8 +56,9 @@ TEST_CASE("localizing a run's rawlog gives back the run's own localization", "[r
   hycar::test::TempDir dir;
   // Table 1's local localization, cut short.
   const fs::path ini = dir.file("local.ini");
-  std::ofstream(ini) << "@include " << kSource << "/config/localization/local.ini\n"
-                     << "[run]\ncycles = " << kCycles << "\n";
+  std::ofstream(ini) << "@include "
+                     << (hycar::test::kSourceDir / "config/localization/local.ini").string() << "\n"
+                     << "[run]\ncycles = " << kRunCycles << "\n";
   const auto sc = hycar::experiment::ExperimentScenario::load(ini);
   const fs::path run = dir.file("run");
   hycar::experiment::run_scenario(sc, 1, run, nullptr, {.rawlog = true});
@@ -74,7 +75,7 @@ TEST_CASE("localizing a run's rawlog gives back the run's own localization", "[r
   std::ostringstream warnings;
   const auto outcome = hycar::localizer::localize_rawlog(job, warnings);
   CHECK(warnings.str().empty());
-  REQUIRE(outcome.steps == static_cast<std::size_t>(kCycles));
+  REQUIRE(outcome.steps == static_cast<std::size_t>(kRunCycles));
 
   const Table cycles(run / "cycles.csv"), steps(job.out_dir / "steps.csv");
   REQUIRE(steps.rows.size() == cycles.rows.size());
@@ -88,12 +89,12 @@ TEST_CASE("localizing a run's rawlog gives back the run's own localization", "[r
     own += cycles.at(k, "err_xy");
     localized += steps.at(k, "localized") > 0 ? 1 : 0;
   }
-  replay /= kCycles;
-  own /= kCycles;
+  replay /= kRunCycles;
+  own /= kRunCycles;
   UNSCOPED_INFO("mean position error: replay " << replay << " m, run " << own << " m");
   CHECK(replay < 0.05);
   CHECK(std::abs(replay - own) < 0.02);
   // Started at the true pose, both stay localized once the cloud has gathered.
   CHECK(steps.at(steps.rows.size() - 1, "localized") == 1);
-  CHECK(localized > kCycles / 2);
+  CHECK(localized > kRunCycles / 2);
 }

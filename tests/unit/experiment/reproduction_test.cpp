@@ -9,21 +9,11 @@
 #include <sstream>
 
 #include "hycar/core/input_error.h"
+#include "support/read_file.h"
 #include "support/temp_dir.h"
 
 namespace fs = std::filesystem;
 using namespace hycar::experiment;
-
-namespace {
-
-std::string read(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-}  // namespace
 
 TEST_CASE("reproduce: the plan holds every experiment, and its jobs are hycar commands",
           "[reproduce]") {
@@ -104,9 +94,9 @@ TEST_CASE(
   CHECK(office.count("collisions caused by the robot"));
   CHECK(office.count("certainty"));
   // The page carries its figures; the report links the runs and one video per scenario.
-  const std::string html = read(dir.file("report.html"));
+  const std::string html = hycar::test::read_file(dir.file("report.html"));
   CHECK(html.find("src=\"data:image/png;base64,iVBORw0KGgo") != std::string::npos);
-  const std::string md = read(dir.file("REPORT.md"));
+  const std::string md = hycar::test::read_file(dir.file("REPORT.md"));
   CHECK(md.find("| local | cycles until correct position found | 0.0 cycles |") !=
         std::string::npos);
   CHECK(md.find("(navigation/static/run-000/run.mp4)") != std::string::npos);
@@ -117,12 +107,12 @@ TEST_CASE(
   // Resumed: nothing is run again, and the report is the same.
   const auto run0 = dir.path() / "navigation" / "moving" / "run-000" / "metrics.json";
   const auto stamp = fs::last_write_time(run0);
-  const std::string json = read(dir.file("report.json"));
+  const std::string json = hycar::test::read_file(dir.file("report.json"));
   const auto again = reproduce(quick, dir.path(), log);
   CHECK(again.rows == first.rows);
   CHECK(fs::last_write_time(run0) == stamp);
-  CHECK(read(dir.file("report.json")) == json);
-  CHECK(read(dir.file("REPORT.md")) == md);
+  CHECK(hycar::test::read_file(dir.file("report.json")) == json);
+  CHECK(hycar::test::read_file(dir.file("REPORT.md")) == md);
 
   // A full reproduction would mix its runs with these: refused.
   CHECK_THROWS_AS(reproduce({.quick = false}, dir.path(), log), hycar::InputError);

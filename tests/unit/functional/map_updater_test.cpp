@@ -21,21 +21,21 @@ using mrpt::math::TPose2D;
 namespace {
 
 constexpr double kCycle = 0.1;  // s
-constexpr double kRes = 0.01;
+constexpr double kResolution = 0.01;
 
 // A 2 x 2 m room with nothing in it: whatever the sonars meet inside is unmapped.
-maps::PolygonMap square_room() {
+maps::PolygonMap empty_square_room() {
   maps::PolygonWithHoles p;
   p.outer = mrpt::math::TPolygon2D(std::vector<TPoint2D>{{0, 0}, {2, 0}, {2, 2}, {0, 2}});
   return maps::PolygonMap({p});
 }
 
 const maps::GridMap& room_grid() {
-  static const maps::GridMap grid = test::grid_of(square_room(), kRes, 0.05);
+  static const maps::GridMap grid = test::grid_of(empty_square_room(), kResolution, 0.05);
   return grid;
 }
 
-struct Box {
+struct UnmappedBox {
   double x0, y0, x1, y1;
 };
 
@@ -46,10 +46,10 @@ SensorMount mount_of(const localizer::RangeSensorMount& m) {
 // One cycle of the paper's 16-sonar ring at `robot` (exact ranges) with boxes the map lacks,
 // each reading flagged as the localizer's distance filter would flag it: shorter than the map
 // alone explains.
-MapUpdateInput observe(const TPose2D& robot, const std::vector<Box>& boxes, double time) {
+MapUpdateInput observe(const TPose2D& robot, const std::vector<UnmappedBox>& boxes, double time) {
   const auto ring = test::sonar_ring();
-  test::RangeSimulator map_only(square_room(), ring), world(square_room(), ring);
-  for (const Box& b : boxes)
+  test::RangeSimulator map_only(empty_square_room(), ring), world(empty_square_room(), ring);
+  for (const UnmappedBox& b : boxes)
     world.add_box(b.x0, b.y0, b.x1, b.y1);
   const auto expected = map_only.read(robot), actual = world.read(robot);
   MapUpdateInput in{time, robot, {}};
@@ -81,16 +81,10 @@ std::vector<TPoint2D> obstacle_centres(const deliberative::ObstacleOverlay& over
   return out;
 }
 
-double distance_to_box(const TPoint2D& p, const Box& b) {
-  const double dx = std::max({b.x0 - p.x, 0.0, p.x - b.x1});
-  const double dy = std::max({b.y0 - p.y, 0.0, p.y - b.y1});
-  return std::hypot(dx, dy);
-}
-
-double farthest_from_box(const deliberative::ObstacleOverlay& overlay, const Box& b) {
+double farthest_from_box(const deliberative::ObstacleOverlay& overlay, const UnmappedBox& b) {
   double worst = 0;
   for (const TPoint2D& p : obstacle_centres(overlay))
-    worst = std::max(worst, distance_to_box(p, b));
+    worst = std::max(worst, test::distance_to_box(p.x, p.y, b.x0, b.y0, b.x1, b.y1));
   return worst;
 }
 
@@ -100,7 +94,7 @@ std::size_t cell_at(double x, double y) {
 }
 
 // A 20 cm box the map lacks, and a drive past it 20 cm from its south face.
-constexpr Box kBox{0.90, 0.90, 1.10, 1.10};
+constexpr UnmappedBox kBox{0.90, 0.90, 1.10, 1.10};
 
 double drive_past(MapUpdater& updater, double time = 0) {
   for (int k = 0; k <= 120; ++k)
@@ -127,8 +121,8 @@ TEST_CASE("map updater: an unmapped box becomes overlay obstacles where it stand
   CHECK(overlay.is_obstacle(cell_at(0.905, 1.0)));
   for (const TPoint2D& p : obstacle_centres(overlay)) {
     if (std::abs(p.y - 1.0) <= 0.03) {
-      CHECK(p.x >= kBox.x0 - 2 * kRes);
-      CHECK(p.x <= kBox.x0 + 2 * kRes);
+      CHECK(p.x >= kBox.x0 - 2 * kResolution);
+      CHECK(p.x <= kBox.x0 + 2 * kResolution);
     }
   }
   // ...and across it nothing strays beyond the arc cells beside the box that only one cone
@@ -201,7 +195,9 @@ TEST_CASE("map updater: a box moving away leaves no trail", "[functional]") {
   double time = 0;
   // 10 cm square receding from 27 to 66 cm ahead of the front sonar, 1 cm a cycle: where it
   // was lies inside the cone, short of the echo, and is seen through at once.
-  const auto box_at = [](int k) { return Box{0.60 + 0.01 * k, 0.95, 0.70 + 0.01 * k, 1.05}; };
+  const auto box_at = [](int k) {
+    return UnmappedBox{0.60 + 0.01 * k, 0.95, 0.70 + 0.01 * k, 1.05};
+  };
   // The farthest any obstacle lay behind the box on its track, over every cycle (beside the
   // track are the arcs' ambiguous ends).
   double trail = 0;
@@ -221,7 +217,9 @@ TEST_CASE("map updater: a box crossing in front of the robot leaves no trail", "
   MapUpdater updater(room_grid(), {});
   double time = 0;
   // 10 cm square, 35 cm ahead, moving 1 cm a cycle from 40 cm right of the robot to 40 cm left.
-  const auto box_at = [](int k) { return Box{0.85, 0.55 + 0.01 * k, 0.95, 0.65 + 0.01 * k}; };
+  const auto box_at = [](int k) {
+    return UnmappedBox{0.85, 0.55 + 0.01 * k, 0.95, 0.65 + 0.01 * k};
+  };
   constexpr int kCycles = 80;
   double trail = 0;
   for (int k = 0; k < kCycles; ++k) {
@@ -229,7 +227,7 @@ TEST_CASE("map updater: a box crossing in front of the robot leaves no trail", "
     for (const TPoint2D& p : obstacle_centres(updater.overlay()))
       trail = std::max(trail, box_at(k).y0 - p.y);
   }
-  const Box box = box_at(kCycles - 1);
+  const UnmappedBox box = box_at(kCycles - 1);
   REQUIRE(updater.overlay().obstacle_cell_count() > 0);
   // While the box stays in the cone that covers where it was, that cone's echo is the box and
   // cannot see through its old place: the trail is bounded by a cone's width there (30 degrees

@@ -7,26 +7,17 @@
 #include "hycar/deliberative/planning_map.h"
 #include "hycar/functional/plan_monitor.h"
 #include "hycar/maps/environment.h"
+#include "support/planning_maps.h"
 
 using hycar::deliberative::ObstacleOverlay;
 using hycar::deliberative::PlanningMap;
 using hycar::functional::PlanMonitor;
 using hycar::functional::PlanMonitorOptions;
+using hycar::test::trinity_planning_map;
 using mrpt::math::TPoint2D;
 using mrpt::math::TPose2D;
 
 namespace {
-
-const std::shared_ptr<const PlanningMap>& trinity() {
-  static const auto map = [] {
-    const auto env =
-        std::make_shared<const hycar::maps::Environment>(hycar::maps::Environment::build(
-            std::filesystem::path(HYCAR_SOURCE_DIR) / "maps/trinity.dxf",
-            hycar::maps::MapsConfig::load(hycar::config::ConfigFile()), true));
-    return std::make_shared<const PlanningMap>(env);
-  }();
-  return map;
-}
 
 // An L along the right hallway from the start pose up, then left along the top hallway.
 const std::vector<TPoint2D> kPath = {{2.23, 1.14}, {2.23, 2.23}, {1.00, 2.23}};
@@ -37,7 +28,7 @@ TEST_CASE("plan monitor: the near target runs ahead along the plan, round the co
           "[functional]") {
   PlanMonitorOptions o;
   o.lookahead = 0.10;
-  PlanMonitor m(o, trinity());
+  PlanMonitor m(o, trinity_planning_map());
   CHECK_FALSE(m.update({2.23, 1.14, 0}, nullptr, 0).target);  // no plan yet
   m.follow(kPath, 0);
   auto r = m.update({2.23, 1.50, 1.57}, nullptr, 1);
@@ -54,7 +45,7 @@ TEST_CASE("plan monitor: the near target runs ahead along the plan, round the co
 }
 
 TEST_CASE("plan monitor: progress never goes back along the plan", "[functional]") {
-  PlanMonitor m(PlanMonitorOptions{}, trinity());
+  PlanMonitor m(PlanMonitorOptions{}, trinity_planning_map());
   m.follow(kPath, 0);
   m.update({2.23, 2.23, 0}, nullptr, 1);
   m.update({1.80, 2.23, 3.14}, nullptr, 2);
@@ -68,7 +59,7 @@ TEST_CASE("plan monitor: an estimate a millimetre back along the leg keeps the r
           "[functional]") {
   PlanMonitorOptions o;
   o.lookahead = 0.10;
-  PlanMonitor m(o, trinity());
+  PlanMonitor m(o, trinity_planning_map());
   m.follow(kPath, 0);
   m.update({2.23, 1.1405, 1.57}, nullptr, 1);
   // Behind its last projection: not on to the second leg, 1.09 m ahead.
@@ -83,7 +74,7 @@ TEST_CASE("plan monitor: an estimate a millimetre back along the leg keeps the r
 TEST_CASE("plan monitor: the goal within tolerance is reached", "[functional]") {
   PlanMonitorOptions o;
   o.goal_tolerance = 0.05;
-  PlanMonitor m(o, trinity());
+  PlanMonitor m(o, trinity_planning_map());
   m.follow(kPath, 0);
   m.update({2.23, 2.23, 0}, nullptr, 1);
   CHECK_FALSE(m.update({1.07, 2.23, 3.14}, nullptr, 2).goal_reached);
@@ -95,15 +86,15 @@ TEST_CASE("plan monitor: an overlay obstacle on the plan ahead blocks it, one be
   PlanMonitorOptions o;
   o.blocked_ahead = 0.5;
   o.blocked_persist_s = 0.5;
-  PlanMonitor m(o, trinity());
+  PlanMonitor m(o, trinity_planning_map());
   m.follow(kPath, 0);
-  auto overlay = std::make_shared<ObstacleOverlay>(trinity()->grid());
+  auto overlay = std::make_shared<ObstacleOverlay>(trinity_planning_map()->grid());
   CHECK_FALSE(m.update({2.23, 1.30, 1.57}, overlay.get(), 1).blocked);
   overlay->add_box({2.20, 1.60}, {2.26, 1.66});
   CHECK_FALSE(m.update({2.23, 1.30, 1.57}, overlay.get(), 2).blocked);  // not for long enough
   CHECK(m.update({2.23, 1.30, 1.57}, overlay.get(), 2.5).blocked);
   // Farther ahead than blocked_ahead (and its inflation): not yet.
-  ObstacleOverlay far(trinity()->grid());
+  ObstacleOverlay far(trinity_planning_map()->grid());
   far.add_box({2.20, 1.95}, {2.26, 2.01});
   CHECK_FALSE(m.update({2.23, 1.30, 1.57}, &far, 3).blocked);
   m.follow(kPath, 3);
@@ -116,7 +107,7 @@ TEST_CASE("plan monitor: no progress for stall_s is a stall, progress resets the
   PlanMonitorOptions o;
   o.stall_s = 5;
   o.progress_m = 0.03;
-  PlanMonitor m(o, trinity());
+  PlanMonitor m(o, trinity_planning_map());
   m.follow(kPath, 0);
   CHECK_FALSE(m.update({2.23, 1.14, 1.57}, nullptr, 4).stalled);
   CHECK(m.update({2.23, 1.15, 1.57}, nullptr, 5.5).stalled);

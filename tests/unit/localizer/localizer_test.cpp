@@ -26,10 +26,10 @@ using hycar::localizer::LocalizerOptions;
 using hycar::localizer::LocalizerState;
 using hycar::localizer::ObservationModel;
 using hycar::localizer::Odometry;
-using hycar::localizer::RangeReading;
 using hycar::localizer::SonarMcl;
 using hycar::localizer::SonarModelOptions;
 using hycar::test::compose;
+using hycar::test::distance_to_box;
 using hycar::test::distance_xy;
 using hycar::test::heading_error;
 using hycar::test::kDeg;
@@ -94,13 +94,6 @@ bool correct(const LocalizerState& s, const TPose2D& truth, double xy = 0.05,
          heading_error(s.estimate.pose, truth) < heading;
 }
 
-// Distance from a point to an axis-aligned box (0 inside).
-double distance_to_box(double x, double y, double x0, double y0, double x1, double y1) {
-  const double dx = std::max({x0 - x, 0.0, x - x1});
-  const double dy = std::max({y0 - y, 0.0, y - y1});
-  return std::hypot(dx, dy);
-}
-
 // The estimates of a global localization along the first `updates` steps of path A.
 std::vector<TPose2D> run_global(std::uint64_t seed, int updates = 40) {
   const Rig& r = rig();
@@ -152,9 +145,10 @@ TEST_CASE("localizer: readings score the true pose above displaced ones", "[loca
   Localizer loc(local_options(truths[0]), SonarModelOptions{}, r.grid, hycar::test::sonar_ring(),
                 1);
   const ObservationModel& model = loc.observation_model();
-  const auto log_likelihood = [&](const std::vector<RangeReading>& readings, const TPose2D& at) {
+  const auto log_likelihood = [&](const std::vector<hycar::localizer::RangeReading>& readings,
+                                  const TPose2D& at) {
     double sum = 0;
-    for (const RangeReading& z : readings) {
+    for (const hycar::localizer::RangeReading& z : readings) {
       const int m = model.mount_index(z.sensor_id);
       sum += model.model(m).log_likelihood(z.range, model.expected(m, at));
     }

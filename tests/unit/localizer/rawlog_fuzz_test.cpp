@@ -9,10 +9,11 @@
 #include "hycar/core/input_error.h"
 #include "hycar/localizer/rawlog_map.h"
 #include "hycar/localizer/rawlog_reader.h"
+#include "support/paths.h"
 
 namespace {
 
-const std::filesystem::path kFuzzData = std::filesystem::path(HYCAR_TEST_DATA_DIR) / "fuzz";
+using hycar::test::kFuzzDataDir;
 
 template <class Read>
 std::string refusal_of(Read&& read) {
@@ -29,7 +30,7 @@ std::string refusal_of(Read&& read) {
 TEST_CASE("a rawlog declaring a 6 GB scan is refused by the memory cap, not by a crash",
           "[localizer][rawlog][fuzz]") {
   // MRPT allocates the scan with its aligned allocator, whose null it used unchecked.
-  const auto file = kFuzzData / "huge-scan.rawlog";
+  const auto file = kFuzzDataDir / "huge-scan.rawlog";
   CHECK(refusal_of([&] { (void)hycar::localizer::read_rawlog(file, {}); }) ==
         file.string() +
             ": reading it needs more than the memory cap of 1024 MiB set by [rawlog] "
@@ -38,7 +39,7 @@ TEST_CASE("a rawlog declaring a 6 GB scan is refused by the memory cap, not by a
 
 TEST_CASE("a rawlog declaring billions of actions is refused by the memory cap within seconds",
           "[localizer][rawlog][fuzz]") {
-  const auto file = kFuzzData / "many-actions.rawlog";
+  const auto file = kFuzzDataDir / "many-actions.rawlog";
   const auto start = std::chrono::steady_clock::now();
   CHECK(refusal_of([&] { (void)hycar::localizer::read_rawlog(file, {}); }) ==
         file.string() +
@@ -54,7 +55,7 @@ TEST_CASE("rawlogs on which MRPT reads through a null pointer are refused, not a
   // object of the abstract class CAction. Only the reader's child process dies, and the file is
   // refused by name.
   for (const char* name : {"null-pose-change.rawlog", "action-list-crash.rawlog"}) {
-    const auto file = kFuzzData / name;
+    const auto file = kFuzzDataDir / name;
     CHECK(refusal_of([&] { (void)hycar::localizer::read_rawlog(file, {}); }) ==
           file.string() +
               ": cannot be read: its reader was killed by signal 11 (Segmentation fault)");
@@ -64,7 +65,7 @@ TEST_CASE("rawlogs on which MRPT reads through a null pointer are refused, not a
 TEST_CASE("a simple map with a range of 1e37 m is refused before MRPT grows its grid",
           "[localizer][rawlog][fuzz]") {
   // MRPT grew the grid to the range and overflowed its cell count, writing past the grid.
-  const auto file = kFuzzData / "far-range.simplemap";
+  const auto file = kFuzzDataDir / "far-range.simplemap";
   const std::string refusal = refusal_of([&] {
     (void)hycar::localizer::load_rawlog_map(file, hycar::maps::MapsConfig::load({}), {});
   });
@@ -82,7 +83,7 @@ TEST_CASE("a rawlog whose scan stores 9 in a bool is read as MRPT's writer meant
   // refused further on, where it is corrupt. A Release build reads 9 as true either way; the
   // undefined load itself is what CI's UBSan run of this case reports (checked: with the load
   // put back, "load of value 9, which is not a valid value for type 'bool'" ends the run).
-  const auto file = kFuzzData / "bool-nine.rawlog";
+  const auto file = kFuzzDataDir / "bool-nine.rawlog";
   CHECK(refusal_of([&] { (void)hycar::localizer::read_rawlog(file, {}); }) ==
         file.string() +
             ": entry 3: the rawlog is cut short or corrupt here, after 1 complete steps (MRPT: "
@@ -95,7 +96,7 @@ TEST_CASE("a simple map on which MRPT crashes converting a pose PDF is refused, 
   // MRPT 2.5's CSimpleMap::serializeFrom hands CPose3DPDF::createFrom2D a pose PDF of a class it
   // does not expect, and reads through a null pointer (fuzz_grid, this session); only the
   // reader's child process dies, and the file is refused by name.
-  const auto file = kFuzzData / "pose-pdf-crash.simplemap";
+  const auto file = kFuzzDataDir / "pose-pdf-crash.simplemap";
   CHECK(refusal_of([&] {
           (void)hycar::localizer::load_rawlog_map(file, hycar::maps::MapsConfig::load({}), {});
         }) == file.string() +

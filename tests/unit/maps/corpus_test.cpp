@@ -9,16 +9,15 @@
 #include <set>
 
 #include "hycar/maps/environment.h"
+#include "support/paths.h"
 
 using namespace hycar::maps;
 namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kPlans = fs::path(HYCAR_TEST_DATA_DIR) / "plans";
-
 nlohmann::json manifest_entry(const std::string& file) {
-  std::ifstream in(kPlans / "manifest.json");
+  std::ifstream in(hycar::test::kTestPlansDir / "manifest.json");
   REQUIRE(in);
   const auto manifest = nlohmann::json::parse(in);
   for (const auto& plan : manifest.at("plans")) {
@@ -50,7 +49,7 @@ std::set<int> reachable(const TopoMap& topo, int from) {
 void check_plan(const std::string& file) {
   const nlohmann::json plan = manifest_entry(file);
   INFO(file << ": " << plan.at("kind").get<std::string>());
-  const Environment env = Environment::build(kPlans / file, MapsConfig{}, true);
+  const Environment env = Environment::build(hycar::test::kTestPlansDir / file, MapsConfig{}, true);
   const TopoMap& topo = *env.topology;
 
   const auto lo = env.polygons.min_corner(), hi = env.polygons.max_corner();
@@ -130,11 +129,11 @@ TEST_CASE("corpus: a garage door and a patio opening wider than a door", "[corpu
 }
 
 TEST_CASE("corpus: every plan in the manifest has a test case and its file", "[corpus]") {
-  std::ifstream in(kPlans / "manifest.json");
+  std::ifstream in(hycar::test::kTestPlansDir / "manifest.json");
   const auto manifest = nlohmann::json::parse(in);
   CHECK(manifest.at("plans").size() == 11);
   for (const auto& plan : manifest.at("plans")) {
     INFO(plan.at("file").get<std::string>());
-    CHECK(fs::exists(kPlans / plan.at("file").get<std::string>()));
+    CHECK(fs::exists(hycar::test::kTestPlansDir / plan.at("file").get<std::string>()));
   }
 }

@@ -9,6 +9,7 @@
 #include "hycar/maps/polygon_map.h"
 #include "support/blueprints.h"
 #include "support/temp_dir.h"
+#include "support/write_file.h"
 
 using namespace hycar;
 using namespace hycar::maps;
@@ -16,11 +17,7 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-void write_text(const std::filesystem::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
-}
-
-std::string error_of(const std::filesystem::path& p, const DxfOptions& o = {}) {
+std::string dxf_error(const std::filesystem::path& p, const DxfOptions& o = {}) {
   try {
     read_dxf(p, o);
   } catch (const InputError& e) {
@@ -80,7 +77,7 @@ TEST_CASE("unsupported $INSUNITS is refused by name", "[maps][dxf][bad-input]") 
   test::TempDir dir;
   const auto path = dir.file("miles.dxf");
   test::write_two_rooms(path, {.insunits = 3});
-  const std::string e = error_of(path);
+  const std::string e = dxf_error(path);
   CHECK_THAT(e, Contains("miles.dxf") && Contains("$INSUNITS") && Contains("code 3"));
 }
 
@@ -134,8 +131,8 @@ TEST_CASE("a block that inserts itself is refused, not followed forever",
   for (auto at = text.find("LOOX"); at != std::string::npos; at = text.find("LOOX")) {
     text.replace(at, 4, "LOOP");
   }
-  write_text(path, text);
-  CHECK_THAT(error_of(path), Contains("LOOP") && Contains("max_block_depth"));
+  test::write_file(path, text);
+  CHECK_THAT(dxf_error(path), Contains("LOOP") && Contains("max_block_depth"));
 }
 
 TEST_CASE("polyline bulges become arcs", "[maps][dxf]") {
@@ -184,27 +181,27 @@ TEST_CASE("hatches are ignored unless asked for", "[maps][dxf]") {
 TEST_CASE("broken files are named for what is wrong with them", "[maps][dxf][bad-input]") {
   test::TempDir dir;
   SECTION("missing") {
-    CHECK_THAT(error_of(dir.file("nope.dxf")), Contains("does not exist"));
+    CHECK_THAT(dxf_error(dir.file("nope.dxf")), Contains("does not exist"));
   }
   SECTION("empty") {
-    write_text(dir.file("empty.dxf"), "");
-    CHECK_THAT(error_of(dir.file("empty.dxf")), Contains("empty.dxf") && Contains("empty"));
+    test::write_file(dir.file("empty.dxf"), "");
+    CHECK_THAT(dxf_error(dir.file("empty.dxf")), Contains("empty.dxf") && Contains("empty"));
   }
   SECTION("not a DXF") {
-    write_text(dir.file("notes.dxf"), "hello world\nthis is not a drawing\n");
-    CHECK_THAT(error_of(dir.file("notes.dxf")), Contains("not a DXF"));
+    test::write_file(dir.file("notes.dxf"), "hello world\nthis is not a drawing\n");
+    CHECK_THAT(dxf_error(dir.file("notes.dxf")), Contains("not a DXF"));
   }
   SECTION("binary DXF") {
-    write_text(dir.file("bin.dxf"), std::string("AutoCAD Binary DXF\r\n\x1a\0", 22) + "xxxx");
-    CHECK_THAT(error_of(dir.file("bin.dxf")), Contains("binary DXF"));
+    test::write_file(dir.file("bin.dxf"), std::string("AutoCAD Binary DXF\r\n\x1a\0", 22) + "xxxx");
+    CHECK_THAT(dxf_error(dir.file("bin.dxf")), Contains("binary DXF"));
   }
   SECTION("truncated") {
     const auto whole = dir.file("whole.dxf");
     test::write_two_rooms(whole, {});
     std::ifstream in(whole, std::ios::binary);
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    write_text(dir.file("cut.dxf"), text.substr(0, text.size() / 2));
-    CHECK_THAT(error_of(dir.file("cut.dxf")), Contains("truncated"));
+    test::write_file(dir.file("cut.dxf"), text.substr(0, text.size() / 2));
+    CHECK_THAT(dxf_error(dir.file("cut.dxf")), Contains("truncated"));
   }
   SECTION("no wall geometry") {
     DxfWriter w(6);
@@ -214,14 +211,14 @@ TEST_CASE("broken files are named for what is wrong with them", "[maps][dxf][bad
     // With the patterns alone the line is on no wall layer; inferred, it is the only wall.
     DxfOptions fixed;
     fixed.layer_roles = LayerRoleMode::Patterns;
-    CHECK_THAT(error_of(dir.file("nowalls.dxf"), fixed),
+    CHECK_THAT(dxf_error(dir.file("nowalls.dxf"), fixed),
                Contains("no usable wall geometry") && Contains("SOMETHING"));
     CHECK(read_dxf(dir.file("nowalls.dxf"), DxfOptions{}).walls.size() == 1);
     DxfWriter points(6);
     points.text("LABELS", 0, 0, 1, "just a label");
     points.point("SOMETHING", 1, 1);
     points.save(dir.file("points.dxf"));
-    CHECK_THAT(error_of(dir.file("points.dxf")),
+    CHECK_THAT(dxf_error(dir.file("points.dxf")),
                Contains("no usable wall geometry") && Contains("SOMETHING (1)"));
   }
   SECTION("walls that enclose nothing") {
@@ -254,7 +251,7 @@ void declare_codepage(const std::filesystem::path& p, const std::string& codepag
   const auto at = text.find("$ACADVER");
   REQUIRE(at != std::string::npos);
   text.insert(text.rfind("  9\n", at), "  9\n$DWGCODEPAGE\n  3\n" + codepage + "\n");
-  write_text(p, text);
+  test::write_file(p, text);
 }
 
 }  // namespace
@@ -308,7 +305,7 @@ TEST_CASE("a plan no unit makes a building of is refused by name", "[maps][dxf][
   w.polyline("WALLS", {V{0, 0}, V{1, 0}, V{1, 0.5}, V{0, 0.5}}, true);
   w.polyline("WALLS", {V{0.1, 0.1}, V{0.9, 0.1}, V{0.9, 0.4}, V{0.1, 0.4}}, true);
   w.save(path);
-  CHECK_THAT(error_of(path),
+  CHECK_THAT(dxf_error(path),
              Contains("tiny.dxf") && Contains("1 x 0.5 units") && Contains("[dxf] units"));
   DxfOptions o;
   o.units = DrawingUnit::M;
@@ -335,7 +332,7 @@ TEST_CASE("layer names in a code page are decoded or escaped, never crash", "[ma
     // Only the patterns, which name no such layer: the message shows the name as it can be read.
     DxfOptions fixed;
     fixed.layer_roles = LayerRoleMode::Patterns;
-    CHECK_THAT(error_of(path, fixed),
+    CHECK_THAT(dxf_error(path, fixed),
                Contains("no usable wall geometry") && Contains(std::string(c.shown) + " (4)"));
     DxfOptions o;
     o.wall_layers = {"*"};

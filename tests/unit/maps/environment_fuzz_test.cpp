@@ -10,19 +10,16 @@
 #include "hycar/core/bounded_read.h"
 #include "hycar/core/input_error.h"
 #include "hycar/maps/environment.h"
+#include "support/paths.h"
 
-namespace {
-
-const std::filesystem::path kFuzzData = std::filesystem::path(HYCAR_TEST_DATA_DIR) / "fuzz";
-
-}  // namespace
+using hycar::test::kFuzzDataDir;
 
 TEST_CASE("a drawing with walls 6e12 m from the origin is refused at once, in one line",
           "[maps][fuzz]") {
   // Its walls went into SegmentGrid half a cell at a time, 10 GB of buckets before anything
   // refused it; their keys also overflowed its signed hash (UBSan's finding). At the default
   // resolution the grid's cap refuses it first now; cells 1000 km wide let it through to the walls.
-  const auto dxf = kFuzzData / "far-away.dxf";
+  const auto dxf = kFuzzDataDir / "far-away.dxf";
   const auto coarse = hycar::maps::MapsConfig::load(
       hycar::config::ConfigFile::from_text("[grid]\nresolution = 1000000\n", "coarse.ini"));
   try {
@@ -42,7 +39,7 @@ TEST_CASE("a stray diagonal line 56 km long converts in little memory", "[maps][
   // memory cap, so that the old bucketing is refused by the cap instead of exhausting the machine,
   // and with 100 m cells, so that the grid's own cap (which refuses the drawing at the default
   // resolution before its free space is computed) lets it through to the walls.
-  const auto dxf = kFuzzData / "stray-diagonal.dxf";
+  const auto dxf = kFuzzDataDir / "stray-diagonal.dxf";
   const auto coarse = hycar::maps::MapsConfig::load(
       hycar::config::ConfigFile::from_text("[grid]\nresolution = 100\n", "coarse.ini"));
   const std::string outcome = [&] {
@@ -63,7 +60,7 @@ TEST_CASE("a drawing 100 km across is refused by the grid's cap before its free 
   // fuzz_dxf's input ran past its 10 s limit under ASan (2.7 s in a release build): the free space
   // of walls 100 km apart was computed first, and then the grid refused them. The walls' extent is
   // now checked against the grid's cap first; the free-space stage never runs.
-  const auto dxf = kFuzzData / "slow-huge-extent.dxf";
+  const auto dxf = kFuzzDataDir / "slow-huge-extent.dxf";
   bool failed_after_reading = false;
   double polygons_s = -1;
   try {
@@ -86,7 +83,7 @@ TEST_CASE("the grid's cap counts every array the topology keeps per cell", "[map
   // 328 MiB (/usr/bin/time) while the cap reckoned 252 MiB at 13 bytes a cell: the int32 image the
   // topology fills its regions into was not counted. At 17 bytes a cell it needs 326 MiB, and a
   // 300 MiB cap refuses it.
-  const auto dxf = kFuzzData / "long-building.dxf";
+  const auto dxf = kFuzzDataDir / "long-building.dxf";
   const auto capped = hycar::maps::MapsConfig::load(hycar::config::ConfigFile::from_text(
       "[grid]\nresolution = 0.01\nmax_memory_mib = 300\n", "capped.ini"));
   CHECK_THROWS_WITH(hycar::maps::Environment::build(dxf, capped, true),
@@ -98,7 +95,7 @@ TEST_CASE("a justified TEXT without its alignment point is placed at its inserti
           "[maps][fuzz]") {
   // fuzz_dxf's finding: dxflib gives NaN for the alignment point the file leaves out, the NaN
   // became a label's position, and CGAL's exact arithmetic raised SIGFPE on it in the topology.
-  const auto dxf = kFuzzData / "text-no-alignment-point.dxf";
+  const auto dxf = kFuzzDataDir / "text-no-alignment-point.dxf";
   const auto env = hycar::maps::Environment::build(dxf, hycar::maps::MapsConfig::load({}), true);
   REQUIRE_FALSE(env.drawing.labels.empty());
   for (const auto& l : env.drawing.labels) {

@@ -15,6 +15,7 @@
 #include "simrob3d/scene/run_scene.h"
 #include "simrob3d/scene/video_3d.h"
 #include "simrob3d/world.h"
+#include "support/paths.h"
 #include "support/temp_dir.h"
 
 namespace fs = std::filesystem;
@@ -22,8 +23,6 @@ using mrpt::math::TPose2D;
 using simrob3d::RunScene;
 
 namespace {
-
-const std::string kSource = HYCAR_SOURCE_DIR;
 
 // A 2 x 2 m square room with the paper's robot.
 struct Room {
@@ -100,8 +99,7 @@ TEST_CASE("3-D scene: a picture shows the robot where it stands", "[scene]") {
 TEST_CASE("3-D video: one frame per video period, both cameras side by side", "[scene]") {
   const hycar::test::TempDir dir;
   const fs::path ini = dir.file("loop.ini");
-  std::ofstream(ini) << "@include " << kSource << "/config/defaults/paper-robot.ini\n"
-                     << "[world]\nmap = " << kSource << "/maps/trinity.dxf\n"
+  std::ofstream(ini) << hycar::test::paper_robot_in_trinity()
                      << "[controller]\ntype = trajectory\nwaypoints = 2.23 1.60, 2.23 2.23\n"
                      << "[run]\ncycles = 45\nvideo = 3d\nvideo_period_cycles = 10\n";
   const auto sc = hycar::experiment::ExperimentScenario::load(ini.string());

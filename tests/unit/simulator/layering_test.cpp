@@ -7,14 +7,20 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
+
+#include "hycar/config/program_sections.h"
+#include "support/paths.h"
+#include "support/shell.h"
+#include "support/temp_dir.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kSource = HYCAR_SOURCE_DIR;
+using hycar::test::kSourceDir;
 
 // "file:line: text" for every include under `dir` that matches `forbidden`.
 std::vector<std::string> includes_matching(const fs::path& dir, const std::regex& forbidden) {
@@ -75,12 +81,49 @@ TEST_CASE("layering: the programs link no display library; the 3-D view library 
   const std::regex window(R"(#\s*include\s*["<]simrob3d/(window|scene)/)");
   std::vector<std::string> found;
   for (const char* dir : {"app", "libhycar", "tools", "simulator/src", "simulator/include"}) {
-    const auto more = includes_matching(kSource / dir, window);
+    const auto more = includes_matching(kSourceDir / dir, window);
     found.insert(found.end(), more.begin(), more.end());
   }
   for (const auto& f : found)
     UNSCOPED_INFO(f);
   CHECK(found.empty());
+}
+
+TEST_CASE("layering: the map tools' list of section names is the hycar program's registry",
+          "[layering]") {
+  // The program prints a "## [name]" heading per section of its registry.
+  const hycar::test::TempDir dir;
+  const auto r = hycar::test::run_shell(
+      hycar::test::shell_quote((fs::path(HYCAR_TOOLS_DIR) / "hycar").string()) +
+          " config --reference",
+      dir.file("reference.md"));
+  REQUIRE(r.exit_code == 0);
+  std::vector<std::string> registry;
+  const std::regex heading(R"(^## \[(.*)\]$)");
+  std::istringstream lines(r.output);
+  for (std::string line; std::getline(lines, line);) {
+    std::smatch m;
+    if (std::regex_match(line, m, heading))
+      registry.push_back(m[1]);
+  }
+  CHECK(registry.size() > 10);
+  CHECK(registry == hycar::config::program_section_names());
+}
+
+TEST_CASE("layering: the map tools link no simulator library (Box2D, assimp)", "[layering]") {
+  const std::regex simulator(R"(box2d|assimp)");
+  for (const char* tool : {"hycar-dxf2grid", "hycar-dxf2topo"}) {
+    INFO(tool);
+    const auto libraries = needed_libraries(fs::path(HYCAR_TOOLS_DIR) / tool);
+    CHECK(!libraries.empty());
+    for (const auto& l : libraries)
+      CHECK(!std::regex_search(l, simulator));
+  }
+  // The converse, so that the check is seen to bite: the program that runs scenarios does.
+  bool hycar_links_box2d = false;
+  for (const auto& l : needed_libraries(fs::path(HYCAR_TOOLS_DIR) / "hycar"))
+    hycar_links_box2d = hycar_links_box2d || std::regex_search(l, simulator);
+  CHECK(hycar_links_box2d);
 }
 
 TEST_CASE(
@@ -89,7 +132,7 @@ TEST_CASE(
     "[layering]") {
   const std::regex brain(
       R"(#\s*include\s*["<]hycar/(localizer|experiment|deliberative|blackboard|vital|functional|controller|abi)/)");
-  const auto found = includes_matching(kSource / "simulator", brain);
+  const auto found = includes_matching(kSourceDir / "simulator", brain);
   for (const auto& f : found)
     UNSCOPED_INFO(f);
   CHECK(found.empty());
@@ -101,7 +144,7 @@ TEST_CASE("layering: HyCAR's modules do not include the simulator", "[layering]"
   for (const char* module : {"core", "config", "maps", "localizer", "deliberative", "blackboard",
                              "vital", "functional", "controller"}) {
     for (const char* part : {"include/hycar", "src"}) {
-      const fs::path dir = kSource / "libhycar" / part / module;
+      const fs::path dir = kSourceDir / "libhycar" / part / module;
       if (!fs::exists(dir))
         continue;
       const auto more = includes_matching(dir, simulator);
@@ -118,8 +161,8 @@ TEST_CASE("layering: the ABI adapter and the plug-in read only the controller AB
   const std::regex other(R"(#\s*include\s*["<]simrob3d/(?!controller_api\.h))");
   std::vector<std::string> found;
   for (const fs::path& dir :
-       {kSource / "libhycar" / "include" / "hycar" / "abi", kSource / "libhycar" / "src" / "abi",
-        kSource / "libhycar" / "plugin"}) {
+       {kSourceDir / "libhycar" / "include" / "hycar" / "abi",
+        kSourceDir / "libhycar" / "src" / "abi", kSourceDir / "libhycar" / "plugin"}) {
     const auto more = includes_matching(dir, other);
     found.insert(found.end(), more.begin(), more.end());
   }

@@ -21,6 +21,7 @@
 #include "simrob3d/rawlog_recorder.h"
 #include "simrob3d/scenario.h"
 #include "simrob3d/simulation.h"
+#include "support/paths.h"
 #include "support/read_file.h"
 #include "support/temp_dir.h"
 
@@ -29,7 +30,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kSource = HYCAR_SOURCE_DIR;
 constexpr int kCycles = 40;
 
 // The paper's robot driven up the arena's right hallway for kCycles, with `run_keys` added to
@@ -37,9 +37,8 @@ constexpr int kCycles = 40;
 Scenario scenario(const hycar::test::TempDir& dir, const std::string& extra = {},
                   const std::string& run_keys = {}) {
   const fs::path path = dir.file("scenario.ini");
-  std::ofstream(path) << "@include " << kSource << "/config/defaults/paper-robot.ini\n"
-                      << "[world]\nmap = " << kSource << "/maps/trinity.dxf\n"
-                      << "[run]\ncycles = " << kCycles << "\n"
+  std::ofstream(path) << hycar::test::paper_robot_in_trinity() << "[run]\ncycles = " << kCycles
+                      << "\n"
                       << run_keys
                       << "[controller]\ntype = trajectory\nwaypoints = 2.23 1.60, 2.23 2.23\n"
                       << extra;

@@ -12,6 +12,8 @@
 #include "hycar/core/input_error.h"
 #include "hycar/experiment/experiment_scenario.h"
 #include "hycar/experiment/scenario_run.h"
+#include "support/paths.h"
+#include "support/read_file.h"
 #include "support/temp_dir.h"
 
 namespace fs = std::filesystem;
@@ -19,23 +21,15 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-const std::string kSource = HYCAR_SOURCE_DIR;
-
 // 45 cycles of the paper's robot driving up the right hallway, with `run` appended to its [run]
 // section.
 fs::path loop_scenario(const hycar::test::TempDir& dir, const std::string& run) {
   const fs::path path = dir.file("loop.ini");
-  std::ofstream(path) << "@include " << kSource << "/config/defaults/paper-robot.ini\n"
-                      << "[world]\nmap = " << kSource << "/maps/trinity.dxf\n"
+  std::ofstream(path) << hycar::test::paper_robot_in_trinity()
                       << "[controller]\ntype = trajectory\nwaypoints = 2.23 1.60, 2.23 2.23\n"
                       << "[run]\ncycles = 45\n"
                       << run;
   return path;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 // Pixels of a decoded frame within `tolerance` of `bgr` in every channel: H.264 is lossy.
@@ -76,7 +70,8 @@ TEST_CASE("a run with video writes run.mp4, one frame every period, and the same
   for (const char* f :
        {"cycles.csv", "metrics.json", "trajectory_true.tum", "trajectory_est.tum", "figure.png"}) {
     INFO(f);
-    CHECK(slurp(dir.file("with") / f) == slurp(dir.file("without") / f));
+    CHECK(hycar::test::read_file(dir.file("with") / f) ==
+          hycar::test::read_file(dir.file("without") / f));
   }
 
   cv::VideoCapture video((dir.file("with") / "run.mp4").string(), cv::CAP_FFMPEG);

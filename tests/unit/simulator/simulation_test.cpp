@@ -13,24 +13,22 @@
 #include "hycar/experiment/experiment_scenario.h"
 #include "simrob3d/scenario.h"
 #include "simrob3d/simulation.h"
+#include "support/paths.h"
+#include "support/read_file.h"
 #include "support/temp_dir.h"
 
 using namespace simrob3d;
 using Catch::Matchers::Contains;
+using hycar::test::read_file;
 namespace fs = std::filesystem;
 
 namespace {
-
-const std::string kSource = HYCAR_SOURCE_DIR;
 
 // A scenario on the paper's robot with `extra` appended, written into `dir`.
 fs::path scenario_file(const hycar::test::TempDir& dir, const std::string& extra,
                        const std::string& name = "scenario.ini") {
   const fs::path path = dir.file(name);
-  std::ofstream(path) << "@include " << kSource << "/config/defaults/paper-robot.ini\n"
-                      << "[world]\nmap = " << kSource << "/maps/trinity.dxf\n"
-                      << "[run]\ncycles = 300\n"
-                      << extra;
+  std::ofstream(path) << hycar::test::paper_robot_in_trinity() << "[run]\ncycles = 300\n" << extra;
   return path;
 }
 
@@ -38,12 +36,8 @@ const std::string kLoop =
     "[controller]\ntype = trajectory\nwaypoints = 2.23 1.60, 2.23 2.23, 1.00 2.23, 1.00 1.13, "
     "2.23 1.13\n";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-std::string error_of(const fs::path& scenario) {
+// The InputError loading `scenario` or running it throws, or "no error".
+std::string run_error(const fs::path& scenario) {
   try {
     const Scenario s = Scenario::load(scenario);
     hycar::test::TempDir out;
@@ -83,7 +77,7 @@ double angle_between(double a, double b) {
 }  // namespace
 
 TEST_CASE("the shipped scenario loads with the paper's robot", "[simulator][scenario]") {
-  const Scenario s = Scenario::load(kSource + "/config/trinity-drive.ini");
+  const Scenario s = Scenario::load(hycar::test::kSourceDir / "config/trinity-drive.ini");
   CHECK(s.name == "trinity-drive");
   CHECK(s.robot.kinematics == KinematicsModel::Ackermann);
   CHECK(s.sensors().size() == 16);
@@ -116,14 +110,14 @@ TEST_CASE("a run writes its directory, and the same seed gives the same bytes",
                         "trajectory_odom.tum", "figure.png", "timing.json"}) {
     CHECK(fs::exists(dir.file("a") / f));
   }
-  CHECK(slurp(dir.file("a") / "cycles.csv") == slurp(dir.file("b") / "cycles.csv"));
-  CHECK(slurp(dir.file("a") / "metrics.json") == slurp(dir.file("b") / "metrics.json"));
-  CHECK(slurp(dir.file("a") / "cycles.csv") != slurp(dir.file("c") / "cycles.csv"));
+  CHECK(read_file(dir.file("a") / "cycles.csv") == read_file(dir.file("b") / "cycles.csv"));
+  CHECK(read_file(dir.file("a") / "metrics.json") == read_file(dir.file("b") / "metrics.json"));
+  CHECK(read_file(dir.file("a") / "cycles.csv") != read_file(dir.file("c") / "cycles.csv"));
   CHECK(m1.at("collisions") == 0);
   CHECK(m1.at("distance_m") > 2.0);
   CHECK(m1.at("driver_uses_ground_truth") == 1);
   // 300 cycles and a header, 11 fixed columns and 16 sonars.
-  const std::string csv = slurp(dir.file("a") / "cycles.csv");
+  const std::string csv = read_file(dir.file("a") / "cycles.csv");
   CHECK(std::count(csv.begin(), csv.end(), '\n') == 301);
   const std::string header = csv.substr(0, csv.find('\n'));
   CHECK(std::count(header.begin(), header.end(), ',') == 11 + 16 - 1);
@@ -180,9 +174,7 @@ TEST_CASE("a paced run keeps to the wall clock and writes the same bytes", "[sim
   // Six cycles: what follows `pace` in [run] continues that section.
   const auto six = [&](const std::string& pace, const std::string& name) {
     const fs::path path = dir.file(name);
-    std::ofstream(path) << "@include " << kSource << "/config/defaults/paper-robot.ini\n"
-                        << "[world]\nmap = " << kSource << "/maps/trinity.dxf\n"
-                        << "[run]\ncycles = 6\n"
+    std::ofstream(path) << hycar::test::paper_robot_in_trinity() << "[run]\ncycles = 6\n"
                         << pace << kLoop;
     return path;
   };
@@ -195,8 +187,8 @@ TEST_CASE("a paced run keeps to the wall clock and writes the same bytes", "[sim
   Simulation::run(paced, 3, dir.file("paced"));
   // The sixth frame, at 0.5 s of simulated time, cannot have come sooner.
   CHECK(std::chrono::steady_clock::now() - start >= std::chrono::milliseconds(500));
-  CHECK(slurp(dir.file("paced") / "cycles.csv") == slurp(dir.file("fast") / "cycles.csv"));
-  CHECK_THAT(error_of(six("pace = wall\n", "bad.ini")),
+  CHECK(read_file(dir.file("paced") / "cycles.csv") == read_file(dir.file("fast") / "cycles.csv"));
+  CHECK_THAT(run_error(six("pace = wall\n", "bad.ini")),
              Contains("[run] pace") && Contains("none, realtime"));
 }
 
@@ -209,11 +201,11 @@ TEST_CASE("batch runs give the same files whatever the number of jobs", "[simula
   CHECK(one.completed == 3);
   CHECK(two.completed == 3);
   for (const char* run : {"run-000", "run-001", "run-002"}) {
-    CHECK(slurp(dir.file("one") / run / "cycles.csv") ==
-          slurp(dir.file("two") / run / "cycles.csv"));
+    CHECK(read_file(dir.file("one") / run / "cycles.csv") ==
+          read_file(dir.file("two") / run / "cycles.csv"));
   }
-  CHECK(slurp(dir.file("one") / "summary.csv") == slurp(dir.file("two") / "summary.csv"));
-  CHECK(slurp(dir.file("one") / "summary.csv").find("distance_m,") != std::string::npos);
+  CHECK(read_file(dir.file("one") / "summary.csv") == read_file(dir.file("two") / "summary.csv"));
+  CHECK(read_file(dir.file("one") / "summary.csv").find("distance_m,") != std::string::npos);
   // Finished runs are not run again.
   const auto again = hycar::experiment::run_batch(s, 100, 3, 2, dir.file("two"), log);
   CHECK(again.completed == 0);
@@ -246,35 +238,36 @@ TEST_CASE("a plug-in controller drives the robot through the C ABI", "[simulator
 
 TEST_CASE("bad scenarios are refused by section and key", "[simulator][scenario][bad-input]") {
   hycar::test::TempDir dir;
-  CHECK_THAT(error_of(scenario_file(dir, kLoop + "[robot]\nwheelbas = 0.1\n", "a.ini")),
+  CHECK_THAT(run_error(scenario_file(dir, kLoop + "[robot]\nwheelbas = 0.1\n", "a.ini")),
              Contains("[robot] wheelbas") && Contains("wheelbase"));
-  CHECK_THAT(error_of(scenario_file(dir, kLoop + "[robot]\nkinematics = tank\n", "b.ini")),
+  CHECK_THAT(run_error(scenario_file(dir, kLoop + "[robot]\nkinematics = tank\n", "b.ini")),
              Contains("[robot] kinematics") && Contains("tank"));
-  CHECK_THAT(error_of(scenario_file(dir, kLoop + "[sonar]\nmin_range = 2\n", "c.ini")),
+  CHECK_THAT(run_error(scenario_file(dir, kLoop + "[sonar]\nmin_range = 2\n", "c.ini")),
              Contains("[sonar] max_range"));
-  CHECK_THAT(error_of(scenario_file(dir, kLoop + "[sonar]\nnoise = -1\n", "d.ini")),
+  CHECK_THAT(run_error(scenario_file(dir, kLoop + "[sonar]\nnoise = -1\n", "d.ini")),
              Contains("[sonar] noise"));
   CHECK_THAT(
-      error_of(scenario_file(dir, kLoop + "[robot]\nstart_x = 0.5\nstart_y = 1.265\n", "e.ini")),
+      run_error(scenario_file(dir, kLoop + "[robot]\nstart_x = 0.5\nstart_y = 1.265\n", "e.ini")),
       Contains("overlaps"));
-  CHECK_THAT(error_of(scenario_file(dir, kLoop + "[robot]\nstart_x = 9\n", "f.ini")),
+  CHECK_THAT(run_error(scenario_file(dir, kLoop + "[robot]\nstart_x = 9\n", "f.ini")),
              Contains("outside the world"));
-  CHECK_THAT(error_of(scenario_file(dir, kLoop + "[event.x]\nobstacle = ghost\n", "g.ini")),
+  CHECK_THAT(run_error(scenario_file(dir, kLoop + "[event.x]\nobstacle = ghost\n", "g.ini")),
              Contains("[event.x] obstacle") && Contains("ghost"));
-  CHECK_THAT(error_of(scenario_file(
+  CHECK_THAT(run_error(scenario_file(
                  dir, "[controller]\ntype = plugin\nlibrary = /nonexistent/libnone.so\n", "h.ini")),
              Contains("libnone.so"));
-  CHECK_THAT(error_of(scenario_file(dir, kLoop + "[obstacle.box]\nwaypoints = 1 2 3\n", "i.ini")),
+  CHECK_THAT(run_error(scenario_file(dir, kLoop + "[obstacle.box]\nwaypoints = 1 2 3\n", "i.ini")),
              Contains("[obstacle.box] waypoints"));
-  CHECK_THAT(error_of(scenario_file(dir, kLoop + "[robto]\n", "j.ini")),
+  CHECK_THAT(run_error(scenario_file(dir, kLoop + "[robto]\n", "j.ini")),
              Contains("[robto]") && Contains("[robot]"));
 }
 
 TEST_CASE("a world cut from the committed 3-D model drives like the blueprint",
           "[simulator][run]") {
   hycar::test::TempDir dir;
-  const Scenario s = Scenario::load(
-      scenario_file(dir, kLoop + "[world]\nmodel = " + kSource + "/maps/trinity.3ds\n"));
+  const Scenario s = Scenario::load(scenario_file(
+      dir, kLoop + "[world]\nmodel = " + (hycar::test::kSourceDir / "maps/trinity.3ds").string() +
+               "\n"));
   const auto from_model = Simulation::run(s, 5, dir.file("model"));
   const Scenario d = Scenario::load(scenario_file(dir, kLoop, "dxf.ini"));
   const auto from_dxf = Simulation::run(d, 5, dir.file("dxf"));
@@ -304,7 +297,7 @@ TEST_CASE("sensors are mounted where the scenario says and read at their rate",
   CHECK(row1.substr(row1.size() - 4) == ",,,,");
   CHECK(row2.substr(row2.size() - 4) == ",,,,");
   CHECK(row3.substr(row3.size() - 4) != ",,,,");
-  CHECK_THAT(error_of(scenario_file(dir, kLoop + "[sonar]\nangles_deg = 0, north\n", "bad.ini")),
+  CHECK_THAT(run_error(scenario_file(dir, kLoop + "[sonar]\nangles_deg = 0, north\n", "bad.ini")),
              Contains("[sonar] angles_deg") && Contains("north"));
 }
 
@@ -323,7 +316,7 @@ TEST_CASE("each sensor can have its own pose on the robot", "[simulator][scenari
   CHECK(sensors[3].kind == SR3_LASER);
   CHECK(sensors[3].x == Approx(0.03));
   CHECK(sensors[3].id == 3);
-  CHECK_THAT(error_of(scenario_file(dir, kLoop + "[sonar]\nposes = 0.04 0.02\n", "bad.ini")),
+  CHECK_THAT(run_error(scenario_file(dir, kLoop + "[sonar]\nposes = 0.04 0.02\n", "bad.ini")),
              Contains("[sonar] poses") && Contains("x y theta_deg"));
 }
 
@@ -331,7 +324,7 @@ TEST_CASE("a plug-in controller is handed the run's effective configuration", "[
   hycar::test::TempDir dir;
   // The test controller refuses, quoting the first line of what it was given.
   CHECK_THAT(
-      error_of(scenario_file(dir, "[controller]\ntype = plugin\nlibrary = " +
-                                      std::string(HYCAR_PLUGIN_DIR) + "/libtest_v2_config.so\n")),
+      run_error(scenario_file(dir, "[controller]\ntype = plugin\nlibrary = " +
+                                       std::string(HYCAR_PLUGIN_DIR) + "/libtest_v2_config.so\n")),
       Contains("configuration starts with \"[dxf]\""));
 }

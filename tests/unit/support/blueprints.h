@@ -55,6 +55,17 @@ inline void write_two_rooms(const std::filesystem::path& path, const TwoRooms& s
   w.save(path);
 }
 
+// Two parallel walls 1 m apart (y 0 and 1, x 0 .. 5), which enclose nothing, so that no
+// conversion makes a map of them; with `door_line`, a door line across one end as well.
+inline void write_two_lines(const std::filesystem::path& path, bool door_line = false) {
+  maps::DxfWriter w(6);
+  w.line("WALLS", 0, 0, 5, 0);
+  w.line("WALLS", 0, 1, 5, 1);
+  if (door_line)
+    w.line("DOORS", 5, 0, 5, 1);
+  w.save(path);
+}
+
 // A 12 x 9 m house inside 0.2 m walls, cut by a partition (x 6.0 .. 6.2) into two rooms of
 // 5.8 x 8.6 m and 5.6 x 8.6 m joined by a 0.9 m doorway (y 3.5 .. 4.4), spanned by a door line.
 inline constexpr double kHouseWidth = 12.0, kHouseHeight = 9.0;

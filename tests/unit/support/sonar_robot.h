@@ -116,6 +116,13 @@ inline std::vector<localizer::Odometry> odometry_of(const std::vector<Leg>& legs
   return out;
 }
 
+// Distance from (x, y) to the axis-aligned box [x0, x1] x [y0, y1], 0 inside it.
+inline double distance_to_box(double x, double y, double x0, double y0, double x1, double y1) {
+  const double dx = std::max({x0 - x, 0.0, x - x1});
+  const double dy = std::max({y0 - y, 0.0, y - y1});
+  return std::hypot(dx, dy);
+}
+
 // Ground truth for range readings: the nearest point of the room's edges (and of any unmapped
 // box) inside each sonar's cone, by exact geometry rather than through the grid, so that the
 // localizer meets the same discretisation error it would meet against a real robot.
