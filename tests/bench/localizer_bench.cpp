@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <random>
 
 #include "hycar/localizer/distance_field.h"
@@ -20,9 +21,8 @@
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kSonars = 16;
-constexpr double kAperture = 30 * kPi / 180;
+constexpr double kSonarAperture = 30 * std::numbers::pi / 180;
 
 struct Pose {
   double x, y, phi;
@@ -34,7 +34,7 @@ std::vector<Pose> free_poses(const hycar::maps::GridMap& grid, int n) {
                                             grid.x_min() + grid.width() * grid.resolution());
   std::uniform_real_distribution<double> uy(grid.y_min(),
                                             grid.y_min() + grid.height() * grid.resolution());
-  std::uniform_real_distribution<double> ua(-kPi, kPi);
+  std::uniform_real_distribution<double> ua(-std::numbers::pi, std::numbers::pi);
   std::vector<Pose> poses;
   while (static_cast<int>(poses.size()) < n) {
     const Pose p{ux(rng), uy(rng), ua(rng)};
@@ -50,7 +50,7 @@ TEST_CASE("expected sonar ranges: table against MRPT's sonarSimulator", "[bench]
   const auto env = hycar::maps::Environment::build(
       std::filesystem::path(HYCAR_SOURCE_DIR) / "maps/trinity.dxf", {}, false);
   const auto build_start = std::chrono::steady_clock::now();
-  const auto table = hycar::localizer::ExpectedRangeTable::build(env.grid, kAperture, 1.0, 72,
+  const auto table = hycar::localizer::ExpectedRangeTable::build(env.grid, kSonarAperture, 1.0, 72,
                                                                  std::size_t{1} << 30);
   const double build_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - build_start).count();
@@ -60,11 +60,11 @@ TEST_CASE("expected sonar ranges: table against MRPT's sonarSimulator", "[bench]
   mrpt::obs::CObservationRange sonars;
   sonars.minSensorDistance = 0.01f;
   sonars.maxSensorDistance = 1.0f;
-  sonars.sensorConeApperture = static_cast<float>(kAperture);
+  sonars.sensorConeApperture = static_cast<float>(kSonarAperture);
   for (int i = 0; i < kSonars; ++i) {
     mrpt::obs::CObservationRange::TMeasurement m;
     m.sensorID = static_cast<uint16_t>(i);
-    m.sensorPose = mrpt::math::TPose3D(0, 0, 0, 2 * kPi * i / kSonars, 0, 0);
+    m.sensorPose = mrpt::math::TPose3D(0, 0, 0, 2 * std::numbers::pi * i / kSonars, 0, 0);
     sonars.sensedData.push_back(m);
   }
 
@@ -72,7 +72,7 @@ TEST_CASE("expected sonar ranges: table against MRPT's sonarSimulator", "[bench]
     double sum = 0;
     for (const auto& p : poses) {
       for (int i = 0; i < kSonars; ++i)
-        sum += table->expected(p.x, p.y, p.phi + 2 * kPi * i / kSonars);
+        sum += table->expected(p.x, p.y, p.phi + 2 * std::numbers::pi * i / kSonars);
     }
     return sum;
   };
@@ -102,11 +102,11 @@ TEST_CASE("expected sonar ranges: table against MRPT's sonarSimulator", "[bench]
   // RAYTRACE_STEP_SIZE_IN_CELL_UNITS (0.8) cells, so it stops at 0.8 m for a 1 m sensor; it is
   // given the reach that makes its steps span the full metre.
   const double reach = 1.0 / mrpt::maps::COccupancyGridMap2D::RAYTRACE_STEP_SIZE_IN_CELL_UNITS;
-  const int n_rays = static_cast<int>(std::lround(1 + kAperture / (kPi / 180)));
+  const int n_rays = static_cast<int>(std::lround(1 + kSonarAperture / (std::numbers::pi / 180)));
   auto mrpt_cone = [&](const Pose& p, double heading) {
     double nearest = 1.0;
-    double direction = heading - kAperture / 2;
-    for (int r = 0; r < n_rays; ++r, direction += kAperture / n_rays) {
+    double direction = heading - kSonarAperture / 2;
+    for (int r = 0; r < n_rays; ++r, direction += kSonarAperture / n_rays) {
       float range = 0;
       bool valid = false;
       mrpt_grid.simulateScanRay(p.x, p.y, direction, range, valid, reach, 0.5f);
@@ -119,7 +119,7 @@ TEST_CASE("expected sonar ranges: table against MRPT's sonarSimulator", "[bench]
   double abs_diff = 0;
   for (const auto& p : poses) {
     for (int i = 0; i < kSonars; ++i) {
-      const double heading = p.phi + 2 * kPi * i / kSonars;
+      const double heading = p.phi + 2 * std::numbers::pi * i / kSonars;
       const double t = table->expected(p.x, p.y, heading);
       const double m = mrpt_cone(p, heading);
       const bool t_max = t >= 0.999, m_max = m >= 0.999;
@@ -160,15 +160,15 @@ namespace {
 std::vector<hycar::localizer::RangeSensorMount> paper_sonars() {
   std::vector<hycar::localizer::RangeSensorMount> mounts;
   for (int i = 0; i < kSonars; ++i) {
-    const double a = 2 * kPi * i / kSonars;
-    mounts.push_back({i, 0.04 * std::cos(a), 0.04 * std::sin(a), a, kAperture, 0.01, 1.0});
+    const double a = 2 * std::numbers::pi * i / kSonars;
+    mounts.push_back({i, 0.04 * std::cos(a), 0.04 * std::sin(a), a, kSonarAperture, 0.01, 1.0});
   }
   return mounts;
 }
 
 // Drives a localizer along a straight line with readings the map predicts plus 5 % noise, one
 // update per call, as the simulator would feed it.
-struct Drive {
+struct StraightDrive {
   hycar::localizer::Localizer& localizer;
   mrpt::math::TPose2D truth;
   double step;
@@ -227,7 +227,7 @@ TEST_CASE("localizer: one full update in the arena at 1 cm", "[bench][localizer]
   hycar::localizer::SonarModelOptions m;
   m.filter_when = hycar::localizer::FilterWhen::Always;
   hycar::localizer::Localizer localizer(o, m, env.grid, paper_sonars(), 1);
-  Drive drive{localizer, {2.23, 1.14, kPi / 2}, 0.01};
+  StraightDrive drive{localizer, {2.23, 1.14, std::numbers::pi / 2}, 0.01};
   for (int i = 0; i < 50; ++i)
     drive();
   time_blocks("arena updates (readings made by the same loop)", 20, 100, drive);
@@ -252,8 +252,8 @@ TEST_CASE("localizer: one update in office.dxf at 5 cm", "[bench][localizer]") {
       std::filesystem::path(HYCAR_SOURCE_DIR) / "maps/office.dxf", maps, false);
   std::vector<hycar::localizer::RangeSensorMount> sonars;
   for (int i = 0; i < kSonars; ++i) {
-    const double a = 2 * kPi * i / kSonars;
-    sonars.push_back({i, 0.2 * std::cos(a), 0.2 * std::sin(a), a, kAperture, 0.1, 3.0});
+    const double a = 2 * std::numbers::pi * i / kSonars;
+    sonars.push_back({i, 0.2 * std::cos(a), 0.2 * std::sin(a), a, kSonarAperture, 0.1, 3.0});
   }
   // Start in a corridor, not the lobby: at least a metre clear in every direction, so that a
   // metre's drive either way stays in free space, and walls within the sonars' reach.
@@ -285,7 +285,7 @@ TEST_CASE("localizer: one update in office.dxf at 5 cm", "[bench][localizer]") {
   hycar::localizer::Localizer localizer(o, m, env.grid, sonars, 1);
   const double build_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - build_start).count();
-  Drive drive{localizer, {x0, y0, 0}, 0.05};
+  StraightDrive drive{localizer, {x0, y0, 0}, 0.05};
   for (int i = 0; i < 20; ++i)
     drive();
   time_blocks("office updates", 10, 50, drive);

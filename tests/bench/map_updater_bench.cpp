@@ -25,39 +25,39 @@ using namespace hycar;
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr int kSonars = 16;
-constexpr double kRange = 1.0;
+constexpr int kRingSonars = 16;
+constexpr double kSonarRange = 1.0;
 constexpr double kCycle = 0.1;  // s
 constexpr double kCartRadius = 0.04;
 const mrpt::math::TPoint2D kCarts[] = {{1.10, 0.90}, {1.10, 1.60}};
 
 std::vector<SensorMount> sonar_ring() {
   std::vector<SensorMount> ring;
-  for (int i = 0; i < kSonars; ++i) {
-    const double a = 2 * kPi * i / kSonars;
-    ring.push_back({i, 0, 0.03 * std::cos(a), 0.03 * std::sin(a), a, 30 * kPi / 180, 0.01, kRange});
+  for (int i = 0; i < kRingSonars; ++i) {
+    const double a = 2 * std::numbers::pi * i / kRingSonars;
+    ring.push_back({i, 0, 0.03 * std::cos(a), 0.03 * std::sin(a), a, 30 * std::numbers::pi / 180,
+                    0.01, kSonarRange});
   }
   return ring;
 }
 
 // Distance along a ray to the first cell that is not free, in half-centimetre steps.
 double march(const maps::GridMap& grid, double x, double y, double a) {
-  for (double r = 0; r < kRange; r += 0.005) {
+  for (double r = 0; r < kSonarRange; r += 0.005) {
     const int cx = grid.cell_x(x + r * std::cos(a)), cy = grid.cell_y(y + r * std::sin(a));
     if (!grid.inside(cx, cy) || !grid.is_free(cx, cy))
       return r;
   }
-  return kRange;
+  return kSonarRange;
 }
 
-// Distance along a ray to a disc, or kRange when the ray misses it.
+// Distance along a ray to a disc, or kSonarRange when the ray misses it.
 double to_disc(const mrpt::math::TPoint2D& c, double x, double y, double a) {
   const double ux = std::cos(a), uy = std::sin(a);
   const double along = (c.x - x) * ux + (c.y - y) * uy;
   const double off = (c.x - x) * uy - (c.y - y) * ux;
   if (along <= 0 || std::abs(off) >= kCartRadius)
-    return kRange;
+    return kSonarRange;
   return along - std::sqrt(kCartRadius * kCartRadius - off * off);
 }
 
@@ -68,9 +68,9 @@ functional::MapUpdateInput frame(const maps::GridMap& grid, const std::vector<Se
   const double c = std::cos(pose.phi), s = std::sin(pose.phi);
   for (const SensorMount& m : ring) {
     const double x = pose.x + c * m.x - s * m.y, y = pose.y + s * m.x + c * m.y;
-    double wall = kRange, cart = kRange;
+    double wall = kSonarRange, cart = kSonarRange;
     for (int k = -15; k <= 15; ++k) {
-      const double a = pose.phi + m.theta + k * kPi / 180;
+      const double a = pose.phi + m.theta + k * std::numbers::pi / 180;
       wall = std::min(wall, march(grid, x, y, a));
       for (const auto& cart_at : kCarts)
         cart = std::min(cart, to_disc(cart_at, x, y, a));
@@ -85,9 +85,9 @@ functional::MapUpdateInput frame(const maps::GridMap& grid, const std::vector<Se
 std::vector<mrpt::math::TPose2D> hallway_run() {
   std::vector<mrpt::math::TPose2D> poses;
   for (double y = 0.30; y <= 2.20; y += 0.01)
-    poses.push_back({0.92, y, kPi / 2});
+    poses.push_back({0.92, y, std::numbers::pi / 2});
   for (double y = 2.20; y >= 0.30; y -= 0.01)
-    poses.push_back({0.92, y, -kPi / 2});
+    poses.push_back({0.92, y, -std::numbers::pi / 2});
   return poses;
 }
 
@@ -106,7 +106,7 @@ TEST_CASE("map updater: one update on the Trinity arena at 1 cm, 16 sonars",
       unmapped += r.unmapped ? 1 : 0;
   }
   std::printf("\n%zu frames, %d unmapped readings of %zu\n", frames.size(), unmapped,
-              frames.size() * kSonars);
+              frames.size() * kRingSonars);
 
   functional::MapUpdater updater(env.grid, {});
   std::size_t next = 0;

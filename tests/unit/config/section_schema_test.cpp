@@ -57,14 +57,14 @@ const SectionSchema<Probe>& probe_schema() {
   return s;
 }
 
-Probe load(const std::string& text) {
+Probe load_probe(const std::string& text) {
   return probe_schema().load(ConfigFile::from_text(text, "probe.ini"));
 }
 
 // The InputError loading `text` throws, or nothing when it loads (which the caller then fails).
 std::optional<InputError> load_error(const std::string& text) {
   try {
-    (void)load(text);
+    (void)load_probe(text);
   } catch (const InputError& e) {
     return e;
   }
@@ -91,7 +91,7 @@ void check_names_value(const std::string& text, const std::string& key, int line
 
 void check_accepts(const std::string& key, const std::string& value) {
   INFO(key << " = " << value);
-  CHECK_NOTHROW(load("[probe]\n" + key + " = " + value + "\n"));
+  CHECK_NOTHROW(load_probe("[probe]\n" + key + " = " + value + "\n"));
 }
 
 void check_rejects(const std::string& key, const std::string& value) {
@@ -103,7 +103,7 @@ void check_rejects(const std::string& key, const std::string& value) {
 TEST_CASE("config: defaults come from the options struct", "[config]") {
   const Probe defaults{};
   SECTION("a file without the section") {
-    const Probe p = load("[other]\nx = 1\n");
+    const Probe p = load_probe("[other]\nx = 1\n");
     CHECK(p.enabled == defaults.enabled);
     CHECK(p.count == defaults.count);
     CHECK(p.gap == defaults.gap);
@@ -119,7 +119,7 @@ TEST_CASE("config: defaults come from the options struct", "[config]") {
     CHECK(p.items == defaults.items);
   }
   SECTION("keys the file leaves out keep theirs while the others change") {
-    const Probe p = load("[probe]\ncount = 42\n");
+    const Probe p = load_probe("[probe]\ncount = 42\n");
     CHECK(p.count == 42);
     CHECK(p.level == defaults.level);
     CHECK(p.offset == defaults.offset);
@@ -157,7 +157,7 @@ TEST_CASE("config: key specs carry type, unit, range and choices", "[config]") {
 }
 
 TEST_CASE("config: every key type loads", "[config]") {
-  const Probe p = load(
+  const Probe p = load_probe(
       "[probe]\n"
       "enabled = false\n"
       "count = -7\n"
@@ -186,24 +186,24 @@ TEST_CASE("config: every key type loads", "[config]") {
 TEST_CASE("config: booleans take the usual spellings in any case", "[config]") {
   for (const std::string t : {"true", "yes", "on", "1", "TRUE", "Yes"}) {
     INFO(t);
-    CHECK(load("[probe]\nenabled = " + t + "\n").enabled);
+    CHECK(load_probe("[probe]\nenabled = " + t + "\n").enabled);
   }
   for (const std::string f : {"false", "no", "off", "0", "False", "OFF"}) {
     INFO(f);
-    CHECK_FALSE(load("[probe]\nenabled = " + f + "\n").enabled);
+    CHECK_FALSE(load_probe("[probe]\nenabled = " + f + "\n").enabled);
   }
 }
 
 TEST_CASE("config: choices match in any case and load as declared", "[config]") {
-  CHECK(load("[probe]\nmode = SLOW\n").mode == "slow");
-  CHECK(load("[probe]\nmode = Fast\n").mode == "fast");
+  CHECK(load_probe("[probe]\nmode = SLOW\n").mode == "slow");
+  CHECK(load_probe("[probe]\nmode = Fast\n").mode == "fast");
 }
 
 TEST_CASE("config: lists split on commas and drop empty items", "[config]") {
-  CHECK(load("[probe]\nitems =\n").items.empty());
-  CHECK(load("[probe]\nitems = , ,\n").items.empty());
-  CHECK(load("[probe]\nitems = solo\n").items == std::vector<std::string>{"solo"});
-  CHECK(load("[probe]\nitems = a,,b\n").items == std::vector<std::string>{"a", "b"});
+  CHECK(load_probe("[probe]\nitems =\n").items.empty());
+  CHECK(load_probe("[probe]\nitems = , ,\n").items.empty());
+  CHECK(load_probe("[probe]\nitems = solo\n").items == std::vector<std::string>{"solo"});
+  CHECK(load_probe("[probe]\nitems = a,,b\n").items == std::vector<std::string>{"a", "b"});
 }
 
 TEST_CASE("config: a value of the wrong type names file, section, key, line and value",
@@ -313,7 +313,7 @@ TEST_CASE("config: an unknown key names the nearest valid one", "[config]") {
     CHECK_THAT(std::string(e->what()), !Catch::Contains("did you mean"));
   }
   SECTION("keys of other sections are not checked by this schema") {
-    CHECK_NOTHROW(load("[elsewhere]\ncuont = 2\n"));
+    CHECK_NOTHROW(load_probe("[elsewhere]\ncuont = 2\n"));
   }
 }
 
@@ -321,7 +321,7 @@ TEST_CASE("config: an unknown key names the nearest valid one", "[config]") {
 // case, so the schema must both find and validate them that way.
 TEST_CASE("config: keys and sections load in any case, as MRPT reads them", "[config]") {
   SECTION("upper-case section and keys") {
-    const Probe p = load("[PROBE]\nCOUNT = 9\nMode = slow\n");
+    const Probe p = load_probe("[PROBE]\nCOUNT = 9\nMode = slow\n");
     CHECK(p.count == 9);
     CHECK(p.mode == "slow");
   }
@@ -337,7 +337,7 @@ TEST_CASE("config: keys and sections load in any case, as MRPT reads them", "[co
     CHECK_THAT(std::string(e->what()), Catch::Contains("did you mean 'count'"));
   }
   SECTION("sections differing only in case are one section") {
-    const Probe p = load("[Probe]\ncount = 4\n[probe]\nlevel = 6\n");
+    const Probe p = load_probe("[Probe]\ncount = 4\n[probe]\nlevel = 6\n");
     CHECK(p.count == 4);
     CHECK(p.level == 6);
   }
@@ -360,7 +360,7 @@ TEST_CASE("config: write() output loads back to the same options", "[config]") {
   std::ostringstream out;
   probe_schema().write(out, p);
   INFO("written:\n" << out.str());
-  const Probe q = load(out.str());
+  const Probe q = load_probe(out.str());
   CHECK(q.enabled == p.enabled);
   CHECK(q.count == p.count);
   CHECK(q.level == p.level);

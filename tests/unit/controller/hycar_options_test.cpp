@@ -22,14 +22,15 @@ HycarOptions load_text(const std::string& text) {
   return options;
 }
 
-HycarOptions load(const std::string& hycar_section) {
+HycarOptions load_hycar(const std::string& hycar_section) {
   return load_text("[hycar]\n" + hycar_section);
 }
 
 }  // namespace
 
 TEST_CASE("hycar options: realtime with its rates", "[controller]") {
-  const HycarOptions o = load("timing = realtime\nvital_rate_hz = 50\nlocalizer_rate_hz = 5\n");
+  const HycarOptions o =
+      load_hycar("timing = realtime\nvital_rate_hz = 50\nlocalizer_rate_hz = 5\n");
   CHECK(o.timing == Timing::Realtime);
   CHECK(o.vital_rate_hz == 50);
   CHECK(o.localizer_rate_hz == 5);
@@ -41,26 +42,26 @@ TEST_CASE("hycar options: realtime with its rates", "[controller]") {
   std::ostringstream dump;
   HycarOptions::schema().write(dump, o);
   CHECK(load_text(dump.str()).vital_rate_hz == 50);
-  CHECK_THROWS_WITH(load("timing = realtime\nvital_rate_hz = 0\n"),
+  CHECK_THROWS_WITH(load_hycar("timing = realtime\nvital_rate_hz = 0\n"),
                     Catch::Contains("vital_rate_hz") && Catch::Contains("out of range"));
 }
 
 TEST_CASE("hycar options: a thread configuration the timing cannot honour is refused",
           "[controller]") {
-  CHECK_THROWS_WITH(load("timing = realtime\nthreaded = false\n"),
+  CHECK_THROWS_WITH(load_hycar("timing = realtime\nthreaded = false\n"),
                     Catch::Contains("[hycar] threaded") && Catch::Contains("own thread"));
   CHECK_THROWS_WITH(
-      load("timing = realtime\nfunctional_period = 5\n"),
+      load_hycar("timing = realtime\nfunctional_period = 5\n"),
       Catch::Contains("[hycar] functional_period") && Catch::Contains("functional_rate_hz"));
-  CHECK_THROWS_WITH(load("timing = realtime\ndeliberative_period = 5\n"),
+  CHECK_THROWS_WITH(load_hycar("timing = realtime\ndeliberative_period = 5\n"),
                     Catch::Contains("[hycar] deliberative_period"));
   CHECK_THROWS_WITH(
-      load("deliberative_rate_hz = 1\n"),
+      load_hycar("deliberative_rate_hz = 1\n"),
       Catch::Contains("[hycar] deliberative_rate_hz") && Catch::Contains("timing = lockstep"));
-  CHECK_THROWS_WITH(load("timing = lockstep\nvital_rate_hz = 30\n"),
+  CHECK_THROWS_WITH(load_hycar("timing = lockstep\nvital_rate_hz = 30\n"),
                     Catch::Contains("[hycar] vital_rate_hz"));
-  CHECK_THROWS_AS(load("timing = realtime\nthreaded = false\n"), hycar::InputError);
+  CHECK_THROWS_AS(load_hycar("timing = realtime\nthreaded = false\n"), hycar::InputError);
   // Lock-step keeps its own keys; realtime takes the lock-step ones at their defaults.
-  CHECK(load("threaded = false\nfunctional_period = 3\n").functional_period == 3);
-  CHECK(load("timing = realtime\nfunctional_period = 1\n").timing == Timing::Realtime);
+  CHECK(load_hycar("threaded = false\nfunctional_period = 3\n").functional_period == 3);
+  CHECK(load_hycar("timing = realtime\nfunctional_period = 1\n").timing == Timing::Realtime);
 }

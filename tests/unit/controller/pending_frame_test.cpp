@@ -10,7 +10,7 @@ using hycar::controller::PendingFrame;
 
 namespace {
 
-SensorFrame frame(std::uint64_t cycle, hycar::Odometry odometry, bool bumped = false) {
+SensorFrame odometry_frame(std::uint64_t cycle, hycar::Odometry odometry, bool bumped = false) {
   SensorFrame f;
   f.cycle = cycle;
   f.time = 0.1 * static_cast<double>(cycle);
@@ -29,7 +29,7 @@ TEST_CASE("pending frame: the newest readings, the composed odometry of every fr
   mrpt::poses::CPose2D expected;
   for (std::uint64_t c = 1; c <= 5; ++c) {
     const hycar::Odometry o{0.01 * static_cast<double>(c), 0.002, 0.05 * static_cast<double>(c)};
-    pending.add(frame(c, o, c == 2));
+    pending.add(odometry_frame(c, o, c == 2));
     expected += mrpt::poses::CPose2D(o.dx, o.dy, o.dtheta);
   }
   REQUIRE_FALSE(pending.empty());
@@ -44,7 +44,7 @@ TEST_CASE("pending frame: the newest readings, the composed odometry of every fr
   CHECK(f.odometry.dy == Approx(expected.y()).margin(1e-15));
   CHECK(f.odometry.dtheta == Approx(expected.phi()).margin(1e-15));
   // Taken once: the next frame starts afresh.
-  pending.add(frame(6, {0.5, 0, 0}));
+  pending.add(odometry_frame(6, {0.5, 0, 0}));
   const SensorFrame g = pending.take();
   CHECK(g.odometry.dx == 0.5);
   CHECK_FALSE(g.bumped);
@@ -53,7 +53,7 @@ TEST_CASE("pending frame: the newest readings, the composed odometry of every fr
 TEST_CASE("pending frame: straight increments add up exactly", "[controller]") {
   PendingFrame pending;
   for (std::uint64_t c = 1; c <= 100; ++c)
-    pending.add(frame(c, {1.0 / 64, 0, 0}));
+    pending.add(odometry_frame(c, {1.0 / 64, 0, 0}));
   const SensorFrame f = pending.take();
   CHECK(f.odometry.dx == 100.0 / 64);
   CHECK(f.odometry.dy == 0);

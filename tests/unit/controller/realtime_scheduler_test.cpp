@@ -73,7 +73,7 @@ class Thrower final : public Module {
 };
 
 // Frame `cycle` drives 1/64 m straight on (exact in binary) and reads its cycle number.
-SensorFrame frame(std::uint64_t cycle) {
+SensorFrame straight_frame(std::uint64_t cycle) {
   SensorFrame f;
   f.cycle = cycle;
   f.time = 0.01 * static_cast<double>(cycle);
@@ -103,7 +103,7 @@ TEST_CASE("realtime scheduler: each module at its rate sees every frame's odomet
   {
     RealtimeScheduler scheduler({{&fast, 1000}, {&slow, 100}, {&slower, 5}});
     for (std::uint64_t c = 1; c <= kFrames; ++c) {
-      scheduler.run_cycle(frame(c));
+      scheduler.run_cycle(straight_frame(c));
       std::this_thread::sleep_for(1ms);
     }
     // The last frame reaches every module at its next step.
@@ -130,7 +130,7 @@ TEST_CASE("realtime scheduler: a module waits for a frame it has not seen",
   RealtimeScheduler scheduler({{&r, 1000}});
   std::this_thread::sleep_for(20ms);
   CHECK(r.steps() == 0);
-  scheduler.run_cycle(frame(1));
+  scheduler.run_cycle(straight_frame(1));
   CHECK(eventually([&] { return r.steps() == 1; }));
   std::this_thread::sleep_for(20ms);
   CHECK(r.steps() == 1);
@@ -144,14 +144,14 @@ TEST_CASE("realtime scheduler: a module's failure is rethrown to the host, and s
   std::uint64_t c = 0;
   const auto fails = [&] {
     try {
-      scheduler.run_cycle(frame(++c));
+      scheduler.run_cycle(straight_frame(++c));
       return false;
     } catch (const std::runtime_error& e) {
       return std::string(e.what()) == "thrower failed";
     }
   };
   CHECK(eventually(fails));
-  CHECK_THROWS_WITH(scheduler.run_cycle(frame(++c)), "thrower failed");
+  CHECK_THROWS_WITH(scheduler.run_cycle(straight_frame(++c)), "thrower failed");
 }
 
 TEST_CASE("realtime scheduler: destroyed while its modules step or wait, it stops and joins",
@@ -159,9 +159,9 @@ TEST_CASE("realtime scheduler: destroyed while its modules step or wait, it stop
   Recorder busy(50ms), idle;
   {
     RealtimeScheduler scheduler({{&busy, 100}, {&idle, 0.1}});
-    scheduler.run_cycle(frame(1));
+    scheduler.run_cycle(straight_frame(1));
     CHECK(eventually([&] { return idle.steps() == 1 && busy.entered() == 1; }));
-    scheduler.run_cycle(frame(2));  // idle is not due for ten seconds
+    scheduler.run_cycle(straight_frame(2));  // idle is not due for ten seconds
   }
   // The step under way finished before the join.
   CHECK(busy.steps() == busy.entered());

@@ -28,7 +28,7 @@ std::string allocate_and_sum(std::size_t bytes) {
   return std::to_string(std::accumulate(block.begin(), block.end(), std::size_t{0}));
 }
 
-std::string error_of(const std::function<std::string()>& read) {
+std::string bounded_read_error(const std::function<std::string()>& read) {
   try {
     read_within_memory_cap("input.bin", kCap, read);
   } catch (const hycar::InputError& e) {
@@ -56,12 +56,12 @@ TEST_CASE("bounded read: past the cap the input is refused in one line naming th
           "[core][bounded]") {
   rlimit before{};
   REQUIRE(::getrlimit(RLIMIT_AS, &before) == 0);
-  const std::string e = error_of([] { return allocate_and_sum(std::size_t{96} << 20); });
+  const std::string e = bounded_read_error([] { return allocate_and_sum(std::size_t{96} << 20); });
   CHECK(e ==
         "input.bin: reading it needs more than the memory cap of 64 MiB set by [test] "
         "max_memory_mib");
   // A reader that catches the failed allocation and blames the file is still over the cap.
-  const std::string swallowed = error_of([]() -> std::string {
+  const std::string swallowed = bounded_read_error([]() -> std::string {
     try {
       return allocate_and_sum(std::size_t{1} << 40);
     } catch (const std::bad_alloc&) {
@@ -91,7 +91,7 @@ TEST_CASE("bounded read: the reader's errors and crashes come back as errors", "
       read_within_memory_cap("input.bin", kCap,
                              []() -> std::string { throw std::logic_error("internal"); }),
       "internal");
-  const std::string crashed = error_of([]() -> std::string {
+  const std::string crashed = bounded_read_error([]() -> std::string {
     std::raise(SIGSEGV);
     return "unreachable";
   });
@@ -102,7 +102,7 @@ TEST_CASE("bounded read: the reader's errors and crashes come back as errors", "
 TEST_CASE("bounded read: an error whose text is not UTF-8 comes back, and the child never returns",
           "[core][bounded]") {
   const pid_t caller = ::getpid();
-  const std::string e = error_of([]() -> std::string {
+  const std::string e = bounded_read_error([]() -> std::string {
     throw hycar::InputError({.file = "input.bin"}, std::string("bad byte \xF0 in the header"));
   });
   // Before, the child's report of it threw, and the child went on running the tests.

@@ -14,13 +14,13 @@ using experiment::Expectation;
 
 namespace {
 
-Expectation load(const std::string& text) {
+Expectation load_expectation(const std::string& text) {
   const auto e = Expectation::load(config::ConfigFile::from_text(text, "x.ini"));
   REQUIRE(e);
   return *e;
 }
 
-std::string error_of(const std::string& text) {
+std::string expectation_error(const std::string& text) {
   try {
     Expectation::load(config::ConfigFile::from_text(text, "x.ini"));
   } catch (const InputError& e) {
@@ -32,7 +32,7 @@ std::string error_of(const std::string& text) {
 }  // namespace
 
 TEST_CASE("[expect] bounds: each must hold and each metric be there", "[experiment][expect]") {
-  const auto e = load(
+  const auto e = load_expectation(
       "[expect]\nmetrics = nav_success >= 1, fault_k_recover_cycles <= 200\n"
       "min_success_share = 0.9\n");
   CHECK(e.bounds.size() == 2);
@@ -47,11 +47,15 @@ TEST_CASE("[expect] bounds: each must hold and each metric be there", "[experime
 }
 
 TEST_CASE("[expect] refuses what is not a bound", "[experiment][expect]") {
-  CHECK_THAT(error_of("[expect]\nmetrics = nav_success = 1\n"), Contains("[expect] metrics"));
-  CHECK_THAT(error_of("[expect]\nmetrics = nav_success >= one\n"), Contains("[expect] metrics"));
-  CHECK_THAT(error_of("[expect]\nmetrics = nav_success >= 1 2\n"), Contains("[expect] metrics"));
-  CHECK_THAT(error_of("[expect]\nmin_success_share = 0.5\n"), Contains("at least one bound"));
-  CHECK_THAT(error_of("[expect]\nmetrics = a >= 1\nmin_success_share = 2\n"),
+  CHECK_THAT(expectation_error("[expect]\nmetrics = nav_success = 1\n"),
+             Contains("[expect] metrics"));
+  CHECK_THAT(expectation_error("[expect]\nmetrics = nav_success >= one\n"),
+             Contains("[expect] metrics"));
+  CHECK_THAT(expectation_error("[expect]\nmetrics = nav_success >= 1 2\n"),
+             Contains("[expect] metrics"));
+  CHECK_THAT(expectation_error("[expect]\nmin_success_share = 0.5\n"),
+             Contains("at least one bound"));
+  CHECK_THAT(expectation_error("[expect]\nmetrics = a >= 1\nmin_success_share = 2\n"),
              Contains("[expect] min_success_share"));
 }
 
@@ -66,7 +70,8 @@ TEST_CASE("a batch passes when enough runs met the outcome, rounding the share u
   for (int i = 0; i < 9; ++i)
     write_run(i, 1);
   write_run(9, 0);
-  const auto e = load("[expect]\nmetrics = nav_success >= 1\nmin_success_share = 0.9\n");
+  const auto e =
+      load_expectation("[expect]\nmetrics = nav_success >= 1\nmin_success_share = 0.9\n");
   const auto v = experiment::judge_batch(e, dir.path(), 10);
   CHECK(v.met == 9);
   CHECK(v.needed == 9);

@@ -35,16 +35,16 @@ std::string list(std::initializer_list<std::string> entries) {
   return out;
 }
 
-std::vector<FloorplanEntry> load(const test::TempDir& dir, const std::string& text) {
+std::vector<FloorplanEntry> load_manifest(const test::TempDir& dir, const std::string& text) {
   const auto path = dir.file("manifest.json");
   std::ofstream(path) << text;
   return load_floorplan_manifest(path);
 }
 
-std::string error_of(const std::string& text) {
+std::string manifest_error(const std::string& text) {
   test::TempDir dir;
   try {
-    load(dir, text);
+    load_manifest(dir, text);
   } catch (const InputError& e) {
     const std::string what = e.what();
     // One line, naming the manifest.
@@ -60,13 +60,13 @@ std::string error_of(const std::string& text) {
 TEST_CASE("[floorplans] a manifest entry is read with the reference scorer's defaults",
           "[experiment][floorplans]") {
   test::TempDir dir;
-  const auto entries =
-      load(dir, list({entry("a.dxf"),
-                      entry("b.dxf",
-                            R"("extent_tol": 0.1, "min_regions": 4, "connected_fraction_min": 0.9,
+  const auto entries = load_manifest(
+      dir, list({entry("a.dxf"),
+                 entry("b.dxf",
+                       R"("extent_tol": 0.1, "min_regions": 4, "connected_fraction_min": 0.9,
                                "paths": [[{"xy_m": [1, 2], "label": "A"}, {"xy_m": [3.5, -4]}]],
                                "note": "not read")",
-                            "unreasonable")}));
+                       "unreasonable")}));
   REQUIRE(entries.size() == 2);
   const auto& a = entries[0].check;
   CHECK(entries[0].file == "a.dxf");
@@ -96,7 +96,8 @@ TEST_CASE("[floorplans] a manifest entry is read with the reference scorer's def
 
 TEST_CASE("[floorplans] a null connected_fraction_min is no check", "[experiment][floorplans]") {
   test::TempDir dir;
-  const auto entries = load(dir, list({entry("a.dxf", R"("connected_fraction_min": null)")}));
+  const auto entries =
+      load_manifest(dir, list({entry("a.dxf", R"("connected_fraction_min": null)")}));
   REQUIRE(entries.size() == 1);
   CHECK_FALSE(entries[0].check.connected_fraction_min);
 }
@@ -104,39 +105,41 @@ TEST_CASE("[floorplans] a null connected_fraction_min is no check", "[experiment
 TEST_CASE("[floorplans] a missing or mistyped key names the entry and the key",
           "[experiment][floorplans]") {
   const std::string ok = entry("a.dxf");
-  CHECK_THAT(
-      error_of(list({ok, R"({"file": "b.dxf", "verdict": "yes", "check": {"extent_m": [1, 2]}})"})),
-      Contains("entry 2 (b.dxf), check.free_area_m2: missing"));
-  CHECK_THAT(error_of(list({ok, R"({"file": "b.dxf", "verdict": "yes",
+  CHECK_THAT(manifest_error(list(
+                 {ok, R"({"file": "b.dxf", "verdict": "yes", "check": {"extent_m": [1, 2]}})"})),
+             Contains("entry 2 (b.dxf), check.free_area_m2: missing"));
+  CHECK_THAT(manifest_error(list({ok, R"({"file": "b.dxf", "verdict": "yes",
                        "check": {"extent_m": "wide", "free_area_m2": [1, 2]}})"})),
              Contains("entry 2 (b.dxf), check.extent_m: expected [x, y]"));
-  CHECK_THAT(error_of(list({entry("a.dxf", R"("min_regions": 2.5)")})),
+  CHECK_THAT(manifest_error(list({entry("a.dxf", R"("min_regions": 2.5)")})),
              Contains("entry 1 (a.dxf), check.min_regions"));
-  CHECK_THAT(error_of(list({entry("a.dxf", R"("connected_fraction_min": "most")")})),
+  CHECK_THAT(manifest_error(list({entry("a.dxf", R"("connected_fraction_min": "most")")})),
              Contains("check.connected_fraction_min: expected a number"));
-  CHECK_THAT(error_of(list({entry("a.dxf", R"("connected_fraction_min": 1.5)")})),
+  CHECK_THAT(manifest_error(list({entry("a.dxf", R"("connected_fraction_min": 1.5)")})),
              Contains("check.connected_fraction_min"));
-  CHECK_THAT(error_of(list({entry("a.dxf", R"("extent_tol": null)")})),
+  CHECK_THAT(manifest_error(list({entry("a.dxf", R"("extent_tol": null)")})),
              Contains("check.extent_tol: expected a number"));
-  CHECK_THAT(error_of(list({entry("a.dxf", R"("paths": [[{"xy_m": [1, 2]}, {"xy": [3, 4]}]])")})),
-             Contains("check.paths[0][1].xy_m: missing"));
-  CHECK_THAT(error_of(list({entry("a.dxf", R"("paths": [[{"xy_m": [1, 2]}]])")})),
-             Contains("check.paths[0]: expected a pair"));
-  CHECK_THAT(error_of(R"([{"verdict": "yes", "check": {}}])"), Contains("entry 1, file: missing"));
   CHECK_THAT(
-      error_of(list({entry("a.dxf", "", "maybe")})),
+      manifest_error(list({entry("a.dxf", R"("paths": [[{"xy_m": [1, 2]}, {"xy": [3, 4]}]])")})),
+      Contains("check.paths[0][1].xy_m: missing"));
+  CHECK_THAT(manifest_error(list({entry("a.dxf", R"("paths": [[{"xy_m": [1, 2]}]])")})),
+             Contains("check.paths[0]: expected a pair"));
+  CHECK_THAT(manifest_error(R"([{"verdict": "yes", "check": {}}])"),
+             Contains("entry 1, file: missing"));
+  CHECK_THAT(
+      manifest_error(list({entry("a.dxf", "", "maybe")})),
       Contains("entry 1 (a.dxf), verdict: expected yes, yes-with-difficulty or unreasonable"));
-  CHECK_THAT(error_of(R"([{"file": "a.dxf", "verdict": "yes"}])"),
+  CHECK_THAT(manifest_error(R"([{"file": "a.dxf", "verdict": "yes"}])"),
              Contains("entry 1 (a.dxf), check: missing"));
-  CHECK_THAT(error_of(list({entry("a.dxf"), entry("a.dxf")})),
+  CHECK_THAT(manifest_error(list({entry("a.dxf"), entry("a.dxf")})),
              Contains("entry 2 (a.dxf), file: the same plan as entry 1"));
-  CHECK_THAT(error_of(R"(["a.dxf"])"), Contains("entry 1: expected an object"));
+  CHECK_THAT(manifest_error(R"(["a.dxf"])"), Contains("entry 1: expected an object"));
 }
 
 TEST_CASE("[floorplans] a manifest that is no JSON list is refused", "[experiment][floorplans]") {
-  CHECK_THAT(error_of("[{\"file\": "), Contains("is not JSON"));
-  CHECK_THAT(error_of(R"({"plans": []})"), Contains("expected a JSON list of plan entries"));
-  CHECK_THAT(error_of("[]"), Contains("lists no plans"));
+  CHECK_THAT(manifest_error("[{\"file\": "), Contains("is not JSON"));
+  CHECK_THAT(manifest_error(R"({"plans": []})"), Contains("expected a JSON list of plan entries"));
+  CHECK_THAT(manifest_error("[]"), Contains("lists no plans"));
   test::TempDir dir;
   try {
     load_floorplan_manifest(dir.file("none.json"));

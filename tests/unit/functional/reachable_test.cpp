@@ -18,7 +18,7 @@ namespace {
 
 // Two rooms of 2 x 1.5 m joined by a 0.8 m doorway (test::write_two_rooms), for a robot of
 // `robot_radius`.
-std::shared_ptr<const deliberative::PlanningMap> two_rooms(double robot_radius) {
+std::shared_ptr<const deliberative::PlanningMap> two_rooms_planning_map(double robot_radius) {
   test::TempDir dir;
   test::write_two_rooms(dir.file("rooms.dxf"), {});
   const auto config = config::ConfigFile::from_text(
@@ -37,7 +37,7 @@ functional::MissionOptions mission_to(const std::string& goal) {
 }  // namespace
 
 TEST_CASE("a robot that fits the doorway reaches the other room", "[functional][reachable]") {
-  const auto map = two_rooms(0.2);
+  const auto map = two_rooms_planning_map(0.2);
   const auto reached = deliberative::reachable_cells(*map, {1.0, 0.8});
   CHECK(reached[static_cast<std::size_t>(map->cell_at({3.2, 0.8}))] == 1);
   CHECK_NOTHROW(functional::check_reachable(*map, {1.0, 0.8}, {{3.2, 0.8}}, mission_to("3.2 0.8"),
@@ -48,7 +48,7 @@ TEST_CASE("a goal behind a doorway narrower than the robot is refused in one lin
           "[functional][reachable]") {
   // 0.45 m of radius: 0.9 m across, wider than the 0.8 m doorway, and still room to stand in
   // both rooms (1.5 m deep).
-  const auto map = two_rooms(0.45);
+  const auto map = two_rooms_planning_map(0.45);
   const auto reached = deliberative::reachable_cells(*map, {1.0, 0.8});
   CHECK(reached[static_cast<std::size_t>(map->cell_at({1.1, 0.8}))] == 1);
   CHECK(reached[static_cast<std::size_t>(map->cell_at({3.2, 0.8}))] == 0);

@@ -16,8 +16,8 @@ using hycar::localizer::SonarModelOptions;
 
 namespace {
 
-constexpr double kMin = 0.01;
-constexpr double kMax = 1.0;
+constexpr double kMinRange = 0.01;
+constexpr double kMaxRange = 1.0;
 
 // `count` particles around one pose: each sees the pose's ranges give or take a few millimetres,
 // as a tight cloud does. Max-range ranges stay at max range.
@@ -29,7 +29,7 @@ std::vector<std::vector<double>> cluster(const std::vector<double>& ranges, int 
   for (int k = 0; k < count; ++k) {
     std::vector<double> row;
     for (double r : ranges)
-      row.push_back(r >= kMax ? kMax : r + jitter(rng));
+      row.push_back(r >= kMaxRange ? kMaxRange : r + jitter(rng));
     out.push_back(row);
   }
   return out;
@@ -38,11 +38,11 @@ std::vector<std::vector<double>> cluster(const std::vector<double>& ranges, int 
 }  // namespace
 
 TEST_CASE("distance filter: an unmapped box is filtered, the rest kept", "[localizer]") {
-  const SonarModel model(SonarModelOptions{}, kMin, kMax);
+  const SonarModel model(SonarModelOptions{}, kMinRange, kMaxRange);
   // Sensor 0 looks at a wall at 0.5 m with an unmapped box in front at 0.15 m; sensors 1 and 2
   // see what the map says; sensor 3 sees nothing within range.
-  const std::vector<double> truth{0.5, 0.3, 0.8, kMax};
-  const std::vector<double> readings{0.15, 0.302, 0.795, kMax};
+  const std::vector<double> truth{0.5, 0.3, 0.8, kMaxRange};
+  const std::vector<double> readings{0.15, 0.302, 0.795, kMaxRange};
   const auto expected = cluster(truth, 100, 1);
   const std::vector<double> weights(100, 1.0);
 
@@ -61,16 +61,16 @@ TEST_CASE("distance filter: an unmapped box is filtered, the rest kept", "[local
 
 TEST_CASE("distance filter: a max reading is kept even where the map expects an obstacle",
           "[localizer]") {
-  const SonarModel model(SonarModelOptions{}, kMin, kMax);
+  const SonarModel model(SonarModelOptions{}, kMinRange, kMaxRange);
   const auto expected = cluster({0.2}, 20, 2);
   const FilterDecision d =
-      distance_filter({kMax - 0.001}, expected, std::vector<double>(20, 1.0), model, 0.99);
+      distance_filter({kMaxRange - 0.001}, expected, std::vector<double>(20, 1.0), model, 0.99);
   CHECK(d.keep[0]);
   CHECK(d.p_short[0] == 0.0);
 }
 
 TEST_CASE("distance filter: the decision follows the cluster holding the weight", "[localizer]") {
-  const SonarModel model(SonarModelOptions{}, kMin, kMax);
+  const SonarModel model(SonarModelOptions{}, kMinRange, kMaxRange);
   // Cluster A expects 0.5 m on the sensor, cluster B 0.15 m; the reading is 0.15 m.
   auto expected = cluster({0.5}, 50, 3);
   const auto b = cluster({0.15}, 50, 4);
@@ -99,7 +99,7 @@ TEST_CASE("distance filter: the decision follows the cluster holding the weight"
 }
 
 TEST_CASE("distance filter: gamma closer to 1 filters less", "[localizer]") {
-  const SonarModel model(SonarModelOptions{}, kMin, kMax);
+  const SonarModel model(SonarModelOptions{}, kMinRange, kMaxRange);
   // One sensor expecting 0.5 m, readings from far too short to on target.
   std::vector<double> readings;
   for (double r = 0.30; r <= 0.50; r += 0.005)
@@ -126,7 +126,7 @@ TEST_CASE("distance filter: gamma closer to 1 filters less", "[localizer]") {
 }
 
 TEST_CASE("distance filter: inconsistent inputs are rejected", "[localizer]") {
-  const SonarModel model(SonarModelOptions{}, kMin, kMax);
+  const SonarModel model(SonarModelOptions{}, kMinRange, kMaxRange);
   const std::vector<std::vector<double>> expected{{0.5, 0.5}, {0.5, 0.5}};
   CHECK_THROWS_AS(distance_filter({0.4}, expected, {1, 1}, model, 0.99), std::invalid_argument);
   CHECK_THROWS_AS(distance_filter({0.4, 0.4}, expected, {1}, model, 0.99), std::invalid_argument);
@@ -140,7 +140,7 @@ TEST_CASE("distance filter: inconsistent inputs are rejected", "[localizer]") {
 
 TEST_CASE("distance filter: each reading is judged by its own sensor's model", "[localizer]") {
   // A sonar and a short-range infrared sensor side by side, as on a robot with both rings.
-  const SonarModel sonar(SonarModelOptions{}, kMin, kMax);
+  const SonarModel sonar(SonarModelOptions{}, kMinRange, kMaxRange);
   SonarModelOptions ir_options;
   ir_options.sigma_hit = 0.002;
   ir_options.sigma_hit_relative = 0.01;

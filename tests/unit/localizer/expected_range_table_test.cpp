@@ -29,14 +29,13 @@ using mrpt::math::TSegment2D;
 namespace {
 
 constexpr double kRes = 0.01;
-constexpr double kPi = std::numbers::pi;
-constexpr double kAperture = kPi / 6;
+constexpr double kAperture = std::numbers::pi / 6;
 constexpr double kRange = 1.5;
 constexpr int kHeadings = 72;
 constexpr std::size_t kNoCap = std::numeric_limits<std::size_t>::max();
 
 // Walls on cell boundaries, so that the grid is the exact map and any error is the table's.
-PolygonMap room(bool pillar) {
+PolygonMap aligned_room(bool pillar) {
   PolygonWithHoles p;
   p.outer = TPolygon2D(std::vector<TPoint2D>{{0, 0}, {2, 0}, {2, 1}, {0, 1}});
   if (pillar) {
@@ -60,8 +59,8 @@ double cross(double ax, double ay, double bx, double by) {
 // Nearest point of the map's edges inside the cone from o, by exact geometry: each edge is
 // clipped to the cone's two half-planes (or intersected with the beam) and its nearest point
 // taken.
-double reference(const PolygonMap& map, TPoint2D o, double heading, double aperture,
-                 double max_range) {
+double reference_range(const PolygonMap& map, TPoint2D o, double heading, double aperture,
+                       double max_range) {
   double best = max_range;
   const double hx = std::cos(heading);
   const double hy = std::sin(heading);
@@ -124,41 +123,42 @@ TPoint2D random_free_centre(const GridMap& g, std::mt19937& rng) {
 }
 
 double heading_of(int k) {
-  return k * 2 * kPi / kHeadings;
+  return k * 2 * std::numbers::pi / kHeadings;
 }
 
 }  // namespace
 
 TEST_CASE("A beam from the room centre facing east reads the distance to the east wall",
           "[localizer]") {
-  const GridMap g = grid_of(room(false));
+  const GridMap g = grid_of(aligned_room(false));
   const auto table = ExpectedRangeTable::build(g, 0.0, 3.0, kHeadings, kNoCap);
   CHECK(table->stride() == 1);
   CHECK(table->expected(1.0, 0.5, 0.0) == Approx(1.0).margin(kRes + quantum(3.0)));
   // Facing west from the same cell, and a heading just off a stored one rounds to it.
-  CHECK(table->expected(1.0, 0.5, kPi + 0.01) == Approx(1.0).margin(kRes + quantum(3.0)));
+  CHECK(table->expected(1.0, 0.5, std::numbers::pi + 0.01) ==
+        Approx(1.0).margin(kRes + quantum(3.0)));
   // The north wall, 0.5 m away.
-  CHECK(table->expected(1.0, 0.5, kPi / 2) == Approx(0.5).margin(kRes + quantum(3.0)));
+  CHECK(table->expected(1.0, 0.5, std::numbers::pi / 2) == Approx(0.5).margin(kRes + quantum(3.0)));
   // A wall beyond the range reads the range.
   const auto short_beam = ExpectedRangeTable::build(g, 0.0, 0.5, kHeadings, kNoCap);
   CHECK(short_beam->expected(1.0, 0.5, 0.0) == Approx(0.5).margin(quantum(0.5)));
 }
 
 TEST_CASE("A cone sees a small pillar off its axis that the beam misses", "[localizer]") {
-  const PolygonMap map = room(true);
+  const PolygonMap map = aligned_room(true);
   const GridMap g = grid_of(map);
   const auto cone = ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap);
   const auto beam = ExpectedRangeTable::build(g, 0.0, kRange, kHeadings, kNoCap);
   const TPoint2D o = g.cell_center(g.cell_x(0.7), g.cell_y(0.55));
   // The pillar's nearest corner is about 9 degrees off the axis.
-  const double pillar = reference(map, o, 0.0, kAperture, kRange);
+  const double pillar = reference_range(map, o, 0.0, kAperture, kRange);
   REQUIRE(pillar < 0.35);
   CHECK(cone->expected(o.x, o.y, 0.0) == Approx(pillar).margin(2 * kRes + quantum(kRange)));
   CHECK(beam->expected(o.x, o.y, 0.0) == Approx(2.0 - o.x).margin(kRes + quantum(kRange)));
 }
 
 TEST_CASE("Expected ranges match exact cone geometry at random poses", "[localizer]") {
-  const PolygonMap map = room(true);
+  const PolygonMap map = aligned_room(true);
   const GridMap g = grid_of(map);
   const auto table = ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap);
   const auto beam = ExpectedRangeTable::build(g, 0.0, kRange, kHeadings, kNoCap);
@@ -170,16 +170,16 @@ TEST_CASE("Expected ranges match exact cone geometry at random poses", "[localiz
     const TPoint2D p = random_free_centre(g, rng);
     const double h = heading_of(heading(rng));
     worst_cone = std::max(worst_cone, std::abs(table->expected(p.x, p.y, h) -
-                                               reference(map, p, h, kAperture, kRange)));
-    worst_beam = std::max(worst_beam,
-                          std::abs(beam->expected(p.x, p.y, h) - reference(map, p, h, 0, kRange)));
+                                               reference_range(map, p, h, kAperture, kRange)));
+    worst_beam = std::max(
+        worst_beam, std::abs(beam->expected(p.x, p.y, h) - reference_range(map, p, h, 0, kRange)));
   }
   CHECK(worst_cone <= 2 * kRes + quantum(kRange));
   CHECK(worst_beam <= 2 * kRes + quantum(kRange));
 }
 
 TEST_CASE("Occupied cells and points outside the grid read zero", "[localizer]") {
-  const GridMap g = grid_of(room(true));
+  const GridMap g = grid_of(aligned_room(true));
   const auto table = ExpectedRangeTable::build(g, kAperture, 0.3, 8, kNoCap);
   CHECK(table->expected(1.01, 0.61, 0.0) == 0.0);  // inside the pillar
   CHECK(table->expected(-0.02, 0.5, 0.0) == 0.0);  // the margin around the room
@@ -190,7 +190,7 @@ TEST_CASE("Occupied cells and points outside the grid read zero", "[localizer]")
 }
 
 TEST_CASE("A memory cap below the full table coarsens the stride and stays close", "[localizer]") {
-  const PolygonMap map = room(false);
+  const PolygonMap map = aligned_room(false);
   const GridMap g = grid_of(map);
   const auto full = ExpectedRangeTable::build(g, 0.0, kRange, kHeadings, kNoCap);
   REQUIRE(full->stride() == 1);
@@ -205,13 +205,13 @@ TEST_CASE("A memory cap below the full table coarsens the stride and stays close
     for (const int k : {0, kHeadings / 4, kHeadings / 2, 3 * kHeadings / 4}) {
       const double h = heading_of(k);
       CHECK(coarse->expected(p.x, p.y, h) ==
-            Approx(reference(map, p, h, 0, kRange)).margin(tolerance));
+            Approx(reference_range(map, p, h, 0, kRange)).margin(tolerance));
     }
   }
 }
 
 TEST_CASE("A memory cap too small for any stride throws InputError", "[localizer]") {
-  const GridMap g = grid_of(room(false));
+  const GridMap g = grid_of(aligned_room(false));
   CHECK_THROWS_AS(ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, 1), InputError);
   CHECK_THROWS_WITH(ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, 1),
                     Catch::Contains("memory cap"));
@@ -219,9 +219,9 @@ TEST_CASE("A memory cap too small for any stride throws InputError", "[localizer
 }
 
 TEST_CASE("expected-range table: shared tables are reused for equal inputs only", "[localizer]") {
-  const GridMap plain = grid_of(room(false));
-  const GridMap again = grid_of(room(false));
-  const GridMap pillar = grid_of(room(true));
+  const GridMap plain = grid_of(aligned_room(false));
+  const GridMap again = grid_of(aligned_room(false));
+  const GridMap pillar = grid_of(aligned_room(true));
   const auto a = ExpectedRangeTable::shared(plain, kAperture, kRange, kHeadings, kNoCap);
   // Another grid object with the same cells: the same table, not a second build.
   CHECK(ExpectedRangeTable::shared(again, kAperture, kRange, kHeadings, kNoCap) == a);
@@ -240,7 +240,7 @@ TEST_CASE("expected-range table: shared tables are reused for equal inputs only"
 TEST_CASE("expected-range table: threads asking at once for a new table get one build",
           "[localizer]") {
   // Parameters no other test asks for, so that the table is new here.
-  const GridMap g = grid_of(room(true));
+  const GridMap g = grid_of(aligned_room(true));
   std::shared_ptr<const ExpectedRangeTable> first, second;
   std::thread a([&] { first = ExpectedRangeTable::shared(g, kAperture, 1.25, kHeadings, kNoCap); });
   std::thread b(
@@ -253,7 +253,7 @@ TEST_CASE("expected-range table: threads asking at once for a new table get one 
 
 TEST_CASE("expected-range table: a shared build that fails fails every caller, and is retried",
           "[localizer]") {
-  const GridMap g = grid_of(room(false));
+  const GridMap g = grid_of(aligned_room(false));
   // A cap no stride fits.
   CHECK_THROWS_AS(ExpectedRangeTable::shared(g, kAperture, kRange, kHeadings, 64), InputError);
   CHECK_THROWS_AS(ExpectedRangeTable::shared(g, kAperture, kRange, kHeadings, 64), InputError);
@@ -261,7 +261,7 @@ TEST_CASE("expected-range table: a shared build that fails fails every caller, a
 
 TEST_CASE("expected-range table: tiles filled on demand answer as the whole table does",
           "[localizer]") {
-  const GridMap g = grid_of(room(true));
+  const GridMap g = grid_of(aligned_room(true));
   const auto whole = ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap);
   REQUIRE(whole->complete());
   const auto lazy = ExpectedRangeTable::on_demand(g, kAperture, kRange, kHeadings, kNoCap);
@@ -279,7 +279,7 @@ TEST_CASE("expected-range table: tiles filled on demand answer as the whole tabl
   // Two threads asking all over at once fill it to the same answers.
   const auto ask = [&](unsigned seed, int& differences) {
     std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> x(0, 2), y(0, 1), h(-kPi, kPi);
+    std::uniform_real_distribution<double> x(0, 2), y(0, 1), h(-std::numbers::pi, std::numbers::pi);
     for (int i = 0; i < 20000; ++i) {
       const double px = x(rng), py = y(rng), ph = h(rng);
       differences += lazy->expected(px, py, ph) != whole->expected(px, py, ph) ? 1 : 0;
@@ -296,7 +296,7 @@ TEST_CASE("expected-range table: tiles filled on demand answer as the whole tabl
 
 TEST_CASE("expected-range table: prepare fills the tiles round the points it is given",
           "[localizer]") {
-  const GridMap g = grid_of(room(false));
+  const GridMap g = grid_of(aligned_room(false));
   const auto lazy = ExpectedRangeTable::on_demand(g, kAperture, kRange, kHeadings, kNoCap);
   const std::size_t empty = lazy->bytes();
   lazy->prepare({{0.5, 0.5}}, 0.1);

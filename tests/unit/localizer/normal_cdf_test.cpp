@@ -10,7 +10,7 @@ using hycar::localizer::NormalCdf;
 
 namespace {
 
-double exact(double z) {
+double exact_cdf(double z) {
   return 0.5 * std::erfc(-z / std::numbers::sqrt2);
 }
 
@@ -21,7 +21,7 @@ TEST_CASE("normal CDF table: within 5e-7 of erfc over and beyond its range", "[l
   double worst = 0;
   // An odd step, so that points fall between the knots as well as near them.
   for (double z = -9.0; z <= 9.0; z += 0.000731)
-    worst = std::max(worst, std::abs(cdf(z) - exact(z)));
+    worst = std::max(worst, std::abs(cdf(z) - exact_cdf(z)));
   CHECK(worst < 5e-7);
   // Interpolation, not a step function: the error is far below the 0.0039 knot spacing's.
   CHECK(worst > 0);

@@ -19,8 +19,6 @@ using mrpt::math::TPose2D;
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // `count` particles around `centre`, a tight cloud as a converged filter leaves it.
 void add_cluster(std::vector<WeightedPose>& cloud, const TPose2D& centre, int count, double weight,
                  unsigned seed, double sigma_xy = 0.01, double sigma_theta = 0.03) {
@@ -77,22 +75,22 @@ TEST_CASE("pose estimate: a bimodal cloud gives the heavier mode, not a point be
 TEST_CASE("pose estimate: the heading mean wraps across +-pi", "[localizer]") {
   const EstimateOptions opts;
   SECTION("symmetric about pi") {
-    const std::vector<WeightedPose> cloud{{{1.0, 1.0, kPi - 0.1}, 1.0},
-                                          {{1.0, 1.0, -kPi + 0.1}, 1.0}};
+    const std::vector<WeightedPose> cloud{{{1.0, 1.0, std::numbers::pi - 0.1}, 1.0},
+                                          {{1.0, 1.0, -std::numbers::pi + 0.1}, 1.0}};
     const PoseEstimate e = estimate_pose(cloud, opts);
     // An arithmetic mean would say 0, pointing the opposite way.
-    CHECK(heading_gap(e.pose.phi, kPi) < 1e-9);
+    CHECK(heading_gap(e.pose.phi, std::numbers::pi) < 1e-9);
     CHECK(e.dispersion_theta == Approx(0.1).epsilon(1e-9));
     CHECK(e.certainty == Approx(1.0));
   }
   SECTION("weighted 3:1 across the cut") {
-    const std::vector<WeightedPose> cloud{{{1.0, 1.0, kPi - 0.1}, 3.0},
-                                          {{1.0, 1.0, -kPi + 0.1}, 1.0}};
+    const std::vector<WeightedPose> cloud{{{1.0, 1.0, std::numbers::pi - 0.1}, 3.0},
+                                          {{1.0, 1.0, -std::numbers::pi + 0.1}, 1.0}};
     const PoseEstimate e = estimate_pose(cloud, opts);
     // Angle of 3 u(pi - 0.1) + u(-pi + 0.1).
     const double expected = std::atan2(2 * std::sin(0.1), -4 * std::cos(0.1));
     CHECK(heading_gap(e.pose.phi, expected) < 1e-9);
-    CHECK(heading_gap(e.pose.phi, kPi) < 0.1);
+    CHECK(heading_gap(e.pose.phi, std::numbers::pi) < 0.1);
   }
 }
 
@@ -108,7 +106,7 @@ TEST_CASE("pose estimate: certainty, grouped, dispersion and covariance by hand"
       {{1.05, 1.08, 0.3}, 0.5},   // 3 cm, but heading beyond certainty_heading: grouped only
       {{1.05, 1.02, -0.3}, 0.5},  // likewise
       {{2.05, 1.05, 0.0}, 1.0},   // 1 m away
-      {{1.05, 2.05, kPi}, 1.0},   // 1 m away, opposite heading
+      {{1.05, 2.05, std::numbers::pi}, 1.0},  // 1 m away, opposite heading
   };
   const EstimateOptions opts{.cluster_radius = 0.10,
                              .certainty_radius = 0.05,
@@ -124,7 +122,7 @@ TEST_CASE("pose estimate: certainty, grouped, dispersion and covariance by hand"
   CHECK(e.grouped == Approx(5.0 / 9.0));
   const double d2 = 2 * 0.04 * 0.04 + 2 * 0.06 * 0.06 + 2 * 0.5 * 0.03 * 0.03 + 2 * 1.0;
   CHECK(e.dispersion_xy == Approx(std::sqrt(d2 / total)).epsilon(1e-9));
-  const double t2 = 2 * 0.4 * 0.4 + 2 * 0.5 * 0.3 * 0.3 + kPi * kPi;
+  const double t2 = 2 * 0.4 * 0.4 + 2 * 0.5 * 0.3 * 0.3 + std::numbers::pi * std::numbers::pi;
   CHECK(e.dispersion_theta == Approx(std::sqrt(t2 / total)).epsilon(1e-9));
   // Covariance of the 7-weight cluster only.
   CHECK(e.cov(0, 0) == Approx(2 * 0.04 * 0.04 / 7).epsilon(1e-9));

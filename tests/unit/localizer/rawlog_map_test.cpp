@@ -21,14 +21,14 @@ using hycar::test::TempDir;
 
 namespace {
 
-MapsConfig config(double resolution, double robot_radius) {
+MapsConfig maps_config(double resolution, double robot_radius) {
   MapsConfig c;
   c.grid.resolution = resolution;
   c.grid.robot_radius = robot_radius;
   return c;
 }
 
-std::string error_of(const std::filesystem::path& file) {
+std::string rawlog_map_error(const std::filesystem::path& file) {
   try {
     load_rawlog_map(file, MapsConfig{}, RawlogOptions{});
   } catch (const InputError& e) {
@@ -44,7 +44,7 @@ TEST_CASE("load_rawlog_map reads an MRPT grid at its own geometry", "[localizer]
   const auto world = hycar::test::synthetic_room();
   hycar::test::write_gridmap(dir.file("room.gridmap.gz"), world);
   // [grid] resolution does not apply to a grid that has its own; the robot radius does.
-  const auto map = load_rawlog_map(dir.file("room.gridmap.gz"), config(0.2, 0.1), {});
+  const auto map = load_rawlog_map(dir.file("room.gridmap.gz"), maps_config(0.2, 0.1), {});
   CHECK(map.format == "gridmap");
   CHECK(map.grid.width() == world.width());
   CHECK(map.grid.resolution() == Approx(world.resolution()));
@@ -58,7 +58,7 @@ TEST_CASE("load_rawlog_map builds a grid from a simple map's scans", "[localizer
   hycar::test::write_simplemap(dir.file("room.simplemap.gz"),
                                hycar::test::synthetic_room_polygons(),
                                hycar::test::synthetic_path());
-  const auto map = load_rawlog_map(dir.file("room.simplemap.gz"), config(0.05, 0), {});
+  const auto map = load_rawlog_map(dir.file("room.simplemap.gz"), maps_config(0.05, 0), {});
   CHECK(map.format == "simplemap");
   CHECK(map.grid.resolution() == Approx(0.05));
   // The scans saw most of the room, and what they saw as free is free in the room.
@@ -80,7 +80,7 @@ TEST_CASE("load_rawlog_map builds a grid from a simple map's scans", "[localizer
 TEST_CASE("load_rawlog_map rasterises a DXF blueprint", "[localizer][rawlog]") {
   TempDir dir;
   hycar::test::write_two_rooms(dir.file("rooms.dxf"), {});
-  const auto map = load_rawlog_map(dir.file("rooms.dxf"), config(0.05, 0), {});
+  const auto map = load_rawlog_map(dir.file("rooms.dxf"), maps_config(0.05, 0), {});
   CHECK(map.format == "dxf");
   const double area = static_cast<double>(map.grid.free_cell_count()) * 0.05 * 0.05;
   CHECK(area == Approx(hycar::test::kTwoRoomsFreeArea).epsilon(0.02));
@@ -88,15 +88,16 @@ TEST_CASE("load_rawlog_map rasterises a DXF blueprint", "[localizer][rawlog]") {
 
 TEST_CASE("load_rawlog_map names the file of a bad map", "[localizer][rawlog]") {
   TempDir dir;
-  CHECK_THAT(error_of(dir.file("map.png")), Contains("map.png: unknown map format"));
-  CHECK_THAT(error_of(dir.file("map.tar.gz")), Contains("unknown map format"));
-  CHECK_THAT(error_of(dir.file("none.gridmap.gz")), Contains("none.gridmap.gz: no such file"));
+  CHECK_THAT(rawlog_map_error(dir.file("map.png")), Contains("map.png: unknown map format"));
+  CHECK_THAT(rawlog_map_error(dir.file("map.tar.gz")), Contains("unknown map format"));
+  CHECK_THAT(rawlog_map_error(dir.file("none.gridmap.gz")),
+             Contains("none.gridmap.gz: no such file"));
   std::ofstream(dir.file("junk.simplemap")) << "junk";
-  CHECK_THAT(error_of(dir.file("junk.simplemap")),
+  CHECK_THAT(rawlog_map_error(dir.file("junk.simplemap")),
              Contains("junk.simplemap: not an MRPT simple map"));
   // A file of the other kind.
   hycar::test::write_gridmap(dir.file("grid.simplemap.gz"), hycar::test::synthetic_room());
-  CHECK_THAT(error_of(dir.file("grid.simplemap.gz")), Contains("not an MRPT simple map"));
+  CHECK_THAT(rawlog_map_error(dir.file("grid.simplemap.gz")), Contains("not an MRPT simple map"));
 }
 
 TEST_CASE("load_rawlog_map refuses a grid needing more than [grid] max_memory_mib",
@@ -109,7 +110,7 @@ TEST_CASE("load_rawlog_map refuses a grid needing more than [grid] max_memory_mi
     mrpt::io::CFileGZOutputStream stream(dir.file("large.gridmap.gz").string());
     mrpt::serialization::archiveFrom(stream) << large;
   }
-  MapsConfig capped = config(0.05, 0);
+  MapsConfig capped = maps_config(0.05, 0);
   capped.grid.max_memory_mib = 4;
   try {
     load_rawlog_map(dir.file("large.gridmap.gz"), capped, {});
@@ -119,7 +120,7 @@ TEST_CASE("load_rawlog_map refuses a grid needing more than [grid] max_memory_mi
                              Contains("memory cap of 4 MiB set by [grid] max_memory_mib"));
   }
   // Under the default cap it is read, every cell of it.
-  const auto map = load_rawlog_map(dir.file("large.gridmap.gz"), config(0.05, 0), {});
+  const auto map = load_rawlog_map(dir.file("large.gridmap.gz"), maps_config(0.05, 0), {});
   CHECK(map.grid.width() == 2000);
   CHECK(map.grid.height() == 2000);
 }

@@ -26,7 +26,7 @@ using hycar::test::TempDir;
 
 namespace {
 
-std::string error_of(const std::filesystem::path& file, const RawlogOptions& options = {}) {
+std::string rawlog_error(const std::filesystem::path& file, const RawlogOptions& options = {}) {
   try {
     read_rawlog(file, options);
   } catch (const InputError& e) {
@@ -170,23 +170,24 @@ TEST_CASE("read_rawlog names the file and the entry of bad input", "[localizer][
   const auto path = hycar::test::synthetic_path();
 
   SECTION("missing") {
-    CHECK_THAT(error_of(dir.file("none.rawlog")),
+    CHECK_THAT(rawlog_error(dir.file("none.rawlog")),
                Contains("none.rawlog") && Contains("no such file"));
   }
   SECTION("not a rawlog") {
     std::ofstream(dir.file("text.rawlog")) << "hello, this is not a rawlog\n";
-    CHECK_THAT(error_of(dir.file("text.rawlog")),
+    CHECK_THAT(rawlog_error(dir.file("text.rawlog")),
                Contains("text.rawlog: entry 0") && Contains("not an MRPT rawlog"));
   }
   SECTION("empty") {
     std::ofstream(dir.file("empty.rawlog")).flush();
-    CHECK_THAT(error_of(dir.file("empty.rawlog")), Contains("empty.rawlog: the rawlog is empty"));
+    CHECK_THAT(rawlog_error(dir.file("empty.rawlog")),
+               Contains("empty.rawlog: the rawlog is empty"));
   }
   SECTION("cut short") {
     hycar::test::write_actions_rawlog(dir.file("cut.rawlog"),
                                       hycar::test::synthetic_room_polygons(), path, false);
     hycar::test::cut_file(dir.file("cut.rawlog"), 0.6);
-    const std::string e = error_of(dir.file("cut.rawlog"));
+    const std::string e = rawlog_error(dir.file("cut.rawlog"));
     CHECK_THAT(e, Contains("cut.rawlog: entry ") && Contains("cut short or corrupt") &&
                       Contains("complete steps") && Contains("nothing was localized"));
     CHECK(e.find('\n') == std::string::npos);
@@ -195,7 +196,7 @@ TEST_CASE("read_rawlog names the file and the entry of bad input", "[localizer][
     hycar::test::write_actions_rawlog(dir.file("cut.rawlog.gz"),
                                       hycar::test::synthetic_room_polygons(), path, true);
     hycar::test::cut_file(dir.file("cut.rawlog.gz"), 0.5);
-    CHECK_THAT(error_of(dir.file("cut.rawlog.gz")), Contains("cut short or corrupt"));
+    CHECK_THAT(rawlog_error(dir.file("cut.rawlog.gz")), Contains("cut short or corrupt"));
   }
   SECTION("no range observation") {
     {
@@ -210,7 +211,7 @@ TEST_CASE("read_rawlog names the file and the entry of bad input", "[localizer][
         out << comment;
       }
     }
-    CHECK_THAT(error_of(dir.file("odo.rawlog")),
+    CHECK_THAT(rawlog_error(dir.file("odo.rawlog")),
                Contains("odo.rawlog: no range observation") && Contains("6 entries"));
   }
   SECTION("no odometry") {
@@ -221,7 +222,7 @@ TEST_CASE("read_rawlog names the file and the entry of bad input", "[localizer][
       for (std::size_t k = 0; k < 3; ++k)
         out << *hycar::test::synthetic_scan(oracle, path[k], hycar::test::synthetic_time(k));
     }
-    CHECK_THAT(error_of(dir.file("scans.rawlog")), Contains("scans.rawlog: no odometry"));
+    CHECK_THAT(rawlog_error(dir.file("scans.rawlog")), Contains("scans.rawlog: no odometry"));
   }
   SECTION("a sonar cone too wide") {
     {
@@ -233,7 +234,7 @@ TEST_CASE("read_rawlog names the file and the entry of bad input", "[localizer][
       sonar.sensedData.emplace_back();
       out << sonar;
     }
-    CHECK_THAT(error_of(dir.file("wide.rawlog")),
+    CHECK_THAT(rawlog_error(dir.file("wide.rawlog")),
                Contains("wide.rawlog: entry 0") && Contains("sonar 'WIDE' sensor 0"));
   }
 }
@@ -286,7 +287,7 @@ TEST_CASE("read_rawlog refuses a rawlog needing more than [rawlog] max_memory_mi
     std::ofstream out(dir.file("huge.rawlog"), std::ios::binary);
     out << bytes;
   }
-  CHECK(error_of(dir.file("huge.rawlog")) ==
+  CHECK(rawlog_error(dir.file("huge.rawlog")) ==
         dir.file("huge.rawlog").string() +
             ": reading it needs more than the memory cap of 1024 MiB set by [rawlog] "
             "max_memory_mib");

@@ -29,10 +29,10 @@ using hycar::maps::GridMap;
 
 namespace {
 
-constexpr double kAperture = std::numbers::pi / 6;
-constexpr double kRange = 1.0;
-constexpr int kHeadings = 72;
-constexpr std::size_t kNoCap = std::numeric_limits<std::size_t>::max();
+constexpr double kTableAperture = std::numbers::pi / 6;
+constexpr double kTableRange = 1.0;
+constexpr int kTableHeadings = 72;
+constexpr std::size_t kNoMemoryCap = std::numeric_limits<std::size_t>::max();
 
 // The L-room without its pillar: the same geometry, other cells.
 GridMap without_pillar() {
@@ -69,21 +69,24 @@ bool same_answers(const ExpectedRangeTable& a, const ExpectedRangeTable& b, cons
 TEST_CASE("table cache: a stored table comes back as the same table", "[localizer]") {
   const hycar::test::TempDir dir;
   const GridMap g = hycar::test::grid_of(hycar::test::l_room());
-  const auto built = ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap);
+  const auto built =
+      ExpectedRangeTable::build(g, kTableAperture, kTableRange, kTableHeadings, kNoMemoryCap);
   const TableCache cache(dir.path() / "tables");
-  CHECK(cache.load(g, kAperture, kRange, kHeadings, kNoCap) == nullptr);
+  CHECK(cache.load(g, kTableAperture, kTableRange, kTableHeadings, kNoMemoryCap) == nullptr);
   cache.store(*built, g);
-  REQUIRE(std::filesystem::exists(cache.file_for(g, kAperture, kRange, kHeadings, kNoCap)));
-  const auto loaded = cache.load(g, kAperture, kRange, kHeadings, kNoCap);
+  REQUIRE(std::filesystem::exists(
+      cache.file_for(g, kTableAperture, kTableRange, kTableHeadings, kNoMemoryCap)));
+  const auto loaded = cache.load(g, kTableAperture, kTableRange, kTableHeadings, kNoMemoryCap);
   REQUIRE(loaded != nullptr);
   CHECK(same_answers(*built, *loaded, g));
 
   SECTION("at a coarser stride too") {
     const std::size_t cap = built->bytes() / 3;
-    const auto coarse = ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, cap);
+    const auto coarse =
+        ExpectedRangeTable::build(g, kTableAperture, kTableRange, kTableHeadings, cap);
     REQUIRE(coarse->stride() > 1);
     cache.store(*coarse, g);
-    const auto back = cache.load(g, kAperture, kRange, kHeadings, cap);
+    const auto back = cache.load(g, kTableAperture, kTableRange, kTableHeadings, cap);
     REQUIRE(back != nullptr);
     CHECK(same_answers(*coarse, *back, g));
   }
@@ -91,28 +94,29 @@ TEST_CASE("table cache: a stored table comes back as the same table", "[localize
 
 TEST_CASE("table cache: a table is used only for its own grid and parameters", "[localizer]") {
   const GridMap g = hycar::test::grid_of(hycar::test::l_room());
-  const auto built = ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap);
+  const auto built =
+      ExpectedRangeTable::build(g, kTableAperture, kTableRange, kTableHeadings, kNoMemoryCap);
   std::stringstream bytes;
   built->write(bytes);
   const std::string file = bytes.str();
   const auto read = [&](const std::string& data, const GridMap& grid, double aperture, double range,
                         int headings) {
     std::istringstream in(data);
-    return ExpectedRangeTable::read(in, grid, aperture, range, headings, kNoCap);
+    return ExpectedRangeTable::read(in, grid, aperture, range, headings, kNoMemoryCap);
   };
-  REQUIRE(read(file, g, kAperture, kRange, kHeadings) != nullptr);
+  REQUIRE(read(file, g, kTableAperture, kTableRange, kTableHeadings) != nullptr);
   // Read as if the fingerprint had collided: the cells themselves are compared.
   const GridMap other = without_pillar();
   REQUIRE(other.width() == g.width());
   REQUIRE(other.height() == g.height());
-  CHECK(read(file, other, kAperture, kRange, kHeadings) == nullptr);
-  CHECK(read(file, g, kAperture / 2, kRange, kHeadings) == nullptr);
-  CHECK(read(file, g, kAperture, 2 * kRange, kHeadings) == nullptr);
-  CHECK(read(file, g, kAperture, kRange, 36) == nullptr);
+  CHECK(read(file, other, kTableAperture, kTableRange, kTableHeadings) == nullptr);
+  CHECK(read(file, g, kTableAperture / 2, kTableRange, kTableHeadings) == nullptr);
+  CHECK(read(file, g, kTableAperture, 2 * kTableRange, kTableHeadings) == nullptr);
+  CHECK(read(file, g, kTableAperture, kTableRange, 36) == nullptr);
   {
     std::istringstream in(file);
-    CHECK(ExpectedRangeTable::read(in, g, kAperture, kRange, kHeadings, built->bytes() / 3) ==
-          nullptr);
+    CHECK(ExpectedRangeTable::read(in, g, kTableAperture, kTableRange, kTableHeadings,
+                                   built->bytes() / 3) == nullptr);
   }
   {
     const GridMap speck = with_speck();
@@ -120,25 +124,27 @@ TEST_CASE("table cache: a table is used only for its own grid and parameters", "
     REQUIRE_FALSE(speck.is_free(27, 13));
     const std::size_t cap = built->bytes() / 3;
     std::stringstream coarse;
-    ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, cap)->write(coarse);
+    ExpectedRangeTable::build(g, kTableAperture, kTableRange, kTableHeadings, cap)->write(coarse);
     std::istringstream same(coarse.str()), other_cells(coarse.str());
-    CHECK(ExpectedRangeTable::read(same, g, kAperture, kRange, kHeadings, cap) != nullptr);
-    CHECK(ExpectedRangeTable::read(other_cells, speck, kAperture, kRange, kHeadings, cap) ==
+    CHECK(ExpectedRangeTable::read(same, g, kTableAperture, kTableRange, kTableHeadings, cap) !=
           nullptr);
+    CHECK(ExpectedRangeTable::read(other_cells, speck, kTableAperture, kTableRange, kTableHeadings,
+                                   cap) == nullptr);
   }
-  CHECK(TableCache::fingerprint(g, kAperture, kRange, kHeadings, kNoCap) !=
-        TableCache::fingerprint(other, kAperture, kRange, kHeadings, kNoCap));
+  CHECK(TableCache::fingerprint(g, kTableAperture, kTableRange, kTableHeadings, kNoMemoryCap) !=
+        TableCache::fingerprint(other, kTableAperture, kTableRange, kTableHeadings, kNoMemoryCap));
 
   SECTION("a damaged or truncated file is not used") {
     std::string damaged = file;
     damaged[damaged.size() - 5] ^= 0x10;  // in the range data, which only the hash covers
-    CHECK(read(damaged, g, kAperture, kRange, kHeadings) == nullptr);
-    CHECK(read(file.substr(0, file.size() - 1), g, kAperture, kRange, kHeadings) == nullptr);
-    CHECK(read(file.substr(0, 40), g, kAperture, kRange, kHeadings) == nullptr);
-    CHECK(read("", g, kAperture, kRange, kHeadings) == nullptr);
+    CHECK(read(damaged, g, kTableAperture, kTableRange, kTableHeadings) == nullptr);
+    CHECK(read(file.substr(0, file.size() - 1), g, kTableAperture, kTableRange, kTableHeadings) ==
+          nullptr);
+    CHECK(read(file.substr(0, 40), g, kTableAperture, kTableRange, kTableHeadings) == nullptr);
+    CHECK(read("", g, kTableAperture, kTableRange, kTableHeadings) == nullptr);
     std::string other_magic = file;
     other_magic[0] = 'X';
-    CHECK(read(other_magic, g, kAperture, kRange, kHeadings) == nullptr);
+    CHECK(read(other_magic, g, kTableAperture, kTableRange, kTableHeadings) == nullptr);
   }
 }
 
@@ -148,9 +154,9 @@ TEST_CASE("table cache: shared tables fill the cache, and a damaged entry is reb
   // A grid of its own, so that no table an earlier test kept in this process answers first.
   const GridMap g = hycar::test::grid_of(hycar::test::l_room(), 0.025);
   const TableCache cache(dir.path());
-  const auto file = cache.file_for(g, kAperture, kRange, kHeadings, kNoCap);
-  const auto table =
-      ExpectedRangeTable::shared(g, kAperture, kRange, kHeadings, kNoCap, dir.path());
+  const auto file = cache.file_for(g, kTableAperture, kTableRange, kTableHeadings, kNoMemoryCap);
+  const auto table = ExpectedRangeTable::shared(g, kTableAperture, kTableRange, kTableHeadings,
+                                                kNoMemoryCap, dir.path());
   // Written once its last tile is in, not before: a table with missing tiles is not the table.
   CHECK(table->expected(0.3, 0.3, 0.0) > 0);
   CHECK_FALSE(table->complete());
@@ -163,9 +169,10 @@ TEST_CASE("table cache: shared tables fill the cache, and a damaged entry is reb
     out.seekp(static_cast<std::streamoff>(size) - 3);
     out.put('\x7f');
   }
-  CHECK(cache.load(g, kAperture, kRange, kHeadings, kNoCap) == nullptr);
-  cache.store(*ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap), g);
-  const auto back = cache.load(g, kAperture, kRange, kHeadings, kNoCap);
+  CHECK(cache.load(g, kTableAperture, kTableRange, kTableHeadings, kNoMemoryCap) == nullptr);
+  cache.store(
+      *ExpectedRangeTable::build(g, kTableAperture, kTableRange, kTableHeadings, kNoMemoryCap), g);
+  const auto back = cache.load(g, kTableAperture, kTableRange, kTableHeadings, kNoMemoryCap);
   REQUIRE(back != nullptr);
   CHECK(same_answers(*table, *back, g));
   // Only the table: no temporary left behind.
@@ -175,7 +182,8 @@ TEST_CASE("table cache: shared tables fill the cache, and a damaged entry is reb
 TEST_CASE("table cache: a cache that cannot be written costs a warning, not the run",
           "[localizer]") {
   const GridMap g = hycar::test::grid_of(hycar::test::l_room());
-  const auto built = ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap);
+  const auto built =
+      ExpectedRangeTable::build(g, kTableAperture, kTableRange, kTableHeadings, kNoMemoryCap);
   const TableCache cache("/proc/hycar-no-such-cache");
   std::ostringstream said;
   std::streambuf* const stderr_buffer = std::cerr.rdbuf(said.rdbuf());
@@ -186,7 +194,7 @@ TEST_CASE("table cache: a cache that cannot be written costs a warning, not the 
   CHECK_THAT(warning, Catch::StartsWith("warning: expected-range table cache "
                                         "/proc/hycar-no-such-cache"));
   CHECK(std::count(warning.begin(), warning.end(), '\n') == 1);
-  CHECK(cache.load(g, kAperture, kRange, kHeadings, kNoCap) == nullptr);
+  CHECK(cache.load(g, kTableAperture, kTableRange, kTableHeadings, kNoMemoryCap) == nullptr);
 }
 
 namespace {
@@ -250,14 +258,15 @@ TEST_CASE("table cache: by default in the user's cache directory, off by one swi
 TEST_CASE("table cache: a whole table is read from the cache, tiles never are", "[localizer]") {
   const hycar::test::TempDir dir;
   const GridMap g = hycar::test::grid_of(hycar::test::l_room(), 0.02);
-  const auto whole = ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap);
+  const auto whole =
+      ExpectedRangeTable::build(g, kTableAperture, kTableRange, kTableHeadings, kNoMemoryCap);
   const TableCache cache(dir.path());
-  const auto file = cache.file_for(g, kAperture, kRange, kHeadings, kNoCap);
+  const auto file = cache.file_for(g, kTableAperture, kTableRange, kTableHeadings, kNoMemoryCap);
 
   SECTION("a kept table fills a new one") {
     cache.store(*whole, g);
-    const auto table =
-        ExpectedRangeTable::on_demand(g, kAperture, kRange, kHeadings, kNoCap, dir.path());
+    const auto table = ExpectedRangeTable::on_demand(g, kTableAperture, kTableRange, kTableHeadings,
+                                                     kNoMemoryCap, dir.path());
     // A lookup fills its tile here and leaves the file alone.
     CHECK(table->expected(0.3, 0.3, 0.5) == whole->expected(0.3, 0.3, 0.5));
     CHECK_FALSE(table->complete());
@@ -273,11 +282,11 @@ TEST_CASE("table cache: a whole table is read from the cache, tiles never are", 
       out.seekp(static_cast<std::streamoff>(size) - 7);
       out.put('\x55');
     }
-    REQUIRE(cache.load(g, kAperture, kRange, kHeadings, kNoCap) == nullptr);
-    const auto table =
-        ExpectedRangeTable::on_demand(g, kAperture, kRange, kHeadings, kNoCap, dir.path());
+    REQUIRE(cache.load(g, kTableAperture, kTableRange, kTableHeadings, kNoMemoryCap) == nullptr);
+    const auto table = ExpectedRangeTable::on_demand(g, kTableAperture, kTableRange, kTableHeadings,
+                                                     kNoMemoryCap, dir.path());
     table->fill_all();
     CHECK(same_answers(*whole, *table, g));
-    CHECK(cache.load(g, kAperture, kRange, kHeadings, kNoCap) != nullptr);
+    CHECK(cache.load(g, kTableAperture, kTableRange, kTableHeadings, kNoMemoryCap) != nullptr);
   }
 }

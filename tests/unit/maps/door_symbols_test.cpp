@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "hycar/maps/dxf_drawing.h"
 #include "hycar/maps/dxf_options.h"
@@ -17,8 +18,6 @@ using namespace hycar::maps;
 using V = DxfWriter::Vertex;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Two 4 x 3 m rooms side by side in single-line walls, the partition at x 4 drawn unbroken from
 // floor to ceiling, as hal9k's plan draws every wall. The door, 0.8 m wide at y 1.0 .. 1.8, is
@@ -37,7 +36,7 @@ PolygonMap two_rooms(Mark&& mark, const DxfOptions& o = {}) {
 // A door drawn ajar, as hand drawings do: hinged at (4, 1.0), closed along the wall to (4, 1.8),
 // open by `degrees` into the west room, its leaf drawn from the hinge to the arc's open end.
 void ajar_door(DxfWriter& w, double degrees) {
-  const double open = (90.0 + degrees) * kPi / 180.0;
+  const double open = (90.0 + degrees) * std::numbers::pi / 180.0;
   w.arc("WALL", 4, 1.0, 0.8, 90, 90 + degrees);
   w.line("WALL", 4, 1.0, 4 + 0.8 * std::cos(open), 1.0 + 0.8 * std::sin(open));
 }
@@ -97,11 +96,11 @@ TEST_CASE("a double door drawn ajar over an unbroken wall opens its full width",
   // Two 0.8 m leaves hinged at y 0.6 and 2.2, meeting at 1.4.
   const PolygonMap map = two_rooms([](DxfWriter& w) {
     w.arc("WALL", 4, 0.6, 0.8, 90, 110);
-    w.line("WALL", 4, 0.6, 4 + 0.8 * std::cos(110 * kPi / 180),
-           0.6 + 0.8 * std::sin(110 * kPi / 180));
+    w.line("WALL", 4, 0.6, 4 + 0.8 * std::cos(110 * std::numbers::pi / 180),
+           0.6 + 0.8 * std::sin(110 * std::numbers::pi / 180));
     w.arc("WALL", 4, 2.2, 0.8, 250, 270);
-    w.line("WALL", 4, 2.2, 4 + 0.8 * std::cos(250 * kPi / 180),
-           2.2 + 0.8 * std::sin(250 * kPi / 180));
+    w.line("WALL", 4, 2.2, 4 + 0.8 * std::cos(250 * std::numbers::pi / 180),
+           2.2 + 0.8 * std::sin(250 * std::numbers::pi / 180));
   });
   REQUIRE(map.free_space().size() == 1);
   for (double y : {0.8, 1.4, 2.0})

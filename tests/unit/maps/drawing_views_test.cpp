@@ -15,12 +15,12 @@ using V = DxfWriter::Vertex;
 namespace {
 
 // A w x h m room of single-line walls at (x, 0), with its label.
-void room(DxfWriter& w, double x, double width, double height, const std::string& name) {
+void draw_room(DxfWriter& w, double x, double width, double height, const std::string& name) {
   w.polyline("WALL", {V{x, 0}, V{x + width, 0}, V{x + width, height}, V{x, height}}, true);
   w.text("LABEL", x + width / 2, height / 2, 0.2, name);
 }
 
-DxfDrawing read(const std::function<void(DxfWriter&)>& draw, const DxfOptions& o = {}) {
+DxfDrawing read_sheet(const std::function<void(DxfWriter&)>& draw, const DxfOptions& o = {}) {
   test::TempDir dir;
   DxfWriter w(6);
   draw(w);
@@ -31,10 +31,10 @@ DxfDrawing read(const std::function<void(DxfWriter&)>& draw, const DxfOptions& o
 }  // namespace
 
 TEST_CASE("separate drawings of one file are its views, in reading order", "[maps][views]") {
-  const DxfDrawing d = read(
+  const DxfDrawing d = read_sheet(
       [](DxfWriter& w) {
-        room(w, 0, 10, 8, "Ground");
-        room(w, 20, 10, 8, "First");
+        draw_room(w, 0, 10, 8, "Ground");
+        draw_room(w, 20, 10, 8, "First");
       },
       [] {
         DxfOptions o;
@@ -45,10 +45,10 @@ TEST_CASE("separate drawings of one file are its views, in reading order", "[map
   REQUIRE(d.labels.size() == 1);
   CHECK(d.labels.front().text == "First");
   CHECK(d.view == 2);
-  const auto views = find_views(read(
+  const auto views = find_views(read_sheet(
       [](DxfWriter& w) {
-        room(w, 0, 10, 8, "Ground");
-        room(w, 20, 10, 8, "First");
+        draw_room(w, 0, 10, 8, "Ground");
+        draw_room(w, 20, 10, 8, "First");
       },
       [] {
         DxfOptions o;
@@ -60,9 +60,9 @@ TEST_CASE("separate drawings of one file are its views, in reading order", "[map
 
 TEST_CASE("views of like size are refused in one line that lists them", "[maps][views]") {
   try {
-    read([](DxfWriter& w) {
-      room(w, 0, 10, 8, "Ground");
-      room(w, 20, 10, 8, "First");
+    read_sheet([](DxfWriter& w) {
+      draw_room(w, 0, 10, 8, "Ground");
+      draw_room(w, 20, 10, 8, "First");
     });
     FAIL("no refusal");
   } catch (const InputError& e) {
@@ -76,9 +76,9 @@ TEST_CASE("views of like size are refused in one line that lists them", "[maps][
 
 TEST_CASE("the largest view is converted when it is twice the next, with a warning",
           "[maps][views]") {
-  const DxfDrawing d = read([](DxfWriter& w) {
-    room(w, 0, 4, 3, "Shed");
-    room(w, 10, 12, 8, "House");
+  const DxfDrawing d = read_sheet([](DxfWriter& w) {
+    draw_room(w, 0, 4, 3, "Shed");
+    draw_room(w, 10, 12, 8, "House");
   });
   REQUIRE(d.labels.size() == 1);
   CHECK(d.labels.front().text == "House");
@@ -90,8 +90,8 @@ TEST_CASE("the largest view is converted when it is twice the next, with a warni
 
 TEST_CASE("one building is one view, whatever stands apart inside its extent", "[maps][views]") {
   // A free-standing partition 2 m from any wall and a column in the middle of the room.
-  const DxfDrawing d = read([](DxfWriter& w) {
-    room(w, 0, 12, 8, "Hall");
+  const DxfDrawing d = read_sheet([](DxfWriter& w) {
+    draw_room(w, 0, 12, 8, "Hall");
     w.line("WALL", 4, 2, 4, 6);
     w.polyline("WALL", {V{8, 4}, V{8.3, 4}, V{8.3, 4.3}, V{8, 4.3}}, true);
   });
@@ -103,10 +103,10 @@ TEST_CASE("one building is one view, whatever stands apart inside its extent", "
 TEST_CASE("a view number past the file's views is refused naming [dxf] view", "[maps][views]") {
   DxfOptions o;
   o.view = 3;
-  CHECK_THROWS_WITH(read(
+  CHECK_THROWS_WITH(read_sheet(
                         [](DxfWriter& w) {
-                          room(w, 0, 10, 8, "Ground");
-                          room(w, 20, 10, 8, "First");
+                          draw_room(w, 0, 10, 8, "Ground");
+                          draw_room(w, 20, 10, 8, "First");
                         },
                         o),
                     Catch::Contains("[dxf] view") && Catch::Contains("holds 2 views"));
@@ -116,7 +116,7 @@ TEST_CASE("an axis grid drawn over the plan on a layer of unknown name is no wal
           "[maps][views]") {
   // A 1 m module grid on layer MODULE over a 10 x 8 m room on layer 0 (both of unknown name),
   // and over a second drawing 2 m to the right: the grid would join them into one.
-  const DxfDrawing d = read([](DxfWriter& w) {
+  const DxfDrawing d = read_sheet([](DxfWriter& w) {
     w.polyline("0", {V{0, 0}, V{10, 0}, V{10, 8}, V{0, 8}}, true);
     w.polyline("0", {V{12, 0}, V{14, 0}, V{14, 2}, V{12, 2}}, true);
     for (int k = -1; k <= 15; ++k)
@@ -134,8 +134,8 @@ TEST_CASE("hycar maps --views lists the views and converts nothing, --view picks
           "[maps][views][cli]") {
   test::TempDir dir;
   DxfWriter w(6);
-  room(w, 0, 10, 8, "Ground");
-  room(w, 20, 10, 8, "First");
+  draw_room(w, 0, 10, 8, "Ground");
+  draw_room(w, 20, 10, 8, "First");
   w.save(dir.file("sheet.dxf"));
   const std::string hycar = std::string(HYCAR_TOOLS_DIR) + "/hycar";
   const auto dxf = test::shell_quote(dir.file("sheet.dxf").string());
@@ -161,15 +161,15 @@ TEST_CASE("a largest view showing fewer doors than another is refused, not taken
   // A sheet with a house's plan (10 x 8 m, a door swing in its partition) and its elevation
   // drawn larger beside it (30 x 8 m of lines, no door).
   const auto sheet = [](DxfWriter& w) {
-    room(w, 0, 10, 8, "Plan");
+    draw_room(w, 0, 10, 8, "Plan");
     w.line("WALL", 5, 0, 5, 3);
     w.line("WALL", 5, 3.9, 5, 8);
     w.arc("WALL", 5, 3, 0.9, 90, 180);
-    room(w, 20, 30, 8, "Elevation");
+    draw_room(w, 20, 30, 8, "Elevation");
   };
-  CHECK_THROWS_WITH(read(sheet),
+  CHECK_THROWS_WITH(read_sheet(sheet),
                     Catch::Contains("section or an elevation") && Catch::Contains("1 doors"));
   DxfOptions o;
   o.view = 1;
-  CHECK(read(sheet, o).labels.front().text == "Plan");
+  CHECK(read_sheet(sheet, o).labels.front().text == "Plan");
 }

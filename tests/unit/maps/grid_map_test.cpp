@@ -41,7 +41,7 @@ TPolygon2D cw_turned_square(TPoint2D c, double h, double angle) {
   return TPolygon2D(v);
 }
 
-GridOptions options(double resolution, double robot_radius = 0.0) {
+GridOptions grid_options(double resolution, double robot_radius = 0.0) {
   GridOptions o;
   o.resolution = resolution;
   o.robot_radius = robot_radius;
@@ -53,7 +53,7 @@ double grid_free_area(const GridMap& g) {
 }
 
 double relative_area_error(const PolygonMap& map, double resolution) {
-  const GridMap g = GridMap::rasterize(map, options(resolution));
+  const GridMap g = GridMap::rasterize(map, grid_options(resolution));
   return std::abs(grid_free_area(g) - map.free_area()) / map.free_area();
 }
 
@@ -116,7 +116,7 @@ TEST_CASE("GridMap: free area matches the polygons' exact area at 1 cm", "[maps]
 TEST_CASE("GridMap: cell is free exactly when its centre is in free space", "[maps][grid]") {
   const auto res = GENERATE(0.01, 0.02, 0.037);
   const PolygonMap map = arena_with_rooms();
-  const GridMap g = GridMap::rasterize(map, options(res));
+  const GridMap g = GridMap::rasterize(map, grid_options(res));
   int wrong = 0;
   for (int cy = 0; cy < g.height(); ++cy) {
     for (int cx = 0; cx < g.width(); ++cx) {
@@ -129,14 +129,14 @@ TEST_CASE("GridMap: cell is free exactly when its centre is in free space", "[ma
 }
 
 TEST_CASE("GridMap: holes stay occupied", "[maps][grid]") {
-  const GridMap g = GridMap::rasterize(room_with_hole(), options(0.01));
+  const GridMap g = GridMap::rasterize(room_with_hole(), grid_options(0.01));
   CHECK_FALSE(g.is_free(g.cell_x(0.97), g.cell_y(0.78)));
   CHECK(g.is_free(g.cell_x(0.3), g.cell_y(0.78)));
 }
 
 TEST_CASE("GridMap: cell geometry", "[maps][grid]") {
   const PolygonMap map = square_room();
-  GridOptions o = options(0.01);
+  GridOptions o = grid_options(0.01);
   o.margin = 0.05;
   const GridMap g = GridMap::rasterize(map, o);
 
@@ -212,13 +212,13 @@ TEST_CASE("GridMap: configuration space keeps the robot radius from obstacles", 
   const PolygonMap room({{ccw_rect(0.0037, 0.0061, 1.0037, 1.0061), {}}});
 
   SECTION("radius 0 gives the free layer") {
-    const GridMap g = GridMap::rasterize(room, options(0.01, 0.0));
+    const GridMap g = GridMap::rasterize(room, grid_options(0.01, 0.0));
     CHECK(g.cspace_free_cells() == g.free_cells());
   }
   SECTION("radius 0.1 m leaves about 0.8 m x 0.8 m") {
     const double res = 0.01;
     const double r = 0.1;
-    const GridMap g = GridMap::rasterize(room, options(res, r));
+    const GridMap g = GridMap::rasterize(room, grid_options(res, r));
     const int mid_x = g.cell_x(0.5037);
     const int mid_y = g.cell_y(0.5061);
     int row = 0;
@@ -251,7 +251,7 @@ TEST_CASE("GridMap: configuration space keeps the robot radius from obstacles", 
     CHECK(cspace * res * res == Approx(0.64).margin(2 * 0.02 * 0.8));
   }
   SECTION("the grid edge bounds free space even without a margin") {
-    GridOptions o = options(0.01, 0.1);
+    GridOptions o = grid_options(0.01, 0.1);
     o.margin = 0;
     const GridMap g = GridMap::rasterize(room, o);
     CHECK_FALSE(g.is_cspace_free(g.cell_x(0.05), g.cell_y(0.5)));
@@ -261,7 +261,7 @@ TEST_CASE("GridMap: configuration space keeps the robot radius from obstacles", 
 
 TEST_CASE("GridMap: refuses to exceed max_memory_mib before allocating", "[maps][grid]") {
   const PolygonMap huge({{ccw_rect(0, 0, 1000, 1000), {}}});
-  GridOptions o = options(0.001);
+  GridOptions o = grid_options(0.001);
   o.max_memory_mib = 64;
   try {
     (void)GridMap::rasterize(huge, o);

@@ -13,7 +13,7 @@ using namespace hycar::maps;
 
 namespace {
 
-PolygonMap build(const std::filesystem::path& p, const DxfOptions& o) {
+PolygonMap polygon_map_of(const std::filesystem::path& p, const DxfOptions& o) {
   return PolygonMap::from_drawing(read_dxf(p, o), o);
 }
 
@@ -29,7 +29,7 @@ DxfOptions centerline_options() {
 TEST_CASE("a blueprint with known rooms gives their free area", "[maps][polygon]") {
   test::TempDir dir;
   test::write_two_rooms(dir.file("rooms.dxf"), {});
-  const PolygonMap map = build(dir.file("rooms.dxf"), {});
+  const PolygonMap map = polygon_map_of(dir.file("rooms.dxf"), {});
   REQUIRE(map.free_space().size() == 1);  // the doorway joins the rooms
   CHECK(map.free_area() == Approx(test::kTwoRoomsFreeArea).epsilon(0.01));
   CHECK(map.is_free({1.0, 0.8}));
@@ -44,8 +44,8 @@ TEST_CASE("centre-line and outline walls give the same free space", "[maps][poly
   test::TempDir dir;
   test::write_two_rooms(dir.file("outline.dxf"), {});
   test::write_two_rooms(dir.file("center.dxf"), {.walls = test::WallStyle::Centerline});
-  const PolygonMap outline = build(dir.file("outline.dxf"), {});
-  const PolygonMap center = build(dir.file("center.dxf"), centerline_options());
+  const PolygonMap outline = polygon_map_of(dir.file("outline.dxf"), {});
+  const PolygonMap center = polygon_map_of(dir.file("center.dxf"), centerline_options());
   CHECK(center.free_area() == Approx(outline.free_area()).epsilon(0.01));
 
   // Same cells free, but for a rim of boundary cells.
@@ -74,10 +74,10 @@ TEST_CASE("ends that stop just short of a wall are joined", "[maps][polygon]") {
   w.save(dir.file("gaps.dxf"));
   DxfOptions o;
   o.snap_tolerance = 0.005;
-  CHECK(build(dir.file("gaps.dxf"), o).free_area() == Approx(6.0).epsilon(0.005));
+  CHECK(polygon_map_of(dir.file("gaps.dxf"), o).free_area() == Approx(6.0).epsilon(0.005));
   o.snap_tolerance = 0.0;
   // Without snapping the gaps leak: the wall band and the room merge into one wide area.
-  CHECK(build(dir.file("gaps.dxf"), o).free_area() > 6.5);
+  CHECK(polygon_map_of(dir.file("gaps.dxf"), o).free_area() > 6.5);
 }
 
 TEST_CASE("a partition outline stopping just short of a wall still divides the rooms",
@@ -92,12 +92,12 @@ TEST_CASE("a partition outline stopping just short of a wall still divides the r
   w.save(dir.file("partition.dxf"));
   DxfOptions o;
   o.snap_tolerance = 0.005;
-  const PolygonMap snapped = build(dir.file("partition.dxf"), o);
+  const PolygonMap snapped = polygon_map_of(dir.file("partition.dxf"), o);
   CHECK(snapped.free_space().size() == 2);
   CHECK(snapped.free_area() == Approx(2 * 2.925 * 3.0).epsilon(0.001));
   o.snap_tolerance = 0.0;
   // Without it the 3 mm channel joins them into one free piece.
-  CHECK(build(dir.file("partition.dxf"), o).free_space().size() == 1);
+  CHECK(polygon_map_of(dir.file("partition.dxf"), o).free_space().size() == 1);
 }
 
 TEST_CASE("door swing arcs can be taken as doorways", "[maps][polygon]") {
@@ -105,7 +105,7 @@ TEST_CASE("door swing arcs can be taken as doorways", "[maps][polygon]") {
   test::write_two_rooms(dir.file("swing.dxf"), {.door = test::DoorStyle::SwingArc});
   DxfOptions doors;
   doors.arcs_are_doors = true;
-  const PolygonMap with_doors = build(dir.file("swing.dxf"), doors);
+  const PolygonMap with_doors = polygon_map_of(dir.file("swing.dxf"), doors);
   REQUIRE(with_doors.doors().size() == 1);
   CHECK(with_doors.doors()[0].from_swing_arc);
   const auto& opening = with_doors.doors()[0].opening;
@@ -115,7 +115,7 @@ TEST_CASE("door swing arcs can be taken as doorways", "[maps][polygon]") {
 
   DxfOptions walls;
   walls.arcs_are_doors = false;
-  const PolygonMap swing_as_wall = build(dir.file("swing.dxf"), walls);
+  const PolygonMap swing_as_wall = polygon_map_of(dir.file("swing.dxf"), walls);
   // Plain linework now: a line on an outline layer has no thickness, so free space is the same,
   // but no doorway is known any more.
   CHECK(swing_as_wall.doors().empty());
@@ -135,7 +135,7 @@ TEST_CASE("obstacle outlines are cut out of free space", "[maps][polygon]") {
   w.line("FURNITURE", 1, 1.5, 1, 1);
   w.circle("FURNITURE", 3, 3, 0.5);
   w.save(dir.file("furniture.dxf"));
-  const PolygonMap map = build(dir.file("furniture.dxf"), {});
+  const PolygonMap map = polygon_map_of(dir.file("furniture.dxf"), {});
   CHECK(map.free_area() == Approx(16.0 - 0.5 - 3.14159265 * 0.25).epsilon(0.002));
   CHECK_FALSE(map.is_free({1.5, 1.25}));
   CHECK_FALSE(map.is_free({3.0, 3.0}));

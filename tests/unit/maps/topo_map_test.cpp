@@ -27,9 +27,9 @@ struct Built {
   TopoMap topo;
 };
 
-Built build(const std::filesystem::path& dxf, const std::string& decomposition = "convex",
-            double robot_radius = 0.05, DxfOptions dxf_options = {}, double tolerance = 0.05,
-            double min_area = 0.05) {
+Built build_maps(const std::filesystem::path& dxf, const std::string& decomposition = "convex",
+                 double robot_radius = 0.05, DxfOptions dxf_options = {}, double tolerance = 0.05,
+                 double min_area = 0.05) {
   Built b;
   b.polygons = PolygonMap::from_drawing(read_dxf(dxf, dxf_options), dxf_options);
   GridOptions g;
@@ -65,7 +65,7 @@ TEST_CASE("known rooms give their regions, adjacency and portal width", "[maps][
   test::write_two_rooms(dir.file("rooms.dxf"), {});
   for (const char* mode : {"rooms", "convex"}) {
     INFO("decomposition " << mode);
-    const Built b = build(dir.file("rooms.dxf"), mode);
+    const Built b = build_maps(dir.file("rooms.dxf"), mode);
     REQUIRE(b.topo.regions().size() == 2);
     const Region& a = by_label(b.topo, "Room A");
     const Region& r = by_label(b.topo, "Room B");
@@ -92,7 +92,7 @@ TEST_CASE("known rooms give their regions, adjacency and portal width", "[maps][
 TEST_CASE("portals narrower than the robot are flagged", "[maps][topo]") {
   test::TempDir dir;
   test::write_two_rooms(dir.file("rooms.dxf"), {});
-  const Built b = build(dir.file("rooms.dxf"), "rooms", 0.45);  // 0.9 m robot, 0.8 m door
+  const Built b = build_maps(dir.file("rooms.dxf"), "rooms", 0.45);  // 0.9 m robot, 0.8 m door
   REQUIRE(b.topo.edges().size() == 1);
   CHECK_FALSE(b.topo.edges().front().portals.front().traversable);
   CHECK_FALSE(b.topo.edges().front().traversable);
@@ -101,7 +101,7 @@ TEST_CASE("portals narrower than the robot are flagged", "[maps][topo]") {
 TEST_CASE("every free cell belongs to exactly one region", "[maps][topo]") {
   test::TempDir dir;
   test::write_two_rooms(dir.file("rooms.dxf"), {});
-  const Built b = build(dir.file("rooms.dxf"), "convex", 0.05, {}, 0.0, 0.0);
+  const Built b = build_maps(dir.file("rooms.dxf"), "convex", 0.05, {}, 0.0, 0.0);
   CHECK(b.topo.regions().size() > 2);
   std::size_t owned = 0;
   for (int cy = 0; cy < b.grid.height(); ++cy) {
@@ -131,18 +131,18 @@ TEST_CASE("convexity tolerance keeps a doorway notch inside its room", "[maps][t
   test::TempDir dir;
   test::write_two_rooms(dir.file("rooms.dxf"), {});
   // Strictly convex parts must split each room where the doorway notch meets it.
-  const Built strict = build(dir.file("rooms.dxf"), "convex", 0.05, {}, 0.0, 0.0);
+  const Built strict = build_maps(dir.file("rooms.dxf"), "convex", 0.05, {}, 0.0, 0.0);
   CHECK(strict.topo.regions().size() > 2);
   CHECK(connected(strict.topo));
   // With no tolerance, small parts folded back make the rooms whole again.
-  const Built folded = build(dir.file("rooms.dxf"), "convex", 0.05, {}, 0.0, 0.05);
+  const Built folded = build_maps(dir.file("rooms.dxf"), "convex", 0.05, {}, 0.0, 0.05);
   CHECK(folded.topo.regions().size() == 2);
   // And with nothing folded back, the tolerance alone does: the notch is shallower than it.
-  const Built tolerated = build(dir.file("rooms.dxf"), "convex", 0.05, {}, 0.05, 0.0);
+  const Built tolerated = build_maps(dir.file("rooms.dxf"), "convex", 0.05, {}, 0.05, 0.0);
   CHECK(tolerated.topo.regions().size() == 2);
   CHECK(connected(tolerated.topo));
   // A tolerance below the notch's depth leaves the cut.
-  const Built too_small = build(dir.file("rooms.dxf"), "convex", 0.05, {}, 0.001, 0.0);
+  const Built too_small = build_maps(dir.file("rooms.dxf"), "convex", 0.05, {}, 0.001, 0.0);
   CHECK(too_small.topo.regions().size() > 2);
 }
 
@@ -156,12 +156,12 @@ TEST_CASE("an L-shaped room is cut at its reflex corner in convex mode", "[maps]
              true);
   w.text("LABELS", 0.5, 0.5, 0.1, "Hall");
   w.save(dir.file("ell.dxf"));
-  const Built rooms = build(dir.file("ell.dxf"), "rooms");
+  const Built rooms = build_maps(dir.file("ell.dxf"), "rooms");
   REQUIRE(rooms.topo.regions().size() == 1);
   CHECK(rooms.topo.regions().front().label == "Hall");
   CHECK(rooms.topo.edges().empty());
 
-  const Built convex = build(dir.file("ell.dxf"), "convex");
+  const Built convex = build_maps(dir.file("ell.dxf"), "convex");
   REQUIRE(convex.topo.regions().size() == 2);
   CHECK(convex.topo.regions()[0].label.rfind("Hall #", 0) == 0);
   REQUIRE(convex.topo.edges().size() == 1);
@@ -181,7 +181,7 @@ TEST_CASE("closed outlines on a region layer delimit rooms", "[maps][topo]") {
   w.text("LABELS", 1, 1, 0.1, "Reading corner");
   w.text("LABELS", 4, 1, 0.1, "Open hall");
   w.save(dir.file("outlined.dxf"));
-  const Built b = build(dir.file("outlined.dxf"), "rooms");
+  const Built b = build_maps(dir.file("outlined.dxf"), "rooms");
   REQUIRE(b.topo.regions().size() == 2);
   CHECK(by_label(b.topo, "Reading corner").area == Approx(4.0).epsilon(1e-6));
   CHECK(by_label(b.topo, "Open hall").area == Approx(8.0).epsilon(1e-6));
@@ -192,7 +192,7 @@ TEST_CASE("closed outlines on a region layer delimit rooms", "[maps][topo]") {
 TEST_CASE("door swing arcs give door portals, or none when arcs are walls", "[maps][topo]") {
   test::TempDir dir;
   test::write_two_rooms(dir.file("swing.dxf"), {.door = test::DoorStyle::SwingArc});
-  const Built doors = build(dir.file("swing.dxf"), "rooms");
+  const Built doors = build_maps(dir.file("swing.dxf"), "rooms");
   REQUIRE(doors.topo.regions().size() == 2);
   REQUIRE(doors.topo.edges().size() == 1);
   CHECK(doors.topo.edges().front().portals.front().door);
@@ -200,7 +200,7 @@ TEST_CASE("door swing arcs give door portals, or none when arcs are walls", "[ma
 
   DxfOptions no_doors;
   no_doors.arcs_are_doors = false;
-  const Built merged = build(dir.file("swing.dxf"), "rooms", 0.05, no_doors);
+  const Built merged = build_maps(dir.file("swing.dxf"), "rooms", 0.05, no_doors);
   CHECK(merged.topo.regions().size() == 1);
   CHECK(merged.topo.edges().empty());
 }
@@ -208,7 +208,7 @@ TEST_CASE("door swing arcs give door portals, or none when arcs are walls", "[ma
 TEST_CASE("the Trinity arena has its four rooms joined to the hallways by 46 cm doors",
           "[maps][topo]") {
   const std::filesystem::path dxf = std::filesystem::path(HYCAR_SOURCE_DIR) / "maps/trinity.dxf";
-  const Built b = build(dxf);
+  const Built b = build_maps(dxf);
   CHECK(b.polygons.free_space().size() == 1);
   for (const char* room : {"Room 1", "Room 2", "Room 3", "Room 4"}) {
     INFO(room);
@@ -236,8 +236,8 @@ TEST_CASE("the Trinity arena has its four rooms joined to the hallways by 46 cm 
 
 TEST_CASE("building the topology twice gives the same regions", "[maps][topo]") {
   const std::filesystem::path dxf = std::filesystem::path(HYCAR_SOURCE_DIR) / "maps/trinity.dxf";
-  const Built a = build(dxf);
-  const Built b = build(dxf);
+  const Built a = build_maps(dxf);
+  const Built b = build_maps(dxf);
   REQUIRE(a.topo.regions().size() == b.topo.regions().size());
   for (std::size_t i = 0; i < a.topo.regions().size(); ++i) {
     CHECK(a.topo.regions()[i].label == b.topo.regions()[i].label);

@@ -23,8 +23,6 @@ using simrob3d::ControllerPlugin;
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 fs::path plugin(const std::string& name) {
   return fs::path(HYCAR_PLUGIN_DIR) / ("lib" + name + ".so");
 }
@@ -38,13 +36,14 @@ struct PaperRobot {
 
   explicit PaperRobot(SR3_Kinematics kinematics = SR3_ACKERMANN) {
     for (int i = 0; i < 16; ++i) {
-      const double angle = 2 * kPi * i / 16;  // 0..2pi, as the simulator's sonar ring numbers them
+      // 0..2pi, as the simulator's sonar ring numbers them
+      const double angle = 2 * std::numbers::pi * i / 16;
       sensors.push_back({.id = i,
                          .kind = SR3_SONAR,
                          .x = 0.03 * std::cos(angle),
                          .y = 0.03 * std::sin(angle),
                          .theta = angle,
-                         .aperture = 30.0 * kPi / 180.0,
+                         .aperture = 30.0 * std::numbers::pi / 180.0,
                          .min_range = 0.01,
                          .max_range = 1.0,
                          .beams = 1});

@@ -24,11 +24,11 @@ std::vector<FaultSpec> faults_of(const std::string& text,
 }
 
 // What each sonar reads, 0.5 m away, in frame order.
-std::vector<SR3_Reading> frame(double range = 0.5) {
+std::vector<SR3_Reading> three_readings(double range = 0.5) {
   return {{0, 0, range}, {1, 0, range}, {2, 0, range}};
 }
 
-std::string error_of(const std::string& text) {
+std::string fault_error(const std::string& text) {
   try {
     faults_of(text, three_sonars());
   } catch (const hycar::InputError& e) {
@@ -76,7 +76,7 @@ TEST_CASE("a dead sonar reads max range, only in its window and only itself",
   FaultInjector inj(
       faults_of("[fault.d]\ntype = dead_sonar\nsensor = 1\nstart_s = 1\nduration_s = 1\n", sensors),
       sensors, 7);
-  auto before = frame(), during = frame(), after = frame();
+  auto before = three_readings(), during = three_readings(), after = three_readings();
   inj.readings(9, before);
   inj.readings(10, during);
   inj.readings(20, after);
@@ -93,7 +93,7 @@ TEST_CASE("a stuck sonar reads its value, every sensor with sensor = all", "[sim
                               "= 0\nduration_s = 1\n",
                               sensors),
                     sensors, 7);
-  auto r = frame(0.8);
+  auto r = three_readings(0.8);
   inj.readings(3, r);
   for (const auto& reading : r)
     CHECK(reading.range == 0.3);
@@ -109,7 +109,7 @@ TEST_CASE("spikes replace about `probability` of the readings, the same for the 
   int spiked = 0, same = 0, differs = 0;
   const int cycles = 5000;
   for (int k = 0; k < cycles; ++k) {
-    auto ra = frame(), rb = frame(), rc = frame();
+    auto ra = three_readings(), rb = three_readings(), rc = three_readings();
     a.readings(k, ra);
     b.readings(k, rb);
     c.readings(k, rc);
@@ -176,7 +176,7 @@ TEST_CASE("delayed frames hand over the readings of delay_cycles cycles before",
                     sensors, 7);
   std::vector<std::vector<SR3_Reading>> delivered;
   for (int k = 0; k < 8; ++k) {
-    auto r = frame(0.1 * (k + 1));  // cycle k reads 0.1 (k + 1) m everywhere
+    auto r = three_readings(0.1 * (k + 1));  // cycle k reads 0.1 (k + 1) m everywhere
     inj.readings(k, r);
     delivered.push_back(r);
   }
@@ -192,27 +192,28 @@ TEST_CASE("delayed frames hand over the readings of delay_cycles cycles before",
 }
 
 TEST_CASE("bad fault sections are refused naming the section and key", "[simulator][fault]") {
-  CHECK_THAT(error_of("[fault.a]\ntype = melted\nduration_s = 1\n"), Contains("[fault.a] type"));
-  CHECK_THAT(error_of("[fault.a]\ntype = dead_sonar\nsensor = 3\nduration_s = 1\n"),
+  CHECK_THAT(fault_error("[fault.a]\ntype = melted\nduration_s = 1\n"), Contains("[fault.a] type"));
+  CHECK_THAT(fault_error("[fault.a]\ntype = dead_sonar\nsensor = 3\nduration_s = 1\n"),
              Contains("[fault.a] sensor") && Contains("0..2"));
-  CHECK_THAT(error_of("[fault.a]\ntype = dead_sonar\nsensor = front\nduration_s = 1\n"),
+  CHECK_THAT(fault_error("[fault.a]\ntype = dead_sonar\nsensor = front\nduration_s = 1\n"),
              Contains("[fault.a] sensor"));
-  CHECK_THAT(error_of("[fault.a]\ntype = dead_sonar\nduration_s = 1\n"),
+  CHECK_THAT(fault_error("[fault.a]\ntype = dead_sonar\nduration_s = 1\n"),
              Contains("[fault.a] sensor") && Contains("needs"));
-  CHECK_THAT(error_of("[fault.a]\ntype = stuck_sonar\nsensor = 1\nvalue = 2\nduration_s = 1\n"),
+  CHECK_THAT(fault_error("[fault.a]\ntype = stuck_sonar\nsensor = 1\nvalue = 2\nduration_s = 1\n"),
              Contains("[fault.a] value"));
-  CHECK_THAT(error_of("[fault.a]\ntype = slip\nfactor = 0.5\nsensor = 1\nduration_s = 1\n"),
+  CHECK_THAT(fault_error("[fault.a]\ntype = slip\nfactor = 0.5\nsensor = 1\nduration_s = 1\n"),
              Contains("[fault.a] sensor") && Contains("does not read"));
-  CHECK_THAT(error_of("[fault.a]\ntype = slip\nfactor = 1.5\nduration_s = 1\n"),
+  CHECK_THAT(fault_error("[fault.a]\ntype = slip\nfactor = 1.5\nduration_s = 1\n"),
              Contains("[fault.a] factor"));
-  CHECK_THAT(error_of("[fault.a]\ntype = spinning\nstart_s = 1\n"),
+  CHECK_THAT(fault_error("[fault.a]\ntype = spinning\nstart_s = 1\n"),
              Contains("[fault.a] duration_s"));
-  CHECK_THAT(error_of("[fault.a]\ntype = kidnap\nx = 1\ny = 1\nduration_s = 2\n"),
+  CHECK_THAT(fault_error("[fault.a]\ntype = kidnap\nx = 1\ny = 1\nduration_s = 2\n"),
              Contains("[fault.a] duration_s"));
-  CHECK_THAT(error_of("[fault.a]\ntype = delayed_frames\nsensor = all\nduration_s = 1\n"),
+  CHECK_THAT(fault_error("[fault.a]\ntype = delayed_frames\nsensor = all\nduration_s = 1\n"),
              Contains("[fault.a] delay_cycles"));
-  CHECK_THAT(error_of("[fault.a]\ntype = spikes\nsensor = 0\nprobability = -0.1\nduration_s = 1\n"),
-             Contains("[fault.a] probability"));
+  CHECK_THAT(
+      fault_error("[fault.a]\ntype = spikes\nsensor = 0\nprobability = -0.1\nduration_s = 1\n"),
+      Contains("[fault.a] probability"));
 }
 
 TEST_CASE("a fault section is written back as it reads", "[simulator][fault]") {

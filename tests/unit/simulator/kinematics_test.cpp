@@ -31,8 +31,6 @@ using simrob3d::RobotOptions;
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 struct Pose {
   double x = 0, y = 0, theta = 0;
 };
@@ -48,7 +46,7 @@ KinematicsModel model_of(const std::string& name) {
 }
 
 // No noise and an acceleration limit that never binds, so that geometry can be checked exactly.
-KinematicsSpec exact(const std::string& model) {
+KinematicsSpec exact_spec(const std::string& model) {
   KinematicsSpec spec;
   spec.model = model_of(model);
   spec.max_acceleration = 1000;
@@ -104,7 +102,7 @@ TEST_CASE("Ackermann steering held constant drives a circle of radius L / tan(de
   const double steering = GENERATE(0.05, 0.3, 0.55, -0.4);
   const double speed = GENERATE(0.2, -0.2);
   CAPTURE(wheelbase, steering, speed);
-  KinematicsSpec spec = exact("ackermann");
+  KinematicsSpec spec = exact_spec("ackermann");
   spec.wheelbase = wheelbase;
   spec.max_turn = 0.6;
   // The ramp from rest changes how fast the circle is driven, not which circle it is.
@@ -118,7 +116,7 @@ TEST_CASE("Ackermann steering held constant drives a circle of radius L / tan(de
   Pose pose;
   int cycles = 0;
   double worst_centre = 0, worst_tangent = 0;
-  while (std::abs(pose.theta) < 2.5 * kPi && cycles < 1'000'000) {
+  while (std::abs(pose.theta) < 2.5 * std::numbers::pi && cycles < 1'000'000) {
     pose = compose(pose, robot->advance({speed, steering}, 0.05, rng));
     ++cycles;
     worst_centre =
@@ -127,8 +125,8 @@ TEST_CASE("Ackermann steering held constant drives a circle of radius L / tan(de
     worst_tangent = std::max({worst_tangent, std::abs(pose.x - radius * std::sin(pose.theta)),
                               std::abs(pose.y - radius * (1 - std::cos(pose.theta)))});
   }
-  CHECK(std::abs(pose.theta) >= 2.5 * kPi);  // more than a full turn, not a short arc
-  CHECK(cycles >= 50);                       // many poses on the circle, not a few
+  CHECK(std::abs(pose.theta) >= 2.5 * std::numbers::pi);  // more than a full turn, not a short arc
+  CHECK(cycles >= 50);                                    // many poses on the circle, not a few
   CHECK(worst_centre <= tolerance);
   CHECK(worst_tangent <= tolerance);
   // Forward and backward the bicycle turns the same way round for the same steering.
@@ -137,7 +135,7 @@ TEST_CASE("Ackermann steering held constant drives a circle of radius L / tan(de
 
 TEST_CASE("Differential odometry integrates a square back to its start without noise",
           "[simulator][kinematics]") {
-  KinematicsSpec spec = exact("differential");
+  KinematicsSpec spec = exact_spec("differential");
   spec.wheelbase = 0.1;
   spec.max_speed = 0.5;
   spec.max_turn = 2.0;
@@ -159,12 +157,15 @@ TEST_CASE("Differential odometry integrates a square back to its start without n
     }
     corners.push_back(odometry);
     for (int i = 0; i < 10; ++i) {  // 10 x pi/2 rad/s x 0.1 s = 90 degrees, on the spot
-      const Motion m = robot->advance({0.0, kPi / 2}, dt, rng);
+      const Motion m = robot->advance({0.0, std::numbers::pi / 2}, dt, rng);
       truth = compose(truth, m);
       odometry = compose(odometry, robot->odometry(m, rng));
     }
   }
-  const std::vector<Pose> expected = {{1, 0, 0}, {1, 1, kPi / 2}, {0, 1, kPi}, {0, 0, 1.5 * kPi}};
+  const std::vector<Pose> expected = {{1, 0, 0},
+                                      {1, 1, std::numbers::pi / 2},
+                                      {0, 1, std::numbers::pi},
+                                      {0, 0, 1.5 * std::numbers::pi}};
   for (std::size_t i = 0; i < 4; ++i) {
     CAPTURE(i);
     CHECK(std::abs(corners[i].x - expected[i].x) <= 1e-9);
@@ -174,7 +175,7 @@ TEST_CASE("Differential odometry integrates a square back to its start without n
   for (const Pose& p : {truth, odometry}) {
     CHECK(std::abs(p.x) <= 1e-9);
     CHECK(std::abs(p.y) <= 1e-9);
-    CHECK(std::abs(p.theta - 2 * kPi) <= 1e-9);
+    CHECK(std::abs(p.theta - 2 * std::numbers::pi) <= 1e-9);
   }
 }
 
@@ -188,7 +189,7 @@ TEST_CASE("Arc motions go straight, turn on the spot and invert exactly",
   CHECK(spin.dy == 0);
   CHECK(spin.dtheta == -1.2);
   // A quarter circle of radius 2 to the left ends 2 ahead and 2 to the left.
-  const Motion quarter = arc_motion(kPi, kPi / 2);
+  const Motion quarter = arc_motion(std::numbers::pi, std::numbers::pi / 2);
   CHECK(quarter.dx == Approx(2).epsilon(1e-14));
   CHECK(quarter.dy == Approx(2).epsilon(1e-14));
   // Tiny turns must not lose the sideways drift to cancellation.
@@ -206,7 +207,7 @@ TEST_CASE("Commands beyond the maximum speed and turn are clipped", "[simulator]
   const double dt = 0.1;
   std::mt19937_64 rng(3);
   SECTION("ackermann") {
-    KinematicsSpec spec = exact("ackermann");
+    KinematicsSpec spec = exact_spec("ackermann");
     spec.max_speed = 0.2;
     spec.max_turn = 0.5;
     AckermannKinematics robot(spec);
@@ -221,7 +222,7 @@ TEST_CASE("Commands beyond the maximum speed and turn are clipped", "[simulator]
     CHECK(arc_length(m) == Approx(-0.2 * dt).epsilon(1e-12));
   }
   SECTION("differential") {
-    KinematicsSpec spec = exact("differential");
+    KinematicsSpec spec = exact_spec("differential");
     spec.max_speed = 0.2;
     spec.max_turn = 0.6;
     auto robot = Kinematics::create(spec);
@@ -233,7 +234,7 @@ TEST_CASE("Commands beyond the maximum speed and turn are clipped", "[simulator]
     CHECK(m.dtheta == Approx(-0.6 * dt).epsilon(1e-12));
   }
   SECTION("command noise does not lift the steering past its stop") {
-    KinematicsSpec spec = exact("ackermann");
+    KinematicsSpec spec = exact_spec("ackermann");
     spec.max_turn = 0.5;
     spec.command_noise = 0.2;
     AckermannKinematics robot(spec);
@@ -250,7 +251,7 @@ TEST_CASE("Speed changes by at most max_acceleration times the cycle time",
           "[simulator][kinematics]") {
   const std::string model = GENERATE("ackermann", "differential");
   CAPTURE(model);
-  KinematicsSpec spec = exact(model);
+  KinematicsSpec spec = exact_spec(model);
   spec.max_speed = 0.2;
   spec.max_acceleration = 1.0;
   const double dt = 0.05;  // at most 0.05 m/s per cycle
@@ -291,7 +292,7 @@ TEST_CASE("Command noise of 1 % spreads the executed command by 1 % around it",
           "[simulator][kinematics]") {
   const std::string model = GENERATE("ackermann", "differential");
   CAPTURE(model);
-  KinematicsSpec spec = exact(model);
+  KinematicsSpec spec = exact_spec(model);
   spec.command_noise = 0.01;
   spec.max_turn = 1.0;
   auto robot = Kinematics::create(spec);
@@ -320,7 +321,7 @@ TEST_CASE("Command noise of 1 % spreads the executed command by 1 % around it",
 }
 
 TEST_CASE("Slip changes the distance driven but not the curvature", "[simulator][kinematics]") {
-  KinematicsSpec spec = exact("differential");
+  KinematicsSpec spec = exact_spec("differential");
   spec.slip = 0.05;
   spec.max_turn = 1.0;
   auto robot = Kinematics::create(spec);
@@ -347,7 +348,7 @@ TEST_CASE("Encoder noise of 10 % spreads odometry around the true motion",
   const int n = 20000;
   // Standard errors of the spreads below are 1 / sqrt(2 n) = 0.5 % of them; the bounds are 10 %.
   SECTION("differential: one encoder per wheel") {
-    KinematicsSpec spec = exact("differential");
+    KinematicsSpec spec = exact_spec("differential");
     spec.encoder_noise = 0.10;
     spec.wheelbase = 0.1;
     auto robot = Kinematics::create(spec);
@@ -370,7 +371,7 @@ TEST_CASE("Encoder noise of 10 % spreads odometry around the true motion",
     CHECK(t.stddev == Approx(turn_sigma).epsilon(0.1));
   }
   SECTION("ackermann: a rear distance encoder and a steering sensor") {
-    KinematicsSpec spec = exact("ackermann");
+    KinematicsSpec spec = exact_spec("ackermann");
     spec.encoder_noise = 0.10;
     AckermannKinematics robot(spec);
     robot.advance({0.1, 0.3}, 0.1, rng);
@@ -440,7 +441,7 @@ TEST_CASE("Non-physical kinematics specs are refused, naming the key", "[simulat
       {"max_speed", [inf](auto& s) { s.max_speed = inf; }},
       {"max_acceleration", [](auto& s) { s.max_acceleration = -1; }},
       {"max_turn", [](auto& s) { s.max_turn = 0; }},
-      {"max_turn", [](auto& s) { s.max_turn = kPi / 2; }},
+      {"max_turn", [](auto& s) { s.max_turn = std::numbers::pi / 2; }},
       {"max_turn", [](auto& s) { s.max_turn = 2.0; }},
       {"max_turn",
        [](auto& s) {

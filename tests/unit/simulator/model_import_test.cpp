@@ -201,7 +201,7 @@ bool all_counter_clockwise(const std::vector<Ring>& rings) {
                      [](const Ring& r) { return simrob3d::ring_area(r) > 0; });
 }
 
-std::string error_of(const fs::path& model, const ModelImportOptions& options) {
+std::string slice_error(const fs::path& model, const ModelImportOptions& options) {
   try {
     slice_model(model, options);
   } catch (const hycar::InputError& e) {
@@ -304,7 +304,7 @@ TEST_CASE("slicing is exact when vertices lie on the plane", "[simulator][model]
     for (int i = 0; i < 4; ++i)
       tris.push_back({base[i], base[(i + 1) % 4], apex});
     write_obj(obj, tris, 1.0, false);
-    CHECK_THAT(error_of(obj, at_half), Catch::Contains("no geometry crosses the plane"));
+    CHECK_THAT(slice_error(obj, at_half), Catch::Contains("no geometry crosses the plane"));
   }
 }
 
@@ -352,7 +352,7 @@ TEST_CASE("degenerate and duplicated outlines are dropped, touching ones kept ap
 
     SECTION("and alone it is an error") {
       write_obj(obj, sheet, 1.0, false);
-      const std::string e = error_of(obj, options);
+      const std::string e = slice_error(obj, options);
       CHECK_THAT(e, Catch::Contains(obj.string()));
       CHECK_THAT(e, Catch::Contains("no outline closes at 0.10 m above the floor (1 open chain)"));
     }
@@ -365,7 +365,7 @@ TEST_CASE("bad models and options are input errors naming the file", "[simulator
 
   SECTION("missing file") {
     const fs::path missing = dir.file("nowhere.3ds");
-    const std::string e = error_of(missing, options);
+    const std::string e = slice_error(missing, options);
     CHECK_THAT(e, Catch::StartsWith(missing.string() + ": "));
     CHECK_THAT(e, Catch::Contains("no such model file"));
   }
@@ -377,14 +377,14 @@ TEST_CASE("bad models and options are input errors naming the file", "[simulator
       for (int i = 0; i < 4096; ++i)
         out.put(static_cast<char>(rng() & 0xff));
     }
-    const std::string e = error_of(corrupt, options);
+    const std::string e = slice_error(corrupt, options);
     CHECK_THAT(e, Catch::StartsWith(corrupt.string() + ": cannot read model: "));
     CHECK(e.find('\n') == std::string::npos);
   }
   SECTION("a plane above everything") {
     const fs::path low = dir.file("low.obj");
     write_obj(low, box({0, 0, 0}, {1, 1, 0.05}), 1.0, false);
-    CHECK(error_of(low, {.slice_height = 0.10}) ==
+    CHECK(slice_error(low, {.slice_height = 0.10}) ==
           low.string() + ": no geometry crosses the plane at 0.10 m above the floor");
   }
   SECTION("options out of range") {
@@ -398,10 +398,11 @@ TEST_CASE("bad models and options are input errors naming the file", "[simulator
       CHECK(e.where().key == "model_up_axis");
       CHECK_THAT(e.what(), Catch::Contains("'x' is not one of: y, z"));
     }
-    CHECK_THAT(error_of(ok, {.slice_height = 0}), Catch::Contains("slice height must be > 0 m"));
-    CHECK_THAT(error_of(ok, {.slice_height = -0.1}), Catch::Contains("slice height must be > 0 m"));
-    CHECK_THAT(error_of(ok, {.metres_per_unit = 0}), Catch::Contains("metres per unit"));
-    CHECK_THAT(error_of(ok, {.slice_height = 0}), Catch::StartsWith(ok.string()));
+    CHECK_THAT(slice_error(ok, {.slice_height = 0}), Catch::Contains("slice height must be > 0 m"));
+    CHECK_THAT(slice_error(ok, {.slice_height = -0.1}),
+               Catch::Contains("slice height must be > 0 m"));
+    CHECK_THAT(slice_error(ok, {.metres_per_unit = 0}), Catch::Contains("metres per unit"));
+    CHECK_THAT(slice_error(ok, {.slice_height = 0}), Catch::StartsWith(ok.string()));
   }
 }
 
@@ -424,7 +425,7 @@ TEST_CASE("a blueprint extruded to every format slices back to its footprint",
   CHECK(all_counter_clockwise(sliced));
   require_same_footprint(sliced, footprint(map), 1e-5);
   // The walls stand 0.30 m high: a plane above them finds nothing.
-  CHECK_THAT(error_of(out, {.slice_height = 0.31}), Catch::Contains("no geometry crosses"));
+  CHECK_THAT(slice_error(out, {.slice_height = 0.31}), Catch::Contains("no geometry crosses"));
 }
 
 TEST_CASE("models beyond 65535 vertices are split into meshes .3ds can hold",
@@ -511,9 +512,10 @@ TEST_CASE("a model whose import needs more than the memory cap is refused in one
   INFO("needs " << oom << " from assimp-testmodels (tools/install-deps.sh)");
   REQUIRE(fs::exists(oom));
   // 309 bytes declaring 1.3e9 vertices: assimp asks for 16 GB at once.
-  CHECK(error_of(oom, {}) == oom.string() +
-                                 ": reading it needs more than the memory cap of 1024 MiB set by "
-                                 "[world] model_max_memory_mib");
+  CHECK(slice_error(oom, {}) ==
+        oom.string() +
+            ": reading it needs more than the memory cap of 1024 MiB set by "
+            "[world] model_max_memory_mib");
   // The cap is what refuses it, and it applies to any model: 20,000 boxes (240,000 triangles,
   // tens of MB once imported) fit under the default cap, not under 4 MiB.
   hycar::test::TempDir dir;
@@ -527,9 +529,10 @@ TEST_CASE("a model whose import needs more than the memory cap is refused in one
   write_obj(many, boxes, 1, false);
   ModelImportOptions tight;
   tight.memory.mib = 4;
-  CHECK(error_of(many, tight) == many.string() +
-                                     ": reading it needs more than the memory cap of 4 MiB set by "
-                                     "[world] model_max_memory_mib");
+  CHECK(slice_error(many, tight) ==
+        many.string() +
+            ": reading it needs more than the memory cap of 4 MiB set by "
+            "[world] model_max_memory_mib");
   CHECK(slice_model(many, {}).size() == 20000);
 }
 

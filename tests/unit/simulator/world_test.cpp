@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <numbers>
 #include <set>
 
 #include "hycar/core/input_error.h"
@@ -11,8 +12,6 @@ using namespace simrob3d;
 using Catch::Matchers::Contains;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // A closed 4 x 4 m room: a frame ring outside and the free-space ring inside, so that the band
 // between them is solid.
@@ -55,7 +54,7 @@ double read_once(const World& w, const mrpt::math::TPose2D& pose, const RangeSen
 TEST_CASE("a sonar facing a wall reads its distance within the noise", "[simulator][sensors]") {
   World w;
   add_room(w);
-  const auto sonar = forward_sensor(SR3_SONAR, 30 * kPi / 180, 0.05);
+  const auto sonar = forward_sensor(SR3_SONAR, 30 * std::numbers::pi / 180, 0.05);
   const mrpt::math::TPose2D pose{3.5, 2.0, 0.0};  // 0.5 m from the east wall
   double sum = 0, sum2 = 0;
   const int n = 2000;
@@ -68,9 +67,10 @@ TEST_CASE("a sonar facing a wall reads its distance within the noise", "[simulat
   CHECK(mean == Approx(0.5).margin(0.003));
   CHECK(sd == Approx(0.025).epsilon(0.1));  // 5 % of 0.5 m
   // Noise-free, the cone's nearest echo is the perpendicular distance.
-  CHECK(read_once(w, pose, forward_sensor(SR3_SONAR, 30 * kPi / 180)) == Approx(0.5));
+  CHECK(read_once(w, pose, forward_sensor(SR3_SONAR, 30 * std::numbers::pi / 180)) == Approx(0.5));
   // Nothing within range: max range.
-  CHECK(read_once(w, {2.0, 2.0, 0.0}, forward_sensor(SR3_SONAR, 30 * kPi / 180)) == 1.0);
+  CHECK(read_once(w, {2.0, 2.0, 0.0}, forward_sensor(SR3_SONAR, 30 * std::numbers::pi / 180)) ==
+        1.0);
 }
 
 TEST_CASE("the sonar cone sees an off-axis post that a narrow beam misses",
@@ -82,11 +82,11 @@ TEST_CASE("the sonar cone sees an off-axis post that a narrow beam misses",
   post.shape = simrob3d::ObstacleShape::Circle;
   post.radius = 0.005;
   // 0.6 m away, 10 degrees off the axis.
-  post.x = 1.0 + 0.6 * std::cos(10 * kPi / 180);
-  post.y = 2.0 + 0.6 * std::sin(10 * kPi / 180);
+  post.x = 1.0 + 0.6 * std::cos(10 * std::numbers::pi / 180);
+  post.y = 2.0 + 0.6 * std::sin(10 * std::numbers::pi / 180);
   w.add_obstacle(post);
   const mrpt::math::TPose2D pose{1.0, 2.0, 0.0};
-  CHECK(read_once(w, pose, forward_sensor(SR3_SONAR, 30 * kPi / 180)) ==
+  CHECK(read_once(w, pose, forward_sensor(SR3_SONAR, 30 * std::numbers::pi / 180)) ==
         Approx(0.595).margin(1e-3));
   CHECK(read_once(w, pose, forward_sensor(SR3_INFRARED, 0.0)) == 1.0);
 }
@@ -94,12 +94,12 @@ TEST_CASE("the sonar cone sees an off-axis post that a narrow beam misses",
 TEST_CASE("a laser scan sees the room's walls", "[simulator][sensors]") {
   World w;
   add_room(w);
-  RangeSensorSpec laser = forward_sensor(SR3_LASER, kPi, 0.0);
+  RangeSensorSpec laser = forward_sensor(SR3_LASER, std::numbers::pi, 0.0);
   laser.max_range = 10.0;
   laser.beams = 181;
   std::mt19937_64 rng(1);
   std::vector<SR3_Reading> out;
-  read_sensor(w, {2.0, 1.0, kPi / 2}, laser, rng, out);
+  read_sensor(w, {2.0, 1.0, std::numbers::pi / 2}, laser, rng, out);
   REQUIRE(out.size() == 181);
   CHECK(out[90].range == Approx(3.0));   // straight ahead, north wall
   CHECK(out[0].range == Approx(2.0));    // east wall
@@ -150,7 +150,7 @@ TEST_CASE("scheduled events happen at their time", "[simulator][world]") {
   w.schedule({2.0, "door", EventAction::MoveTo, 1.5, 2.0});
   w.schedule({2.0, "door", EventAction::Appear});
   w.place_robot(0.08, 0.06, {1.0, 2.0, 0.0});
-  const auto sonar = forward_sensor(SR3_SONAR, 30 * kPi / 180);
+  const auto sonar = forward_sensor(SR3_SONAR, 30 * std::numbers::pi / 180);
   std::vector<double> seen;
   for (int i = 0; i < 30; ++i) {
     seen.push_back(read_once(w, w.robot_pose(), sonar));
@@ -225,7 +225,7 @@ TEST_CASE("robots see each other and collide with each other", "[simulator][worl
   World w;
   add_room(w);
   const auto a = w.place_robot(0.08, 0.06, {1.0, 2.0, 0.0});
-  const auto b = w.place_robot(0.08, 0.06, {1.5, 2.0, kPi});
+  const auto b = w.place_robot(0.08, 0.06, {1.5, 2.0, std::numbers::pi});
   CHECK(w.robot_count() == 2);
   CHECK_THROWS_WITH(w.place_robot(0.08, 0.06, {1.51, 2.0, 0.0}), Contains("another robot"));
   const auto beam = forward_sensor(SR3_INFRARED, 0.0);

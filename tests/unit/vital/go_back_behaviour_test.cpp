@@ -12,8 +12,6 @@ using vital::VitalContext;
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 SensorFrame moving(double step, double range = 1.0) {
   SensorFrame f;
   f.odometry = {step, 0, 0};
@@ -82,7 +80,7 @@ TEST_CASE("go back: boxed in ahead and on both sides, it reverses at once", "[vi
   CHECK(back.propose(frame, {robot, {0.1, 0}, {}, {}}).engaged);
   GoBackBehaviour open_side({});
   for (int i = 0; i < 16; ++i) {
-    const double a = 2 * kPi * i / 16;
+    const double a = 2 * std::numbers::pi * i / 16;
     if (std::sin(a) < -0.5)
       frame.readings[static_cast<std::size_t>(i)].range = 1.0;  // the right side is open
   }

@@ -27,7 +27,7 @@ RobotModel robot_with(Drive drive) {
 
 // The robot's motion under a command for dt, noise-free: a bicycle (Ackermann, turn = steering
 // angle) or a unicycle (differential, turn = rate).
-TPose2D drive(const RobotModel& r, const TPose2D& p, const Command& c, double dt) {
+TPose2D pose_after(const RobotModel& r, const TPose2D& p, const Command& c, double dt) {
   const double rate =
       r.drive == Drive::Ackermann ? c.speed * std::tan(c.turn) / r.wheelbase : c.turn;
   const double phi = p.phi + rate * dt / 2;
@@ -66,7 +66,7 @@ Trip drive_to(MoveToTargetBehaviour& move, const RobotModel& robot, const TPoint
     if (std::abs(bearing) > std::numbers::pi / 3)
       d.farthest = std::max(d.farthest, std::hypot(d.pose.x, d.pose.y));
     d.last = p.command;
-    const TPose2D next = drive(robot, d.pose, p.command, robot.cycle_time);
+    const TPose2D next = pose_after(robot, d.pose, p.command, robot.cycle_time);
     frame = moved(d.pose, next);
     d.pose = next;
   }

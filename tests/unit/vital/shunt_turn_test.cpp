@@ -7,7 +7,7 @@ using vital::ShuntTurn;
 
 namespace {
 
-RobotModel car() {
+RobotModel ackermann_car() {
   RobotModel r;
   r.drive = Drive::Ackermann;
   r.max_turn = 0.6;
@@ -20,7 +20,7 @@ TEST_CASE("shunt turn: needed from 90 degrees off, kept down to 60, never when o
   ShuntTurn shunt(0.04);
   CHECK_FALSE(shunt.needed(1.4));
   CHECK(shunt.needed(-1.6));
-  shunt.command(-1.6, 0.05, car(), {});
+  shunt.command(-1.6, 0.05, ackermann_car(), {});
   CHECK(shunt.needed(1.2));  // shunting: kept beyond 60 degrees
   CHECK_FALSE(shunt.needed(1.0));
   shunt.reset();
@@ -30,7 +30,7 @@ TEST_CASE("shunt turn: needed from 90 degrees off, kept down to 60, never when o
 
 TEST_CASE("shunt turn: legs alternate after their length, both turning the same way", "[vital]") {
   ShuntTurn shunt(0.04);
-  const RobotModel robot = car();
+  const RobotModel robot = ackermann_car();
   // The target on the left: reversing with the wheels to the right, then forward to the left.
   Command c = shunt.command(2.5, 0.05, robot, {});
   CHECK(c.speed == Approx(-0.05));
@@ -50,7 +50,7 @@ TEST_CASE("shunt turn: legs alternate after their length, both turning the same 
 
 TEST_CASE("shunt turn: a leg held still for two cycles gives way to the other", "[vital]") {
   ShuntTurn shunt(0.04);
-  const RobotModel robot = car();
+  const RobotModel robot = ackermann_car();
   CHECK(shunt.command(-2.0, 0.05, robot, {}).speed < 0);
   CHECK(shunt.command(-2.0, 0.05, robot, {}).speed < 0);   // one cycle without motion
   const Command c = shunt.command(-2.0, 0.05, robot, {});  // a veto holds it: forward instead

@@ -13,14 +13,12 @@ using vital::WanderBehaviour;
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // Readings from a function of each sonar's direction.
 template <class F>
 SensorFrame readings(F range_at) {
   SensorFrame f;
   for (int i = 0; i < 16; ++i)
-    f.readings.push_back({i, 0, range_at(2 * kPi * i / 16)});
+    f.readings.push_back({i, 0, range_at(2 * std::numbers::pi * i / 16)});
   return f;
 }
 
