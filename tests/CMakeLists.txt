@@ -13,6 +13,28 @@ target_compile_definitions(hycar_tests PRIVATE
   HYCAR_TOOLS_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   HYCAR_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
 
+# Unity builds: the test executables compile their files in batches, one translation unit a batch
+# (CMake's UNITY_BUILD), since nearly all of a test file's 4 s is parsing the same MRPT, Eigen,
+# Boost and Catch2 headers, and CI compiles hycar_tests twice (the Release and the ASan trees) and
+# hycar_thread_tests once more (TSan), on 2 cores. Measured on 2 cores, hycar_tests from scratch:
+# GCC Release 467 s of CPU for the 103 files, 172-219 s in batches of 12 (8: 218-236 s, 16: 198 s);
+# clang 322 s, 147 s in batches of 12 (8: 176 s). The price: the files of a batch share one scope,
+# so test files must not define clashing names at file scope, in an anonymous namespace or not:
+# the build's directories and shared helpers live in unit/support/ (paths.h, ...), a file's own
+# helpers get names that say what they are, and a `using namespace` at file scope reaches the
+# files after it in its batch. A file that must stand alone (Catch's main; GL headers in
+# nanogui's order) is kept out with SKIP_UNITY_BUILD_INCLUSION. -DHYCAR_UNITY_TESTS=OFF compiles
+# each file alone, for editing one test over and over; HYCAR_UNITY_BATCH_SIZE=0 puts all in one.
+option(HYCAR_UNITY_TESTS "compile the test executables as unity builds" ON)
+set(HYCAR_UNITY_BATCH_SIZE 12 CACHE STRING "test files in one translation unit of a unity build")
+set_source_files_properties(unit/main.cpp bench/main.cpp unit/window/live_window_test.cpp
+                            bench/view_bench.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+function(hycar_unity_build target)
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ${HYCAR_UNITY_TESTS}
+                        UNITY_BUILD_BATCH_SIZE ${HYCAR_UNITY_BATCH_SIZE})
+endfunction()
+hycar_unity_build(hycar_tests)
+
 include(Catch)
 catch_discover_tests(hycar_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # The live window's cases ([.window], hidden from the list above) on a virtual display.
@@ -37,6 +59,7 @@ target_compile_definitions(hycar_thread_tests PRIVATE
   HYCAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   HYCAR_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
 add_dependencies(hycar_thread_tests hycar_controller)
+hycar_unity_build(hycar_thread_tests)
 
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
 add_executable(hycar_bench ${bench_sources})
@@ -45,6 +68,7 @@ target_compile_definitions(hycar_bench PRIVATE
   CATCH_CONFIG_ENABLE_BENCHMARKING HYCAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   HYCAR_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
 add_dependencies(hycar_bench ${SIMROB3D_CONTROLLERS} hycar_controller simrob3d_view)
+hycar_unity_build(hycar_bench)
 
 # The command-line tests run the real executables.
 add_dependencies(hycar_tests hycar_app hycar-dxf2grid hycar-dxf2topo hycar-dxf2model ${SIMROB3D_CONTROLLERS} hycar_controller simrob3d_view)
