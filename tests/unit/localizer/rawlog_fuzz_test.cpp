@@ -45,7 +45,9 @@ TEST_CASE("a rawlog declaring billions of actions is refused by the memory cap w
         file.string() +
             ": reading it needs more than the memory cap of 1024 MiB set by [rawlog] "
             "max_memory_mib");
-  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));
+  // Refused by the cap, not after reading for minutes: 2 s alone under ASan, 14 s when two ASan
+  // halves and a compiler share 2 cores, so the bound is a minute.
+  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(60));
 }
 
 TEST_CASE("rawlogs on which MRPT reads through a null pointer are refused, not a crash",

@@ -57,7 +57,9 @@ std::vector<std::string> needed_libraries(const fs::path& elf) {
 }
 
 bool names_display_library(const std::vector<std::string>& libraries) {
-  const std::regex display(R"(mrpt-gui|mrpt-opengl|nanogui|glfw|libGL|libEGL|libX11)");
+  // Not mrpt-opengl: MRPT's maps need it (their 3-D views), and it opens no window; a linker
+  // without --as-needed (clang's) names it for every program that uses a map.
+  const std::regex display(R"(mrpt-gui|nanogui|glfw|libGL|libEGL|libX11)");
   for (const auto& l : libraries) {
     if (std::regex_search(l, display))
       return true;
