@@ -69,7 +69,7 @@ bool names_display_library(const std::vector<std::string>& libraries) {
 
 }  // namespace
 
-TEST_CASE("layering: the programs link no display library; the 3-D view library does",
+TEST_CASE("layering: the programs link no display library, the 3-D view library does",
           "[layering]") {
   for (const char* program : {"hycar", "hycar-dxf2grid", "hycar-dxf2topo", "hycar-dxf2model"}) {
     const auto libraries = needed_libraries(fs::path(HYCAR_TOOLS_DIR) / program);
