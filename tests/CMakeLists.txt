@@ -100,6 +100,16 @@ foreach(scenario ${fault_scenarios})
   set_tests_properties(fault-${name} PROPERTIES LABELS faults)
 endforeach()
 
+# The 3-D arena's scenarios (config/3d/), likewise each a test of its [expect] over three seeds.
+foreach(name arena-tour arena-localize)
+  add_test(NAME 3d-${name}
+           COMMAND ${CMAKE_COMMAND} -DHYCAR=$<TARGET_FILE:hycar_app>
+                   -DSCENARIO=${CMAKE_SOURCE_DIR}/config/3d/${name}.ini
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/3d-runs/${name}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/fault_batch.cmake)
+  set_tests_properties(3d-${name} PROPERTIES LABELS 3d)
+endforeach()
+
 # The navigation matrix (config/navigation/matrix): robots other than the paper's on real plans
 # of ../shared/floorplans at derived defaults, one seed per cell against its [expect]. Skipped
 # (77) when the corpus is not beside the clone.
