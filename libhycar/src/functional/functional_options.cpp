@@ -44,8 +44,12 @@ MissionOptions MissionOptions::for_run(int index) const {
 }
 
 SequencerOptions FunctionalOptions::sequencer(const MissionOptions& mission) const {
-  return {localized_cycles, lost_cycles,       recover_s,
-          max_replans,      replan_progress_m, mission.goal_timeout_s};
+  return {.localized_cycles = localized_cycles,
+          .lost_cycles = lost_cycles,
+          .recover_s = recover_s,
+          .max_replans = max_replans,
+          .replan_progress_m = replan_progress_m,
+          .goal_timeout_s = mission.goal_timeout_s};
 }
 
 MapUpdater::Options FunctionalOptions::map_updater() const {
@@ -57,7 +61,12 @@ MapUpdater::Options FunctionalOptions::map_updater() const {
 }
 
 PlanMonitorOptions FunctionalOptions::monitor(const MissionOptions& mission) const {
-  return {lookahead, mission.goal_tolerance, blocked_ahead, blocked_persist_s, stall_s, progress_m};
+  return {.lookahead = lookahead,
+          .goal_tolerance = mission.goal_tolerance,
+          .blocked_ahead = blocked_ahead,
+          .blocked_persist_s = blocked_persist_s,
+          .stall_s = stall_s,
+          .progress_m = progress_m};
 }
 
 const config::SectionSchema<FunctionalOptions>& FunctionalOptions::schema() {

@@ -140,14 +140,15 @@ std::unique_ptr<Behaviour> make_behaviour(BehaviourKind kind, const VitalOptions
   switch (kind) {
     case BehaviourKind::Stop:
       return std::make_unique<StopBehaviour>(
-          StopBehaviour::Options{o.stop_safety_distance, o.stop_sector_deg * std::numbers::pi / 180,
-                                 o.stop_sweep_s, o.stop_sweep_margin});
-    case BehaviourKind::Wander: {
-      WanderBehaviour::Options w;
-      w.cruise_speed = o.wander_speed;
-      w.change_cycles = o.wander_change_cycles;
-      return std::make_unique<WanderBehaviour>(w, seed);
-    }
+          StopBehaviour::Options{.safety_distance = o.stop_safety_distance,
+                                 .sector_half_angle = o.stop_sector_deg * std::numbers::pi / 180,
+                                 .sweep_horizon = o.stop_sweep_s,
+                                 .sweep_margin = o.stop_sweep_margin});
+    case BehaviourKind::Wander:
+      return std::make_unique<WanderBehaviour>(
+          WanderBehaviour::Options{.cruise_speed = o.wander_speed,
+                                   .change_cycles = o.wander_change_cycles},
+          seed);
     case BehaviourKind::AvoidObstacles: {
       AvoidObstaclesBehaviour::Options a;
       a.cruise_speed = o.avoid_speed;
