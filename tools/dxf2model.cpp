@@ -5,11 +5,11 @@
 #include <iostream>
 #include <string>
 
-#include "map_cli.h"
 #include "hycar/core/atomic_file.h"
 #include "hycar/core/input_error.h"
 #include "hycar/maps/dxf_drawing.h"
 #include "hycar/maps/polygon_map.h"
+#include "map_cli.h"
 #include "simrob3d/extrude_map.h"
 
 int main(int argc, char** argv) {

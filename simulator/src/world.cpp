@@ -125,7 +125,7 @@ struct World::Impl : public b2ContactListener {
   std::vector<b2Body*> obstacles;
   std::vector<std::size_t> next_waypoint;
   std::vector<std::pair<TPoint2D, TPoint2D>> wall_edges;
-  std::map<Ring, std::size_t> wall_outlines;  // each outline's index in walls_
+  std::map<Ring, std::size_t> wall_outlines;  // each outline's index in walls_, from a 2nd group
   // A world from a 3-D model: its cut at each sensor's mount height, which the sensors at that
   // height see instead of the walls (which are what the body meets), each in a Box2D world of
   // its own that is never stepped, for its broad phase; and the model's surface, for the rays
@@ -241,17 +241,27 @@ void add_edges(b2Body* body, const Ring& ring, std::vector<std::pair<TPoint2D, T
 }  // namespace
 
 void World::add_walls(const std::vector<Ring>& rings) {
+  // The same outline in two groups (a wall cut at two heights) is one body to meet. Only a
+  // second group needs the outlines looked up, so a blueprint's one group keeps no copy of them.
+  const bool first = wall_groups_.empty();
+  if (!first && impl_->wall_outlines.empty()) {
+    for (std::size_t i = 0; i < walls_.size(); ++i)
+      impl_->wall_outlines.emplace(walls_[i], i);
+  }
   std::vector<std::size_t>& group = wall_groups_.emplace_back();
   for (const auto& ring : rings) {
     if (ring.size() < 2)
       continue;
-    // The same outline in two groups (a wall cut at two heights) is one body to meet.
-    const auto [at, added] = impl_->wall_outlines.emplace(ring, walls_.size());
-    if (added) {
-      walls_.push_back(ring);
-      add_edges(impl_->walls, ring, impl_->wall_edges);
+    if (!first) {
+      if (const auto known = impl_->wall_outlines.find(ring); known != impl_->wall_outlines.end()) {
+        group.push_back(known->second);
+        continue;
+      }
+      impl_->wall_outlines.emplace(ring, walls_.size());
     }
-    group.push_back(at->second);
+    group.push_back(walls_.size());
+    walls_.push_back(ring);
+    add_edges(impl_->walls, ring, impl_->wall_edges);
   }
 }
 
