@@ -67,6 +67,13 @@ bool names_display_library(const std::vector<std::string>& libraries) {
   return false;
 }
 
+// Passes when `found` (what a check turned up) is empty, listing it otherwise.
+void check_none(const std::vector<std::string>& found) {
+  for (const auto& f : found)
+    UNSCOPED_INFO(f);
+  CHECK(found.empty());
+}
+
 }  // namespace
 
 TEST_CASE("layering: the programs link no display library, the 3-D view library does",
@@ -86,9 +93,7 @@ TEST_CASE("layering: the programs link no display library, the 3-D view library 
     const auto more = includes_matching(kSourceDir / dir, window);
     found.insert(found.end(), more.begin(), more.end());
   }
-  for (const auto& f : found)
-    UNSCOPED_INFO(f);
-  CHECK(found.empty());
+  check_none(found);
 }
 
 TEST_CASE("layering: the map tools' list of section names is the hycar program's registry",
@@ -135,9 +140,7 @@ TEST_CASE(
   const std::regex brain(
       R"(#\s*include\s*["<]hycar/(localizer|experiment|deliberative|blackboard|vital|functional|controller|abi)/)");
   const auto found = includes_matching(kSourceDir / "simulator", brain);
-  for (const auto& f : found)
-    UNSCOPED_INFO(f);
-  CHECK(found.empty());
+  check_none(found);
 }
 
 TEST_CASE("layering: HyCAR's modules do not include the simulator", "[layering]") {
@@ -153,9 +156,7 @@ TEST_CASE("layering: HyCAR's modules do not include the simulator", "[layering]"
       found.insert(found.end(), more.begin(), more.end());
     }
   }
-  for (const auto& f : found)
-    UNSCOPED_INFO(f);
-  CHECK(found.empty());
+  check_none(found);
 }
 
 TEST_CASE("layering: the ABI adapter and the plug-in read only the controller ABI of SimRob3D",
@@ -168,7 +169,5 @@ TEST_CASE("layering: the ABI adapter and the plug-in read only the controller AB
     const auto more = includes_matching(dir, other);
     found.insert(found.end(), more.begin(), more.end());
   }
-  for (const auto& f : found)
-    UNSCOPED_INFO(f);
-  CHECK(found.empty());
+  check_none(found);
 }
