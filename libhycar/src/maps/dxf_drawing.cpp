@@ -15,4 +15,20 @@ std::vector<mrpt::math::TSegment2D> Path::segments() const {
   return out;
 }
 
+std::vector<mrpt::math::TSegment2D> segments_of(const std::vector<const Path*>& paths) {
+  std::vector<mrpt::math::TSegment2D> out;
+  for (const Path* p : paths) {
+    const auto pieces = p->segments();
+    out.insert(out.end(), pieces.begin(), pieces.end());
+  }
+  return out;
+}
+
+std::vector<mrpt::math::TSegment2D> segments_of(const std::vector<Path>& paths) {
+  std::vector<const Path*> all;
+  for (const Path& p : paths)
+    all.push_back(&p);
+  return segments_of(all);
+}
+
 }  // namespace hycar::maps

@@ -64,7 +64,7 @@ const config::SectionSchema<DxfOptions>& DxfOptions::schema() {
            &DxfOptions::obstacle_layers,
            "",
            {},
-           "layers whose closed outlines are obstacles (furniture)"},
+           "layers whose closed outlines are obstacles: fixtures, or furniture to be mapped"},
           {"label_layers",
            &DxfOptions::label_layers,
            "",
@@ -112,7 +112,7 @@ const config::SectionSchema<DxfOptions>& DxfOptions::schema() {
            "the widest side the walls leave open (a plan of half a building, an outline with a "
            "side missing) that is closed by a line, with a warning, as a share of the walls' "
            "smaller extent; only a wall end that no other faces opens a side, and only sides "
-           "that keep a quarter more of the building in; 0: none"},
+           "that keep a twentieth of the walls' convex hull in; 0: none"},
           {"view", &DxfOptions::view, "", Range::between(0, 1000),
            "which of the separate drawings of a file to convert (from 1, largest first; hycar "
            "maps --views lists them); 0: the only one, or the largest when it is twice the area "

@@ -23,6 +23,7 @@
 #include "hycar/maps/layer_roles.h"
 #include "hycar/maps/plane_vector.h"
 #include "hycar/maps/units_guess.h"
+#include "hycar/maps/wall_continuations.h"
 
 namespace hycar::maps {
 namespace {
@@ -451,6 +452,9 @@ class Expander {
   void run() {
     for (const auto& e : c_.model)
       expand(e, root_, "", 0);
+    for (const std::string& layer :
+         adopt_wall_continuations(out_, unassigned_lines_, o_.max_wall_thickness))
+      unassigned_.erase(layer);
     for (auto& [layer, n] : unassigned_) {
       out_.warnings.push_back("ignored " + std::to_string(n) + " entities on layer '" + layer +
                               "' (in no [dxf] *_layers list)");
@@ -479,6 +483,12 @@ class Expander {
         Path outline = polyline_path(*pl, t);
         outline.layer = layer;
         out_.unassigned_outlines.push_back(std::move(outline));
+      } else if (pl && !pl->closed) {
+        Path line = polyline_path(*pl, t);
+        line.layer = layer;
+        unassigned_lines_.push_back(std::move(line));
+      } else if (const auto* l = std::get_if<RawLine>(&e.geometry)) {
+        unassigned_lines_.push_back({{t.apply(l->a), t.apply(l->b)}, false, layer});
       }
       return;
     }
@@ -679,6 +689,8 @@ class Expander {
   DxfDrawing& out_;
   Transform root_;
   std::map<std::string, int> unassigned_;
+  // Open lines on layers of no role, for adopt_wall_continuations.
+  std::vector<Path> unassigned_lines_;
   int missing_blocks_ = 0;
 };
 

@@ -19,6 +19,7 @@ struct NameKind {
   GeometryRole geometry;
   bool labels;
   std::vector<std::string_view> words;
+  std::string_view note = {};  // said after the matching word, when the role needs a reason
 };
 
 const std::vector<NameKind>& name_kinds() {
@@ -29,12 +30,16 @@ const std::vector<NameKind>& name_kinds() {
         "schraffur", "hachure",  "defpoints", "elec",  "electric", "power", "light",
         "lighting",  "plumb",    "sanit",     "hvac",  "mech",     "grid",  "axis",
         "achse",     "title",    "border",    "vport", "viewport", "xref",  "note"}},
+      // Furniture moves: a map of it is wrong the day a desk is pushed aside, and a robot
+      // senses what stands in its way. The building's fixtures (equipment) stay.
+      {GeometryRole::Ignore,
+       false,
+       {"furn", "möbel", "moebel", "mobilier", "meuble", "mueble", "家具"},
+       "; furniture moves: list the layer in [dxf] obstacle_layers to map it"},
       {GeometryRole::Door,
        false,
        {"door", "tür", "tuer", "porte", "puerta", "porta", "ドア", "扉"}},
-      {GeometryRole::Obstacle,
-       false,
-       {"furn", "möbel", "moebel", "mobilier", "meuble", "mueble", "equip", "eqpm", "家具"}},
+      {GeometryRole::Obstacle, false, {"equip", "eqpm"}},
       // Room layers carry the room's outline and its name.
       {GeometryRole::Region, true, {"room", "raum", "räume", "pièce", "habitacion", "部屋"}},
       {GeometryRole::Unassigned,
@@ -200,7 +205,7 @@ bool by_name(LayerRole& r) {
   r.geometry = m.kind->geometry;
   r.labels = m.kind->labels;
   r.source = RoleSource::Name;
-  r.why = "name: " + m.word;
+  r.why = "name: " + m.word + std::string(m.kind->note);
   return true;
 }
 

@@ -191,7 +191,7 @@ std::vector<TSegment2D> open_sides(const std::vector<TSegment2D>& walls, double 
   if (!finder.triangulate(walls, spacing))
     return {};
   finder.flood();
-  if (!finder.sort_stretches(0.1 * finder.hull_area()))
+  if (!finder.sort_stretches(0.05 * finder.hull_area()))
     return {};
   std::vector<TSegment2D> out =
       finder.envelope_gaps(SegmentGrid(walls, std::max(spacing, 0.25)), 1e-6 + 1e-9 * widest);

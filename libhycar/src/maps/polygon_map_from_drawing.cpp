@@ -23,7 +23,9 @@
 #include "hycar/core/input_error.h"
 #include "hycar/maps/dxf_drawing.h"
 #include "hycar/maps/dxf_options.h"
+#include "hycar/maps/exact_junctions.h"
 #include "hycar/maps/open_sides.h"
+#include "hycar/maps/plane_vector.h"
 #include "hycar/maps/polygon_map.h"
 #include "hycar/maps/room_outlines.h"
 #include "hycar/maps/segment_grid.h"
@@ -56,9 +58,40 @@ struct PairHash {
   }
 };
 
+// Where a dangling end lengthened along `extension` (from its tip) meets nothing, the nearest
+// point of a line that passes within the extension's length beside the tip: a line drawn over
+// another, a third of a millimetre off it, stops beside it, and lengthened it would run on
+// beside it (oliland's stair core stood open so onto the office floor). Nothing when the
+// lengthened end crosses a line, or when none is that near; `own` is the end's own piece.
+std::optional<TPoint2D> beside_a_line(const SegmentGrid& lines,
+                                      const mrpt::math::TSegment2D& extension,
+                                      const mrpt::math::TSegment2D& own) {
+  const TPoint2D tip = extension.point1;
+  const double reach = extension.length();
+  std::optional<TPoint2D> best;
+  double best_d = reach;
+  for (const std::size_t k : lines.near(extension, reach)) {
+    const auto& s = lines.segments()[k];
+    const bool is_own = (s.point1 == own.point1 && s.point2 == own.point2) ||
+                        (s.point1 == own.point2 && s.point2 == own.point1);
+    if (is_own)
+      continue;
+    if (plane::segments_meet(extension, s))
+      return std::nullopt;
+    const TPoint2D q = plane::nearest_on_segment(tip, s.point1, s.point2);
+    const double d = plane::norm(plane::minus(tip, q));
+    if (d <= best_d) {
+      best_d = d;
+      best = q;
+    }
+  }
+  return best;
+}
+
 // Closes the tiny gaps of hand-drawn plans: path ends within `tol` of each other are joined, an
 // end within `tol` of another vertex moves onto it, and an end that meets nothing is lengthened
-// by `tol`, so that a line stopping just short of a wall crosses it and closes the room.
+// by `tol`, so that a line stopping just short of a wall crosses it and closes the room; or, if
+// lengthened it would still meet nothing, moves onto the nearest line within `tol` beside it.
 void snap_and_extend(std::vector<Path>& paths, double tol) {
   if (tol <= 0)
     return;
@@ -131,6 +164,8 @@ void snap_and_extend(std::vector<Path>& paths, double tol) {
     return best;
   };
 
+  const SegmentGrid lines(segments_of(paths), std::max(1.0, tol));
+
   std::map<std::size_t, std::vector<std::size_t>> clusters;
   for (std::size_t i = 0; i < ends.size(); ++i)
     clusters[find(i)].push_back(i);
@@ -152,7 +187,9 @@ void snap_and_extend(std::vector<Path>& paths, double tol) {
     const double len = std::hypot(tip.x - prev.x, tip.y - prev.y);
     if (len <= 0)
       continue;
-    point(e) = {tip.x + (tip.x - prev.x) / len * tol, tip.y + (tip.y - prev.y) / len * tol};
+    const TPoint2D longer{tip.x + (tip.x - prev.x) / len * tol,
+                          tip.y + (tip.y - prev.y) / len * tol};
+    point(e) = beside_a_line(lines, {tip, longer}, {tip, prev}).value_or(longer);
   }
 }
 
@@ -410,6 +447,7 @@ struct SnappedWalls {
   std::vector<Path> lines;
   std::size_t first_centre = 0;
   std::vector<WallGap> gaps;
+  std::vector<mrpt::math::TSegment2D> loose_caps;
 };
 
 SnappedWalls snapped_walls(const WallLines& w, const DxfDrawing& drawing,
@@ -422,8 +460,10 @@ SnappedWalls snapped_walls(const WallLines& w, const DxfDrawing& drawing,
   snap_outline_vertices(s.lines, options.snap_tolerance);
   join_centre_line_ends(s.lines, s.first_centre, options);
   const auto split = s.lines.begin() + static_cast<long>(s.first_centre);
-  s.gaps = find_wall_gaps({s.lines.begin(), split}, {split, s.lines.end()}, drawing.doors, options,
-                          w.piers);
+  WallOpenings openings = find_wall_gaps({s.lines.begin(), split}, {split, s.lines.end()},
+                                         drawing.doors, options, w.piers);
+  s.gaps = std::move(openings.gaps);
+  s.loose_caps = std::move(openings.loose_caps);
   return s;
 }
 
@@ -431,10 +471,30 @@ void add_segment(const mrpt::math::TSegment2D& s, std::vector<KSegment>& out) {
   out.emplace_back(KPoint(s.point1.x, s.point1.y), KPoint(s.point2.x, s.point2.y));
 }
 
+// An end of the line across a gap, the middle of a jamb, lies on the jamb in floating point
+// but, where the jamb is slanted, a rounding off it in exact arithmetic: the crack left so let
+// oliland's office floor out through its west front. Where it is off, it is tied to both ends
+// of the jamb.
+void tie_to_jambs(const WallGap& g, std::vector<KSegment>& out) {
+  for (int i = 0; i < 2; ++i) {
+    const auto& jamb = g.jambs[static_cast<std::size_t>(i)];
+    if (!jamb)
+      continue;
+    const auto& m = i == 0 ? g.across.point1 : g.across.point2;
+    const KPoint end(m.x, m.y);
+    const KPoint a(jamb->point1.x, jamb->point1.y), b(jamb->point2.x, jamb->point2.y);
+    if (CGAL::collinear(a, b, end))
+      continue;
+    out.emplace_back(end, a);
+    out.emplace_back(end, b);
+  }
+}
+
 // The line across the gap, and the drawn door across it: the free space then ends at that
 // door, not at the closure behind it, and no sliver of threshold is left between the two.
 void add_closure(const WallGap& g, std::vector<KSegment>& out) {
   add_segment(g.across, out);
+  tie_to_jambs(g, out);
   if (g.drawn_door && g.drawn_door->point1 != g.drawn_door->point2)
     add_segment(*g.drawn_door, out);
 }
@@ -478,6 +538,8 @@ std::vector<KSegment> room_walls(const SnappedWalls& walls, const DxfOptions& op
   std::vector<KSegment> out;
   for (const auto& p : walls.lines)
     add_path_segments(p, out);
+  for (const auto& c : walls.loose_caps)
+    add_segment(c, out);
   std::vector<const WallGap*> spanned;
   for (const auto& g : walls.gaps) {
     for (const auto& c : g.caps)
@@ -511,8 +573,14 @@ mrpt::math::TSegment2D to_segment(const KSegment& s) {
 // than a wall's body. Adds the free faces' area to `enclosed`.
 Arrangement rooms_of(const std::vector<KSegment>& segments, const DxfOptions& options,
                      double& enclosed) {
+  std::vector<mrpt::math::TSegment2D> lines;
+  for (const auto& k : segments)
+    lines.push_back(to_segment(k));
+  std::vector<KSegment> exact;
+  for (const auto& l : split_at_near_ends(lines))
+    add_segment(l, exact);
   Arrangement rooms;
-  CGAL::insert(rooms, segments.begin(), segments.end());
+  CGAL::insert(rooms, exact.begin(), exact.end());
   for (auto f = rooms.faces_begin(); f != rooms.faces_end(); ++f) {
     const FaceMeasure m = f->is_unbounded() ? FaceMeasure{} : measure(f);
     const bool free = !f->is_unbounded() && m.width() >= options.max_wall_thickness;
@@ -555,11 +623,12 @@ double smaller_extent(const std::vector<mrpt::math::TSegment2D>& lines) {
   return std::min(span(xs), span(ys));
 }
 
-// The walls usually enclose most of the area they span; when they enclose less than a quarter
-// of their convex hull, the sides they leave open (see open_sides) are looked for, and each is
-// closed by a line. Triangles are sampled at 0.4 door_max_width, so that the short edges that
-// bound the building's stretches (twice that) are narrower than a door; the widest side closed
-// is open_side_share of the walls' smaller extent.
+// The walls usually enclose most of the area they span; when they enclose less than half of
+// their convex hull, the sides they leave open (see open_sides) are looked for, and each is
+// closed by a line. (A quarter was too little: oliland's half building, its offices sealed,
+// encloses 37 % with its lobby still open to the east.) Triangles are sampled at 0.4
+// door_max_width, so that the short edges that bound the building's stretches (twice that) are
+// narrower than a door; the widest side closed is open_side_share of the walls' smaller extent.
 std::vector<mrpt::math::TSegment2D> close_open_sides(const DxfOptions& options, double enclosed,
                                                      std::vector<KSegment>& segments) {
   if (options.open_side_share <= 0 || segments.empty())
@@ -567,7 +636,7 @@ std::vector<mrpt::math::TSegment2D> close_open_sides(const DxfOptions& options, 
   std::vector<mrpt::math::TSegment2D> lines;
   for (const auto& k : segments)
     lines.push_back(to_segment(k));
-  if (enclosed >= 0.25 * hull_area(lines))
+  if (enclosed >= 0.5 * hull_area(lines))
     return {};
   const double widest = options.open_side_share * smaller_extent(lines);
   auto sides = open_sides(lines, 0.4 * options.door_max_width, widest);

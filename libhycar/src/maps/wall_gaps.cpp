@@ -19,26 +19,18 @@ using namespace plane;
 using mrpt::math::TSegment2D;
 
 constexpr double kPi = 3.14159265358979323846;
-// How far from straight a wall end may point at the other end of its doorway, and how far
-// from parallel the faces of a double-line wall may run.
+// How far from parallel the faces of a double-line wall may run, and from square a jamb.
 const double kAimCosine = std::cos(10.0 * kPi / 180.0);
 const double kSquareSine = std::sin(10.0 * kPi / 180.0);
+// How far from straight two wall ends may point at each other across their opening, and from
+// square the faces of an end may stop: a front that turns at a column between two of its
+// stretches (oliland's west front turns 10 degrees) stops square to the column, not to itself.
+const double kTurn = 15.0 * kPi / 180.0;
+const double kFacingCosine = std::cos(kTurn);
+const double kCutSine = std::sin(kTurn);
 
 double distance_to(const TSegment2D& s, const TPoint2D& p) {
   return distance_to_segment(p, s.point1, s.point2);
-}
-
-// Whether a and b share a point; collinear segments do where their spans overlap.
-bool crosses(const TSegment2D& a, const TSegment2D& b) {
-  const TPoint2D da = minus(a.point2, a.point1), db = minus(b.point2, b.point1);
-  const double o1 = cross(da, minus(b.point1, a.point1)), o2 = cross(da, minus(b.point2, a.point1));
-  const double o3 = cross(db, minus(a.point1, b.point1)), o4 = cross(db, minus(a.point2, b.point1));
-  if (o1 == 0 && o2 == 0) {
-    const double t1 = dot(minus(b.point1, a.point1), da), t2 = dot(minus(b.point2, a.point1), da);
-    return std::max(t1, t2) >= 0 && std::min(t1, t2) <= dot(da, da);
-  }
-  return ((o1 <= 0 && o2 >= 0) || (o1 >= 0 && o2 <= 0)) &&
-         ((o3 <= 0 && o4 >= 0) || (o3 >= 0 && o4 <= 0));
 }
 
 // Where a wall stops. `at` is on the wall's axis; the body goes on for `reach` beyond it.
@@ -47,8 +39,9 @@ struct End {
   TPoint2D dir;  // unit, out of the wall into the opening
   double half_width = 0;
   double reach = 0;
-  std::vector<std::size_t> own;   // segments that make the end, not obstacles in its opening
-  std::optional<TSegment2D> cap;  // the jamb to close faces that stop open
+  std::vector<std::size_t> own;    // segments that make the end, not obstacles in its opening
+  std::optional<TSegment2D> cap;   // the jamb to close faces that stop open
+  std::optional<TSegment2D> jamb;  // the jamb, drawn or cap, whose middle `at` is
 };
 
 class GapFinder {
@@ -72,7 +65,7 @@ class GapFinder {
         const TPoint2D tip = back ? s.point2 : s.point1, from = back ? s.point1 : s.point2;
         if (!free_at(tip, {k}, true))
           continue;
-        End e{tip, unit(minus(tip, from)), 0, 0, {k}, {}};
+        End e{tip, unit(minus(tip, from)), 0, 0, {k}, {}, {}};
         if (centre_[path]) {
           e.half_width = e.reach = o_.wall_thickness / 2;
           out.push_back(std::move(e));
@@ -100,7 +93,7 @@ class GapFinder {
           std::find(b.own.begin(), b.own.end(), k) != b.own.end())
         continue;
       const TSegment2D& s = grid_.segments()[k];
-      if (crosses(gap, s))
+      if (segments_meet(gap, s))
         return true;
       for (const TPoint2D& p : {s.point1, s.point2, midpoint(s.point1, s.point2)}) {
         const TPoint2D rel = minus(p, a.at);
@@ -172,7 +165,7 @@ class GapFinder {
         const TPoint2D across = minus(b.at, a.at);
         const double d = norm(across);
         if (j == i || d > best_d || d <= eps_ || dot(a.dir, b.dir) < kAimCosine ||
-            std::abs(dot(unit(across), a.dir)) > kSquareSine)
+            std::abs(dot(unit(across), a.dir)) > kCutSine)
           continue;
         best_d = d;
         best = j;
@@ -186,6 +179,7 @@ class GapFinder {
             best_d / 2,
             0,
             {a.own.front(), b.own.front()},
+            TSegment2D{a.at, b.at},
             TSegment2D{a.at, b.at}};
       out.push_back(std::move(e));
     }
@@ -221,7 +215,8 @@ class GapFinder {
                      width / 2,
                      0,
                      {k, *f1, *f2},
-                     {}});
+                     {},
+                     cap});
     }
   }
 
@@ -263,7 +258,7 @@ std::optional<double> facing_width(const End& a, const End& b) {
   if (d <= 0)
     return std::nullopt;
   const TPoint2D w{v.x / d, v.y / d};
-  if (dot(a.dir, w) < kAimCosine || dot(b.dir, w) > -kAimCosine)
+  if (dot(a.dir, w) < kFacingCosine || dot(b.dir, w) > -kFacingCosine)
     return std::nullopt;
   return d - a.reach - b.reach;
 }
@@ -356,10 +351,9 @@ std::vector<End> merge_coincident(std::vector<End> ends, const DxfOptions& o) {
 
 }  // namespace
 
-std::vector<WallGap> find_wall_gaps(const std::vector<Path>& faces,
-                                    const std::vector<Path>& centre_lines,
-                                    const std::vector<Door>& doors, const DxfOptions& options,
-                                    const std::vector<bool>& piers) {
+WallOpenings find_wall_gaps(const std::vector<Path>& faces, const std::vector<Path>& centre_lines,
+                            const std::vector<Door>& doors, const DxfOptions& options,
+                            const std::vector<bool>& piers) {
   GapFinder finder(faces, centre_lines, options, piers);
   const std::vector<End> ends = merge_coincident(finder.ends(), options);
   std::vector<std::size_t> by_x(ends.size());
@@ -376,10 +370,12 @@ std::vector<WallGap> find_wall_gaps(const std::vector<Path>& faces,
               options.max_opening_width, partner);
   }
 
-  std::vector<WallGap> gaps;
+  WallOpenings out;
   const double tol = std::max(options.snap_tolerance, 0.01);
   const std::vector<bool> gap = paired(partner);
   for (std::size_t i = 0; i < ends.size(); ++i) {
+    if (!gap[i] && ends[i].cap)
+      out.loose_caps.push_back(*ends[i].cap);
     if (!gap[i] || *partner[i] < i)
       continue;
     const End& a = ends[i];
@@ -390,11 +386,12 @@ std::vector<WallGap> find_wall_gaps(const std::vector<Path>& faces,
       if (e->cap)
         g.caps.push_back(*e->cap);
     }
+    g.jambs = {a.jamb, b.jamb};
     g.door = {{a.at, b.at}, false, true, !doorway[i]};
     g.drawn_door = door_across(a, b, doors, tol);
-    gaps.push_back(std::move(g));
+    out.gaps.push_back(std::move(g));
   }
-  return gaps;
+  return out;
 }
 
 }  // namespace hycar::maps

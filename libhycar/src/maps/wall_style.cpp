@@ -14,15 +14,6 @@ namespace {
 
 using mrpt::math::TSegment2D;
 
-std::vector<TSegment2D> segments_of(const std::vector<const Path*>& paths) {
-  std::vector<TSegment2D> out;
-  for (const Path* p : paths) {
-    const auto pieces = p->segments();
-    out.insert(out.end(), pieces.begin(), pieces.end());
-  }
-  return out;
-}
-
 LayerWallStyle style_of(const std::string& layer, const std::vector<const Path*>& paths,
                         WallStyle wanted, double max_wall_thickness) {
   const SegmentGrid grid(segments_of(paths), std::max(max_wall_thickness, 0.25));

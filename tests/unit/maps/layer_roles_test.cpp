@@ -52,11 +52,14 @@ TEST_CASE("layer names in several languages give roles", "[maps][dxf][roles]") {
       {"portes", GeometryRole::Door, false},
       {"Puerta", GeometryRole::Door, false},
       {"\xE3\x83\x89\xE3\x82\xA2", GeometryRole::Door, false},  // ドア
+      // Furniture moves, and is left out; the building's equipment stays.
       {"M\xC3\xB6"
        "bel",
-       GeometryRole::Obstacle, false},  // Möbel
-      {"mobilier", GeometryRole::Obstacle, false},
-      {"Muebles", GeometryRole::Obstacle, false},
+       GeometryRole::Ignore, false},  // Möbel
+      {"mobilier", GeometryRole::Ignore, false},
+      {"Muebles", GeometryRole::Ignore, false},
+      {"Furniture 3", GeometryRole::Ignore, false},
+      {"EQUIPMENT", GeometryRole::Obstacle, false},
       {"ELEC-PLAN", GeometryRole::Ignore, false},
       {"PLUMBING", GeometryRole::Ignore, false},
       {"Bema\xC3\x9Fung", GeometryRole::Ignore, false},  // Bemaßung

@@ -128,16 +128,34 @@ TEST_CASE("obstacle outlines are cut out of free space", "[maps][polygon]") {
   using V = DxfWriter::Vertex;
   w.polyline("WALLS", {V{0, 0}, V{4, 0}, V{4, 4}, V{0, 4}}, true);
   w.polyline("WALLS", {V{-0.1, -0.1}, V{4.1, -0.1}, V{4.1, 4.1}, V{-0.1, 4.1}}, true);
-  // A desk of four separate lines and a round table.
-  w.line("FURNITURE", 1, 1, 2, 1);
-  w.line("FURNITURE", 2, 1, 2, 1.5);
-  w.line("FURNITURE", 2, 1.5, 1, 1.5);
-  w.line("FURNITURE", 1, 1.5, 1, 1);
-  w.circle("FURNITURE", 3, 3, 0.5);
-  w.save(dir.file("furniture.dxf"));
-  const PolygonMap map = polygon_map_of(dir.file("furniture.dxf"), {});
+  // A counter of four separate lines and a round tank.
+  w.line("A-EQPM", 1, 1, 2, 1);
+  w.line("A-EQPM", 2, 1, 2, 1.5);
+  w.line("A-EQPM", 2, 1.5, 1, 1.5);
+  w.line("A-EQPM", 1, 1.5, 1, 1);
+  w.circle("A-EQPM", 3, 3, 0.5);
+  w.save(dir.file("equipment.dxf"));
+  const PolygonMap map = polygon_map_of(dir.file("equipment.dxf"), {});
   CHECK(map.free_area() == Approx(16.0 - 0.5 - 3.14159265 * 0.25).epsilon(0.002));
   CHECK_FALSE(map.is_free({1.5, 1.25}));
   CHECK_FALSE(map.is_free({3.0, 3.0}));
   CHECK(map.is_free({3.0, 1.0}));
+}
+
+TEST_CASE("furniture is left out of the map unless obstacle_layers names it", "[maps][polygon]") {
+  test::TempDir dir;
+  DxfWriter w(6);
+  using V = DxfWriter::Vertex;
+  w.polyline("WALLS", {V{0, 0}, V{4, 0}, V{4, 4}, V{0, 4}}, true);
+  w.polyline("WALLS", {V{-0.1, -0.1}, V{4.1, -0.1}, V{4.1, 4.1}, V{-0.1, 4.1}}, true);
+  w.polyline("A-FURN", {V{1, 1}, V{2, 1}, V{2, 1.5}, V{1, 1.5}}, true);
+  w.save(dir.file("furniture.dxf"));
+  const PolygonMap left_out = polygon_map_of(dir.file("furniture.dxf"), {});
+  CHECK(left_out.free_area() == Approx(16.0).epsilon(1e-6));
+  CHECK(left_out.is_free({1.5, 1.25}));
+  DxfOptions mapped;
+  mapped.obstacle_layers = {"A-FURN*"};
+  const PolygonMap kept = polygon_map_of(dir.file("furniture.dxf"), mapped);
+  CHECK(kept.free_area() == Approx(15.5).epsilon(1e-6));
+  CHECK_FALSE(kept.is_free({1.5, 1.25}));
 }

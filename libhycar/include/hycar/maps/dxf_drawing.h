@@ -36,6 +36,10 @@ struct Path {
   std::vector<mrpt::math::TSegment2D> segments() const;
 };
 
+// The straight pieces of all the paths, in order.
+std::vector<mrpt::math::TSegment2D> segments_of(const std::vector<const Path*>& paths);
+std::vector<mrpt::math::TSegment2D> segments_of(const std::vector<Path>& paths);
+
 // What a blueprint holds once blocks are expanded, units converted and every entity sorted by
 // the role of its layer. Geometry only: free space is computed from it by PolygonMap. Layer
 // names and texts are printable UTF-8 (see DrawingText).

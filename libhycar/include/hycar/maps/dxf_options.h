@@ -24,7 +24,7 @@ struct DxfOptions {
   WallStyle wall_style = WallStyle::Auto;
   double wall_thickness = 0.1;
   std::vector<std::string> door_layers = {"DOOR*", "A-DOOR*"};
-  std::vector<std::string> obstacle_layers = {"FURN*", "A-FURN*", "OBST*", "A-EQPM*"};
+  std::vector<std::string> obstacle_layers = {"OBST*", "A-EQPM*"};
   std::vector<std::string> label_layers = {"LABEL*", "A-ANNO*", "TEXT*", "A-AREA-IDEN*"};
   std::vector<std::string> region_layers = {"REGION*", "A-AREA"};
   std::vector<std::string> ignore_layers = {"DIM*", "A-DIMS*", "DEFPOINTS", "*HATCH*", "MARK*"};

@@ -58,10 +58,10 @@ bool labels_by_pattern(const std::string& layer, const DxfOptions& options);
 
 // Every layer's role, in layer-name order. The patterns decide first; with layer_roles = auto, a
 // layer no pattern names gets its role from its name (wall / Wand / mur / muro / pared / 壁,
-// door / Tür / porte / puerta / ドア, furniture / Möbel / mobilier / mueble, lumber sizes such as
-// 2X6, ELEC*, PLUMB*, ...), and failing that from its content, but only for what no other layer
-// provides: its lines are walls when no layer holds walls by pattern or name, its texts labels
-// when none holds labels. Layer 0, where drawings without layers put everything, is no
+// door / Tür / porte / puerta / ドア, lumber sizes such as 2X6; furniture / Möbel / mobilier /
+// mueble, ELEC*, PLUMB*, ... ignored), and failing that from its content, but only for what no
+// other layer provides: its lines are walls when no layer holds walls by pattern or name, its texts
+// labels when none holds labels. Layer 0, where drawings without layers put everything, is no
 // exception: it is a name like any other.
 std::vector<LayerRole> infer_layer_roles(const std::map<std::string, LayerContent>& layers,
                                          const DxfOptions& options);

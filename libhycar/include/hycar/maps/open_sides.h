@@ -14,9 +14,10 @@ namespace hycar::maps {
 // `widest` across reaches from beyond the walls: a flood over the triangles whose circumcircle
 // is wider than the disc, across edges longer than it. It stops at every opening of `widest` or
 // less, and short of concave corners. Past those, the rest of the triangles fall into stretches
-// bounded by edges of at most 2 * spacing (along and between walls). A stretch of a tenth or
-// more of the walls' convex hull is part of the building (the floor behind an open side); a
-// smaller one (the corner of a facade, a recess) is outside. The edges between the outside and
+// bounded by edges of at most 2 * spacing (along and between walls). A stretch of a twentieth
+// or more of the walls' convex hull is part of the building (the floor behind an open side: the
+// lobby of oliland's half building, 7 % of its hull); a smaller one (the corner of a facade, a
+// recess, a porch: 3 % of ben-hudson's house) is outside. The edges between the outside and
 // the rest that do not lie along a wall are returned, to be closed: the open sides, and the gaps
 // of the facade beside them. Empty when no stretch is part of the building, or `widest` <=
 // 2 * spacing. Sorted, so that the result does not depend on the triangulation's order.

@@ -37,12 +37,30 @@ inline TPoint2D midpoint(const TPoint2D& a, const TPoint2D& b) {
   return {(a.x + b.x) / 2, (a.y + b.y) / 2};
 }
 
-// Distance from p to the nearest point of the segment a-b.
-inline double distance_to_segment(const TPoint2D& p, const TPoint2D& a, const TPoint2D& b) {
+// The point of the segment a-b nearest to p.
+inline TPoint2D nearest_on_segment(const TPoint2D& p, const TPoint2D& a, const TPoint2D& b) {
   const TPoint2D d = minus(b, a);
   const double len2 = dot(d, d);
   const double t = len2 > 0 ? std::clamp(dot(minus(p, a), d) / len2, 0.0, 1.0) : 0.0;
-  return norm(minus(p, {a.x + t * d.x, a.y + t * d.y}));
+  return {a.x + t * d.x, a.y + t * d.y};
+}
+
+// Distance from p to the nearest point of the segment a-b.
+inline double distance_to_segment(const TPoint2D& p, const TPoint2D& a, const TPoint2D& b) {
+  return norm(minus(p, nearest_on_segment(p, a, b)));
+}
+
+// Whether segments a and b share a point; collinear segments do where their spans overlap.
+inline bool segments_meet(const mrpt::math::TSegment2D& a, const mrpt::math::TSegment2D& b) {
+  const TPoint2D da = minus(a.point2, a.point1), db = minus(b.point2, b.point1);
+  const double o1 = cross(da, minus(b.point1, a.point1)), o2 = cross(da, minus(b.point2, a.point1));
+  const double o3 = cross(db, minus(a.point1, b.point1)), o4 = cross(db, minus(a.point2, b.point1));
+  if (o1 == 0 && o2 == 0) {
+    const double t1 = dot(minus(b.point1, a.point1), da), t2 = dot(minus(b.point2, a.point1), da);
+    return std::max(t1, t2) >= 0 && std::min(t1, t2) <= dot(da, da);
+  }
+  return ((o1 <= 0 && o2 >= 0) || (o1 >= 0 && o2 <= 0)) &&
+         ((o3 <= 0 && o4 >= 0) || (o3 >= 0 && o4 <= 0));
 }
 
 // The bounding box of points added to it; empty until the first.

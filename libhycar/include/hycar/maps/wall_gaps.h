@@ -2,6 +2,7 @@
 
 #include <mrpt/math/TSegment2D.h>
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -22,6 +23,9 @@ struct Path;
 struct WallGap {
   mrpt::math::TSegment2D across;
   std::vector<mrpt::math::TSegment2D> caps;
+  // The jamb (drawn, or a cap) at the middle of which each end of `across` lies, for the ends of
+  // double-line walls: in exact arithmetic a middle of a slanted jamb is off it by rounding.
+  std::array<std::optional<mrpt::math::TSegment2D>, 2> jambs;
   Door door;
   // The door line or swing of the drawing that already spans it, if one does.
   std::optional<mrpt::math::TSegment2D> drawn_door;
@@ -37,9 +41,16 @@ struct WallGap {
 // middle of another wall makes no gap, nor does a window drawn in the opening.
 // `piers` tells which faces outline a pier (see wall_bodies): its ends may be as wide as
 // [dxf] max_pier_thickness.
-std::vector<WallGap> find_wall_gaps(const std::vector<Path>& faces,
-                                    const std::vector<Path>& centre_lines,
-                                    const std::vector<Door>& doors, const DxfOptions& options,
-                                    const std::vector<bool>& piers = {});
+// What find_wall_gaps finds: the gaps, and the caps of the open ends (faces that stop side by
+// side) no gap takes: a partition that stops in open floor has its body closed there, or the
+// body between its faces would be a channel of the room around it, and the wall would not be.
+struct WallOpenings {
+  std::vector<WallGap> gaps;
+  std::vector<mrpt::math::TSegment2D> loose_caps;
+};
+
+WallOpenings find_wall_gaps(const std::vector<Path>& faces, const std::vector<Path>& centre_lines,
+                            const std::vector<Door>& doors, const DxfOptions& options,
+                            const std::vector<bool>& piers = {});
 
 }  // namespace hycar::maps
