@@ -44,11 +44,14 @@ add_test(NAME "live window, under xvfb-run"
 set_tests_properties("live window, under xvfb-run" PROPERTIES
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} LABELS window)
 
-# The multithreaded tests alone (the blackboard and the controller's schedulers and modules),
+# The multithreaded tests alone (the blackboard, the controller's schedulers and modules, and the
+# expected-range tables filled from several threads),
 # for a ThreadSanitizer tree (tools/ci-sanitizers.sh), which then need not compile and link the
 # other hundred test files and the command-line tools. Not a ctest entry: hycar_tests holds them.
 file(GLOB thread_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/blackboard/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/unit/controller/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/unit/controller/*.cpp
+     # Threads that fill one table's samples at once.
+     ${CMAKE_CURRENT_SOURCE_DIR}/unit/localizer/expected_range_table_test.cpp)
 add_executable(hycar_thread_tests EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/unit/main.cpp
                ${thread_sources})
 target_link_libraries(hycar_thread_tests PRIVATE hycar hycar_experiment simrob3d Catch2::Catch2

@@ -1,8 +1,9 @@
 // Expected-range tables on a large floor (issue 26, "Large floors"): a 95 x 59 m office floor at
 // 5 cm, about 5 500 m2 free, a person-sized robot's 16 sonars of 30 degrees to 3 m, 72
 // headings. The anchor is the whole table, which every run built (or read) before its first
-// cycle until tables were filled by tiles; against it, the tiles a first cycle from a known
-// start fills, and the whole table read from the cache (a global start, warm).
+// cycle until tables were filled on demand, and which a global start filled until they were
+// filled by sample; against it, the samples a first cycle from a known start fills, those a
+// global draw's first cycle fills, and the whole table read from the cache.
 // Run: ./build/bin/hycar_bench "[floor]" --benchmark-samples 3
 #include <catch2/catch.hpp>
 
@@ -73,6 +74,34 @@ std::vector<mrpt::math::TPoint2D> start_cloud() {
   return points;
 }
 
+// A global draw's first cloud: 10 000 particles on free cells all over the floor, as the
+// localizer sizes a draw for this floor (160 000 readings of 16 sonars).
+std::vector<mrpt::math::TPoint2D> global_cloud(const hycar::maps::GridMap& grid) {
+  std::mt19937 rng(9);
+  std::uniform_int_distribution<int> cx(0, grid.width() - 1), cy(0, grid.height() - 1);
+  std::vector<mrpt::math::TPoint2D> points;
+  while (points.size() < 10000) {
+    const int x = cx(rng), y = cy(rng);
+    if (grid.is_free(x, y))
+      points.push_back(grid.cell_center(x, y));
+  }
+  return points;
+}
+
+// Where the 16 sonars of a person-sized robot stand for each particle: round its body, 0.19 m
+// out, the robot turned as the particle's index says.
+std::vector<mrpt::math::TPoint2D> sensors_of(const std::vector<mrpt::math::TPoint2D>& cloud) {
+  std::vector<mrpt::math::TPoint2D> at;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const double turn = static_cast<double>(i % 360) * std::numbers::pi / 180;
+    for (int k = 0; k < 16; ++k) {
+      const double a = turn + k * std::numbers::pi / 8;
+      at.emplace_back(cloud[i].x + 0.19 * std::cos(a), cloud[i].y + 0.19 * std::sin(a));
+    }
+  }
+  return at;
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -94,13 +123,22 @@ TEST_CASE("expected-range tables on a 95 x 59 m floor at 5 cm", "[bench][localiz
   const auto whole = ExpectedRangeTable::build(grid, kAperture, kRange, kHeadings, kCap);
   std::printf("whole table: %.2f s, %.1f MiB\n", seconds_since(t0), whole->bytes() / 1048576.0);
 
-  const auto cloud = start_cloud();
+  const auto cloud = sensors_of(start_cloud());
   t0 = std::chrono::steady_clock::now();
   const auto local = ExpectedRangeTable::on_demand(grid, kAperture, kRange, kHeadings, kCap);
-  local->prepare(cloud, 0.19);
-  std::printf("known start's tiles: %.3f s, %.2f MiB (same answers: %s)\n", seconds_since(t0),
+  local->prepare(cloud);
+  std::printf("known start's samples: %.3f s, %.2f MiB (same answers: %s)\n", seconds_since(t0),
               local->bytes() / 1048576.0,
               local->expected(10.1, 19.4, 0.3) == whole->expected(10.1, 19.4, 0.3) ? "yes" : "NO");
+  const auto global = sensors_of(global_cloud(grid));
+  t0 = std::chrono::steady_clock::now();
+  const auto drawn = ExpectedRangeTable::on_demand(grid, kAperture, kRange, kHeadings, kCap);
+  drawn->prepare(global);
+  int differ = 0;
+  for (const auto& p : global)
+    differ += drawn->expected(p.x, p.y, 1.0) != whole->expected(p.x, p.y, 1.0) ? 1 : 0;
+  std::printf("global draw's samples: %.3f s, %.1f MiB (answers differing: %d)\n",
+              seconds_since(t0), drawn->bytes() / 1048576.0, differ);
 
   const auto cache = hycar::test::scratch("tables");
   {
@@ -116,9 +154,14 @@ TEST_CASE("expected-range tables on a 95 x 59 m floor at 5 cm", "[bench][localiz
   BENCHMARK("anchor: the whole table, filled on all cores") {
     return ExpectedRangeTable::build(grid, kAperture, kRange, kHeadings, kCap)->bytes();
   };
-  BENCHMARK("the tiles of a known start's first cycle") {
+  BENCHMARK("the samples of a known start's first cycle") {
     const auto t = ExpectedRangeTable::on_demand(grid, kAperture, kRange, kHeadings, kCap);
-    t->prepare(cloud, 0.19);
+    t->prepare(cloud);
+    return t->bytes();
+  };
+  BENCHMARK("the samples of a global draw's first cycle") {
+    const auto t = ExpectedRangeTable::on_demand(grid, kAperture, kRange, kHeadings, kCap);
+    t->prepare(global);
     return t->bytes();
   };
   BENCHMARK("the whole table read from the cache") {

@@ -14,6 +14,7 @@
 #include <ostream>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "hycar/core/input_error.h"
 #include "hycar/localizer/distance_field.h"
@@ -110,8 +111,15 @@ std::vector<std::uint64_t> free_bits_of(const maps::GridMap& grid) {
 
 constexpr int kTile = ExpectedRangeTable::kTile;
 
+constexpr std::size_t kTileSamples = static_cast<std::size_t>(kTile) * kTile;
+
 std::size_t tile_values(int headings) {
-  return static_cast<std::size_t>(kTile) * kTile * static_cast<std::size_t>(headings);
+  return kTileSamples * static_cast<std::size_t>(headings);
+}
+
+// A tile's ranges and its samples' states.
+std::size_t tile_bytes(int headings) {
+  return tile_values(headings) * sizeof(std::uint16_t) + kTileSamples;
 }
 
 // How a stride lays the samples out: their count, the tiles they fall in, and which tiles hold
@@ -124,6 +132,7 @@ struct Layout {
   int tiles_y = 0;
   std::vector<std::uint8_t> tile_has_free;
   std::size_t free_tiles = 0;
+  std::size_t free_samples = 0;
   std::size_t bytes = 0;  // the whole table's
 };
 
@@ -137,14 +146,16 @@ Layout layout_for(const maps::GridMap& grid, int stride, int headings) {
   l.tile_has_free.assign(static_cast<std::size_t>(l.tiles_x) * l.tiles_y, 0);
   for (int sy = 0; sy < l.samples_y; ++sy) {
     for (int sx = 0; sx < l.samples_x; ++sx) {
-      if (grid.is_free(sx * stride, sy * stride))
+      if (grid.is_free(sx * stride, sy * stride)) {
         l.tile_has_free[static_cast<std::size_t>(sy / kTile) * l.tiles_x + sx / kTile] = 1;
+        ++l.free_samples;
+      }
     }
   }
   l.free_tiles = static_cast<std::size_t>(
       std::count(l.tile_has_free.begin(), l.tile_has_free.end(), std::uint8_t{1}));
-  l.bytes = l.free_tiles * tile_values(headings) * sizeof(std::uint16_t) +
-            l.tile_has_free.size() * sizeof(void*) + bit_words(grid) * sizeof(std::uint64_t);
+  l.bytes = l.free_tiles * tile_bytes(headings) + l.tile_has_free.size() * sizeof(void*) +
+            bit_words(grid) * sizeof(std::uint64_t);
   return l;
 }
 
@@ -213,9 +224,9 @@ std::unique_ptr<ExpectedRangeTable> ExpectedRangeTable::on_demand(
   t.tiles_x_ = layout.tiles_x;
   t.tiles_y_ = layout.tiles_y;
   t.free_bits_ = free_bits_of(grid);
-  t.tiles_ = std::make_unique<std::atomic<std::uint16_t*>[]>(layout.tile_has_free.size());
+  t.tiles_ = std::make_unique<std::atomic<Tile*>[]>(layout.tile_has_free.size());
   t.tile_has_free_ = layout.tile_has_free;
-  t.needed_ = layout.free_tiles;
+  t.needed_ = layout.free_samples;
   if (!cache_dir.empty()) {
     t.cache_dir_ = cache_dir;
     t.cache_file_ = TableCache(cache_dir).file_for(grid, aperture, max_range, headings, max_bytes);
@@ -243,25 +254,56 @@ ExpectedRangeTable::~ExpectedRangeTable() {
   if (!tiles_)
     return;
   for (std::size_t t = 0; t < static_cast<std::size_t>(tiles_x_) * tiles_y_; ++t)
-    delete[] tiles_[t].load(std::memory_order_relaxed);
+    delete tiles_[t].load(std::memory_order_relaxed);
 }
 
-std::unique_ptr<std::uint16_t[]> ExpectedRangeTable::make_tile(const Filler& filler,
-                                                               std::size_t t) const {
-  const std::size_t row = static_cast<std::size_t>(headings_);
-  auto tile = std::make_unique_for_overwrite<std::uint16_t[]>(tile_values(headings_));
-  std::fill_n(tile.get(), tile_values(headings_), std::uint16_t{65535});
-  const int tx = static_cast<int>(t % tiles_x_), ty = static_cast<int>(t / tiles_x_);
-  std::vector<double> ray;
-  for (int sy = ty * kTile; sy < std::min(samples_y_, (ty + 1) * kTile); ++sy) {
-    for (int sx = tx * kTile; sx < std::min(samples_x_, (tx + 1) * kTile); ++sx) {
-      if (sample_free(sx, sy))
-        filler.fill(sx * stride_, sy * stride_,
-                    tile.get() + (static_cast<std::size_t>(sy % kTile) * kTile + sx % kTile) * row,
-                    ray);
-    }
+ExpectedRangeTable::Tile& ExpectedRangeTable::tile_at(std::size_t t) const {
+  if (Tile* tile = tiles_[t].load(std::memory_order_acquire))
+    return *tile;
+  auto made = std::make_unique<Tile>();
+  made->ranges = std::make_unique_for_overwrite<std::uint16_t[]>(tile_values(headings_));
+  // Every range at the cap: a sample in open space all round is filled by leaving it so, and the
+  // occupied samples a tile holds read so in the cache file.
+  std::fill_n(made->ranges.get(), tile_values(headings_), std::uint16_t{65535});
+  made->state = std::make_unique<std::atomic<std::uint8_t>[]>(kTileSamples);
+  Tile* expected = nullptr;
+  if (!tiles_[t].compare_exchange_strong(expected, made.get(), std::memory_order_acq_rel))
+    return *expected;  // another thread was first
+  made_.fetch_add(1, std::memory_order_relaxed);
+  return *made.release();
+}
+
+void ExpectedRangeTable::write_sample(const Filler& filler, Tile& tile, std::size_t row, int sx,
+                                      int sy, std::vector<double>& ray) const {
+  filler.fill(sx * stride_, sy * stride_,
+              tile.ranges.get() + row * static_cast<std::size_t>(headings_), ray);
+  tile.state[row].store(kReady, std::memory_order_release);
+}
+
+void ExpectedRangeTable::fill_sample(Tile& tile, std::size_t row, int sx, int sy) const {
+  std::uint8_t missing = kMissing;
+  if (!tile.state[row].compare_exchange_strong(missing, kFilling, std::memory_order_acq_rel)) {
+    // Another thread is filling it, for some microseconds.
+    while (tile.state[row].load(std::memory_order_acquire) != kReady)
+      std::this_thread::yield();
+    return;
   }
-  return tile;
+  // A sample is missing, so the filler is still there: it goes only once the last is in.
+  const std::shared_ptr<const Filler> f = filler();
+  std::vector<double> ray;
+  write_sample(*f, tile, row, sx, sy, ray);
+  count_filled(1);
+}
+
+void ExpectedRangeTable::count_filled(std::size_t n) const {
+  if (n == 0 || filled_.fetch_add(n, std::memory_order_acq_rel) + n != needed_)
+    return;
+  {
+    std::lock_guard lock(fill_mutex_);
+    filler_.reset();  // no sample is missing: the distance field's memory goes back
+  }
+  if (!cache_dir_.empty())
+    TableCache(cache_dir_).store(*this, cache_file_);
 }
 
 std::shared_ptr<const ExpectedRangeTable::Filler> ExpectedRangeTable::filler() const {
@@ -269,54 +311,42 @@ std::shared_ptr<const ExpectedRangeTable::Filler> ExpectedRangeTable::filler() c
   return filler_;
 }
 
-std::uint16_t* ExpectedRangeTable::publish(std::size_t t,
-                                           std::unique_ptr<std::uint16_t[]> tile) const {
-  if (publish_loaded(t, std::move(tile)) && !cache_dir_.empty())
-    TableCache(cache_dir_).store(*this, cache_file_);
-  return tiles_[t].load(std::memory_order_acquire);
-}
-
-bool ExpectedRangeTable::publish_loaded(std::size_t t,
-                                        std::unique_ptr<std::uint16_t[]> tile) const {
-  std::lock_guard lock(fill_mutex_);
-  if (tiles_[t].load(std::memory_order_relaxed))
-    return false;
-  tiles_[t].store(tile.release(), std::memory_order_release);
-  const bool completed = filled_.fetch_add(1, std::memory_order_acq_rel) + 1 == needed_;
-  if (completed)
-    filler_.reset();  // no tile is missing: the distance field's memory goes back
-  return completed;
-}
-
-const std::uint16_t* ExpectedRangeTable::fill_tile(std::size_t t) const {
-  // A tile with no free sample is never asked for: every lookup tests the cell first, and a
-  // strided one looks only at free samples.
+void ExpectedRangeTable::fill_samples(std::vector<SampleRef> samples) const {
+  std::sort(samples.begin(), samples.end());
+  samples.erase(std::unique(samples.begin(), samples.end()), samples.end());
+  std::vector<Tile*> tiles(samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    tiles[i] = &tile_at(samples[i].tile);
   const std::shared_ptr<const Filler> f = filler();
-  if (!f)
-    return tiles_[t].load(std::memory_order_acquire);
-  return publish(t, make_tile(*f, t));
-}
-
-void ExpectedRangeTable::fill_tiles(const std::vector<std::size_t>& missing) const {
-  const std::shared_ptr<const Filler> f = filler();
-  if (missing.empty() || !f)
+  if (samples.empty() || !f)
     return;
-  std::vector<std::unique_ptr<std::uint16_t[]>> made(missing.size());
-  const auto fill = [&](const cv::Range& r) {
-    for (int i = r.start; i < r.end; ++i)
-      made[i] = make_tile(*f, missing[i]);
+  std::atomic<std::size_t> filled{0};
+  const auto fill = [&](const cv::Range& range) {
+    std::vector<double> ray;
+    std::size_t mine = 0;
+    for (int i = range.start; i < range.end; ++i) {
+      const SampleRef& s = samples[static_cast<std::size_t>(i)];
+      std::uint8_t missing = kMissing;
+      // A sample another thread has claimed is that thread's to finish.
+      if (!tiles[i]->state[s.row].compare_exchange_strong(missing, kFilling,
+                                                          std::memory_order_acq_rel))
+        continue;
+      write_sample(*f, *tiles[i], s.row, s.sx, s.sy, ray);
+      ++mine;
+    }
+    filled.fetch_add(mine, std::memory_order_relaxed);
   };
-  const cv::Range all(0, static_cast<int>(missing.size()));
+  const cv::Range all(0, static_cast<int>(samples.size()));
 #if defined(HYCAR_THREAD_SANITIZER)
-  // OpenCV's TBB pool hands the tiles out and joins through atomics and futexes an
-  // uninstrumented library does not show ThreadSanitizer, which then reports every tile written
-  // as a race. An instrumented build fills them on the calling thread: same tiles, slower.
+  // OpenCV's TBB pool hands the samples out and joins through atomics and futexes an
+  // uninstrumented library does not show ThreadSanitizer, which then reports every sample
+  // written as a race. An instrumented build fills them on the calling thread: same samples,
+  // slower.
   fill(all);
 #else
   cv::parallel_for_(all, fill);
 #endif
-  for (std::size_t i = 0; i < missing.size(); ++i)
-    publish(missing[i], std::move(made[i]));
+  count_filled(filled.load(std::memory_order_relaxed));
 }
 
 void ExpectedRangeTable::fill_all() const {
@@ -327,45 +357,42 @@ void ExpectedRangeTable::fill_all() const {
     if (in && load_tiles(in))
       return;
   }
-  std::vector<std::size_t> missing;
-  for (std::size_t t = 0; t < tile_has_free_.size(); ++t) {
-    if (!tiles_[t].load(std::memory_order_acquire) && tile_has_free_[t])
-      missing.push_back(t);
-  }
-  fill_tiles(missing);
-}
-
-void ExpectedRangeTable::prepare(const std::vector<mrpt::math::TPoint2D>& points,
-                                 double reach) const {
-  if (complete())
-    return;
-  // A strided lookup may answer from a sample up to two strides off its cell.
-  const double margin = reach * inv_resolution_ + 2.0 * stride_;
-  const double tile_cells = static_cast<double>(kTile) * stride_;
-  std::vector<std::uint8_t> wanted(static_cast<std::size_t>(tiles_x_) * tiles_y_, 0);
-  for (const mrpt::math::TPoint2D& p : points) {
-    const double fx = (p.x - x_min_) * inv_resolution_, fy = (p.y - y_min_) * inv_resolution_;
-    if (!std::isfinite(fx) || !std::isfinite(fy))
-      continue;
-    const int tx0 =
-        std::clamp(static_cast<int>(std::floor((fx - margin) / tile_cells)), 0, tiles_x_ - 1);
-    const int tx1 =
-        std::clamp(static_cast<int>(std::floor((fx + margin) / tile_cells)), 0, tiles_x_ - 1);
-    const int ty0 =
-        std::clamp(static_cast<int>(std::floor((fy - margin) / tile_cells)), 0, tiles_y_ - 1);
-    const int ty1 =
-        std::clamp(static_cast<int>(std::floor((fy + margin) / tile_cells)), 0, tiles_y_ - 1);
-    for (int ty = ty0; ty <= ty1; ++ty) {
-      for (int tx = tx0; tx <= tx1; ++tx)
-        wanted[static_cast<std::size_t>(ty) * tiles_x_ + tx] = 1;
+  std::vector<SampleRef> missing;
+  for (int sy = 0; sy < samples_y_; ++sy) {
+    for (int sx = 0; sx < samples_x_; ++sx) {
+      if (sample_free(sx, sy))
+        add_if_missing(sx, sy, missing);
     }
   }
-  std::vector<std::size_t> missing;
-  for (std::size_t t = 0; t < wanted.size(); ++t) {
-    if (wanted[t] && !tiles_[t].load(std::memory_order_acquire) && tile_has_free_[t])
-      missing.push_back(t);
+  fill_samples(std::move(missing));
+}
+
+void ExpectedRangeTable::prepare(const std::vector<mrpt::math::TPoint2D>& points) const {
+  if (complete())
+    return;
+  std::vector<SampleRef> missing;
+  for (const mrpt::math::TPoint2D& p : points) {
+    const double fx = (p.x - x_min_) * inv_resolution_, fy = (p.y - y_min_) * inv_resolution_;
+    // As lookup tests it; also false for NaN.
+    if (!(fx >= 0 && fy >= 0 && fx < width_ && fy < height_))
+      continue;
+    const int cx = static_cast<int>(fx), cy = static_cast<int>(fy);
+    if (!cell_free(cx, cy))
+      continue;
+    int sx = cx, sy = cy;
+    if (stride_ != 1 && !nearest_sample(cx, cy, sx, sy))
+      continue;
+    add_if_missing(sx, sy, missing);
   }
-  fill_tiles(missing);
+  fill_samples(std::move(missing));
+}
+
+void ExpectedRangeTable::add_if_missing(int sx, int sy, std::vector<SampleRef>& missing) const {
+  const std::size_t t = static_cast<std::size_t>(sy / kTile) * tiles_x_ + sx / kTile;
+  const std::size_t r = static_cast<std::size_t>(sy % kTile) * kTile + sx % kTile;
+  const Tile* tile = tiles_[t].load(std::memory_order_acquire);
+  if (!tile || tile->state[r].load(std::memory_order_acquire) != kReady)
+    missing.push_back({t, r, sx, sy});
 }
 
 namespace {
@@ -435,10 +462,10 @@ std::shared_ptr<const ExpectedRangeTable> ExpectedRangeTable::shared(
 
 namespace {
 
-// The file format: this header, free_bits_, one byte per tile (1: filled), then the filled
-// tiles' ranges in tile order.
+// The file format: this header, free_bits_, one byte per tile (1: it holds a free sample), then
+// those tiles' ranges in tile order.
 struct FileHeader {
-  char magic[8] = {'H', 'Y', 'C', 'E', 'R', 'T', '0', '2'};  // the last two: format version
+  char magic[8] = {'H', 'Y', 'C', 'E', 'R', 'T', '0', '3'};  // the last two: format version
   std::uint32_t byte_order = 0x01020304;
   std::int32_t width, height, headings, stride, samples_x, samples_y;
   double resolution, x_min, y_min, aperture, max_range;
@@ -466,10 +493,11 @@ void ExpectedRangeTable::write(std::ostream& out) const {
   const std::size_t values = tile_values(headings_);
   std::vector<std::uint8_t> filled(tiles, 0);
   std::uint64_t hash = TableCache::kDigestStart;
+  // Complete: every tile with a free sample is made.
   for (std::size_t t = 0; t < tiles; ++t) {
-    if (const std::uint16_t* tile = tiles_[t].load(std::memory_order_acquire)) {
+    if (const Tile* tile = tiles_[t].load(std::memory_order_acquire); tile && tile_has_free_[t]) {
       filled[t] = 1;
-      hash = TableCache::digest(tile, values * sizeof(std::uint16_t), hash);
+      hash = TableCache::digest(tile->ranges.get(), values * sizeof(std::uint16_t), hash);
     }
   }
   const FileHeader h{
@@ -495,7 +523,7 @@ void ExpectedRangeTable::write(std::ostream& out) const {
   write_array(out, filled.data(), filled.size());
   for (std::size_t t = 0; t < tiles; ++t) {
     if (filled[t])
-      write_array(out, tiles_[t].load(std::memory_order_acquire), values);
+      write_array(out, tiles_[t].load(std::memory_order_acquire)->ranges.get(), values);
   }
 }
 
@@ -549,20 +577,40 @@ bool ExpectedRangeTable::load_tiles(std::istream& in) const {
   }
   if (hash != h.ranges_hash)
     return false;
-  // The file's tiles hold what filling them here would: the ones already filled stay.
+  // The file's samples hold what filling them here would: the ones already filled stay.
+  std::size_t loaded = 0;
   for (std::size_t i = 0; i < tiles; ++i) {
-    if (read_tiles[i])
-      publish_loaded(i, std::move(read_tiles[i]));
+    if (!read_tiles[i])
+      continue;
+    Tile& tile = tile_at(i);
+    const int tx = static_cast<int>(i % tiles_x_), ty = static_cast<int>(i / tiles_x_);
+    for (std::size_t r = 0; r < kTileSamples; ++r) {
+      const int sx = tx * kTile + static_cast<int>(r % kTile);
+      const int sy = ty * kTile + static_cast<int>(r / kTile);
+      std::uint8_t missing = kMissing;
+      if (sx >= samples_x_ || sy >= samples_y_ || !sample_free(sx, sy) ||
+          !tile.state[r].compare_exchange_strong(missing, kFilling, std::memory_order_acq_rel))
+        continue;
+      const std::size_t at = r * static_cast<std::size_t>(headings_);
+      std::copy_n(read_tiles[i].get() + at, headings_, tile.ranges.get() + at);
+      tile.state[r].store(kReady, std::memory_order_release);
+      ++loaded;
+    }
+  }
+  // The last sample in lets the filler go; the file is not written again, as it holds them.
+  if (filled_.fetch_add(loaded, std::memory_order_acq_rel) + loaded == needed_ && loaded > 0) {
+    std::lock_guard lock(fill_mutex_);
+    filler_.reset();
   }
   return true;
 }
 
-double ExpectedRangeTable::lookup_strided(int cx, int cy, double heading) const {
+bool ExpectedRangeTable::nearest_sample(int cx, int cy, int& sx_out, int& sy_out) const {
   // The free sample nearest to the cell, among the samples of the surrounding blocks; none when
   // all of them are occupied (a passage narrower than the stride).
   const int sx0 = cx / stride_;
   const int sy0 = cy / stride_;
-  int best_x = -1, best_y = -1;
+  bool found = false;
   long best_d2 = std::numeric_limits<long>::max();
   for (int sy = std::max(0, sy0 - 1); sy <= std::min(samples_y_ - 1, sy0 + 2); ++sy) {
     for (int sx = std::max(0, sx0 - 1); sx <= std::min(samples_x_ - 1, sx0 + 2); ++sx) {
@@ -572,18 +620,24 @@ double ExpectedRangeTable::lookup_strided(int cx, int cy, double heading) const 
       const long ddy = static_cast<long>(sy) * stride_ - cy;
       if (ddx * ddx + ddy * ddy < best_d2) {
         best_d2 = ddx * ddx + ddy * ddy;
-        best_x = sx;
-        best_y = sy;
+        sx_out = sx;
+        sy_out = sy;
+        found = true;
       }
     }
   }
-  return best_x < 0 ? 0.0 : range_at(sample_row(best_x, best_y), heading);
+  return found;
+}
+
+double ExpectedRangeTable::lookup_strided(int cx, int cy, double heading) const {
+  int sx = 0, sy = 0;
+  return nearest_sample(cx, cy, sx, sy) ? range_at(sample_row(sx, sy), heading) : 0.0;
 }
 
 std::size_t ExpectedRangeTable::bytes() const {
   const std::size_t tiles = static_cast<std::size_t>(tiles_x_) * tiles_y_;
-  return filled_.load(std::memory_order_acquire) * tile_values(headings_) * sizeof(std::uint16_t) +
-         tiles * sizeof(tiles_[0]) + free_bits_.size() * sizeof(std::uint64_t);
+  return made_.load(std::memory_order_acquire) * tile_bytes(headings_) + tiles * sizeof(tiles_[0]) +
+         free_bits_.size() * sizeof(std::uint64_t);
 }
 
 }  // namespace hycar::localizer

@@ -173,9 +173,8 @@ mrpt::math::TPose2D Localizer::uniform_free_pose() {
 }
 
 void Localizer::draw_global() {
-  // Particles over the whole map read the whole table: filled at once on all cores, and then
-  // kept in the table cache for the next run.
-  observation_model().fill_oracles();
+  // Particles over the whole map read the tables where their sensors stand: the update fills
+  // those samples on all cores (SonarMcl::update_weights), a small part of a large floor's.
   match_fresh_ = true;
   pdf_->reset(static_cast<std::size_t>(global_draw_), [this] { return uniform_free_pose(); });
   trusted_ = false;

@@ -46,9 +46,4 @@ std::size_t ObservationModel::table_bytes() const {
   return sum;
 }
 
-void ObservationModel::fill_oracles() const {
-  for (const Kind& k : kinds_)
-    k.oracle->fill_all();
-}
-
 }  // namespace hycar::localizer

@@ -193,27 +193,26 @@ void SonarMcl::update_weights(double power) {
     sensors[i] = {oracle, dynamic_cast<const ExpectedRangeTable*>(oracle), mount.x, mount.y,
                   mount.theta};
   }
-  // Tables fill their tiles on demand: the tiles this update's particles read are filled
-  // first, on all cores (a global draw's particles stand in thousands of them).
-  std::vector<std::pair<const ExpectedRangeTable*, double>> tables;  // with the mounts' reach
+  // Tables fill their samples on demand: the samples this update's sensors read are filled
+  // first, on all cores (a global draw's particles stand on thousands of them).
+  std::vector<const ExpectedRangeTable*> tables;
   for (const Sensor& m : sensors) {
-    if (!m.table || m.table->complete())
-      continue;
-    const double reach = std::hypot(m.x, m.y);
-    auto same = std::find_if(tables.begin(), tables.end(),
-                             [&](const auto& t) { return t.first == m.table; });
-    if (same == tables.end())
-      tables.emplace_back(m.table, reach);
-    else
-      same->second = std::max(same->second, reach);
+    if (m.table && !m.table->complete() &&
+        std::find(tables.begin(), tables.end(), m.table) == tables.end())
+      tables.push_back(m.table);
   }
-  if (!tables.empty()) {
-    std::vector<mrpt::math::TPoint2D> centres;
-    centres.reserve(m_particles.size());
-    for (const auto& particle : m_particles)
-      centres.emplace_back(particle.d.x, particle.d.y);
-    for (const auto& [table, reach] : tables)
-      table->prepare(centres, reach);
+  for (const ExpectedRangeTable* table : tables) {
+    std::vector<mrpt::math::TPoint2D> at;
+    at.reserve(m_particles.size() * n);
+    for (const auto& particle : m_particles) {
+      const mrpt::math::TPose2D& pose = particle.d;
+      const double c = std::cos(pose.phi), s = std::sin(pose.phi);
+      for (const Sensor& m : sensors) {
+        if (m.table == table)
+          at.emplace_back(pose.x + c * m.x - s * m.y, pose.y + s * m.x + c * m.y);
+      }
+    }
+    table->prepare(at);
   }
   // Particles by iterator: m_particles is a deque, where indexing costs a division.
   std::size_t k = 0;

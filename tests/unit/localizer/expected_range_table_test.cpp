@@ -299,22 +299,44 @@ TEST_CASE("expected-range table: prepare fills the tiles round the points it is 
   const GridMap g = grid_of(aligned_room(false));
   const auto lazy = ExpectedRangeTable::on_demand(g, kAperture, kRange, kHeadings, kNoCap);
   const std::size_t empty = lazy->bytes();
-  lazy->prepare({{0.5, 0.5}}, 0.1);
+  lazy->prepare({{0.5, 0.5}});
   const std::size_t one = lazy->bytes();
   CHECK(one > empty);
   // The same again fills nothing more.
-  lazy->prepare({{0.5, 0.5}}, 0.1);
+  lazy->prepare({{0.5, 0.5}});
   CHECK(lazy->bytes() == one);
-  // Points all over the room: every tile.
+  // Points on every cell of the room: every sample.
   std::vector<TPoint2D> everywhere;
-  for (double x = 0.05; x < 2; x += 0.1) {
-    for (double y = 0.05; y < 1; y += 0.1)
-      everywhere.emplace_back(x, y);
+  for (int cy = 0; cy < g.height(); ++cy) {
+    for (int cx = 0; cx < g.width(); ++cx)
+      everywhere.push_back(g.cell_center(cx, cy));
   }
-  lazy->prepare(everywhere, 0.1);
+  lazy->prepare(everywhere);
   CHECK(lazy->complete());
   const auto whole = ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap);
   CHECK(lazy->bytes() == whole->bytes());
+  for (const TPoint2D& p : everywhere)
+    CHECK(lazy->expected(p.x, p.y, 0.3) == whole->expected(p.x, p.y, 0.3));
   // Points off the map or not numbers are ignored.
-  CHECK_NOTHROW(lazy->prepare({{-50, 7}, {std::nan(""), 0.5}}, 0.1));
+  CHECK_NOTHROW(lazy->prepare({{-50, 7}, {std::nan(""), 0.5}}));
+}
+
+TEST_CASE("expected-range table: prepare fills the samples asked for, not their tiles' others",
+          "[localizer]") {
+  const GridMap g = grid_of(aligned_room(false));
+  const auto lazy = ExpectedRangeTable::on_demand(g, kAperture, kRange, kHeadings, kNoCap);
+  const auto whole = ExpectedRangeTable::build(g, kAperture, kRange, kHeadings, kNoCap);
+  // Scattered points, as a global draw's sensors stand: far fewer tiles than the room's.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> x(0, 2), y(0, 1);
+  std::vector<TPoint2D> scattered;
+  for (int i = 0; i < 20; ++i)
+    scattered.emplace_back(x(rng), y(rng));
+  lazy->prepare(scattered);
+  CHECK_FALSE(lazy->complete());
+  CHECK(lazy->bytes() < whole->bytes() / 2);
+  for (const TPoint2D& p : scattered) {
+    for (const double h : {-2.0, 0.0, 1.5, 3.0})
+      CHECK(lazy->expected(p.x, p.y, h) == whole->expected(p.x, p.y, h));
+  }
 }

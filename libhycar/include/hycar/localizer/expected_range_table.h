@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <compare>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -39,13 +40,15 @@ namespace hycar::localizer {
 // stride-th cell in x and y is sampled and a query answers from the nearest free sample, which
 // moves the sensor by up to stride / 2 cells along each axis.
 //
-// Tiles: the samples are kept in square tiles of kTile x kTile, each filled when first asked
-// for (`on_demand`), or all at once (`build`, a cache file). A robot that knows where it starts
-// asks only for the tiles around it, a few of a large floor's thousands: its first cycle does
-// not wait for the whole building, and memory follows the ground it covers. A global draw asks
-// `prepare` for every tile its particles stand in, which fills them on all cores. A tile's
-// values do not depend on when, or by which thread, it was filled: the same queries give the
-// same answers as a table built whole.
+// Samples on demand: each sample's ranges are filled the first time a lookup needs them
+// (`on_demand`), or all at once (`build`, a cache file), and kept in square tiles of kTile x
+// kTile samples, each made when a sample of it is first filled. A robot that knows where it
+// starts asks only for the samples around it, a few of a large floor's millions: its first cycle
+// does not wait for the whole building, and memory follows the ground it covers. A global draw
+// asks `prepare` for the samples its particles' sensors stand on, which fills them on all cores:
+// on a 95 x 59 m floor its 10 000 particles' sensors read some 160 000 samples of 2.2 million.
+// A sample's values do not depend on when, or by which thread, it was filled: the same queries
+// give the same answers as a table built whole.
 class ExpectedRangeTable final : public RangeOracle {
  public:
   // A table whose tiles are filled on first use. Throws InputError for out-of-range
@@ -85,13 +88,13 @@ class ExpectedRangeTable final : public RangeOracle {
                                                   double aperture, double max_range, int headings,
                                                   std::size_t max_bytes);
 
-  // Fills, on all cores, every missing tile a sensor within `reach` of one of the points may
-  // read from. Lookups fill a missing tile themselves; this only spreads a large draw's many
-  // tiles over the cores.
-  void prepare(const std::vector<mrpt::math::TPoint2D>& points, double reach) const;
-  // Fills every missing tile: from the cache when it holds this table, else on all cores.
-  void fill_all() const override;
-  // Every tile filled: nothing left to prepare.
+  // Fills, on all cores, the missing samples that lookups at these points (the positions of a
+  // draw's sensors) will read. Lookups fill a missing sample themselves; this only spreads a
+  // large draw's many samples over the cores.
+  void prepare(const std::vector<mrpt::math::TPoint2D>& points) const;
+  // Fills every missing sample: from the cache when it holds this table, else on all cores.
+  void fill_all() const;
+  // Every free sample filled: nothing left to prepare.
   bool complete() const { return filled_.load(std::memory_order_acquire) == needed_; }
 
   // The stored reading for the nearest stored heading (no interpolation: the cone minimum is not
@@ -122,16 +125,32 @@ class ExpectedRangeTable final : public RangeOracle {
   double aperture() const { return aperture_; }
   // The memory cap the table was built under, which chose its stride.
   std::size_t max_bytes_cap() const { return max_bytes_; }
-  // Memory the table keeps: the tiles filled so far, the tile index and the occupancy bits;
-  // not the distance field an on-demand table fills its tiles from.
+  // Memory the table keeps: the tiles made so far, the tile index and the occupancy bits; not
+  // the distance field an on-demand table fills its samples from.
   std::size_t bytes() const override;
 
   static constexpr int kMaxStride = 16;
-  // Samples along a tile's side: 0.8 m at 5 cm, 72 headings make 36 KiB a tile.
-  static constexpr int kTile = 16;
+  // Samples along a tile's side: 0.1 m at 5 cm, 72 headings make 580 bytes a tile. Small, so
+  // that the samples a global draw scatters over a floor bring few others along: on a 95 x 59 m
+  // floor, tiles of 4 x 4 took the draw's first cycle to 405 MB, of 2 x 2 to 354 MB.
+  static constexpr int kTile = 2;
 
  private:
-  struct Filler;  // what fills a tile: the distance field and the ray fan
+  struct Filler;  // what fills a sample: the distance field and the ray fan
+  // A tile: its kTile * kTile samples' rows of `headings` ranges, row-major, and each sample's
+  // state. Made whole (every range at the cap), then filled sample by sample.
+  struct Tile {
+    std::unique_ptr<std::uint16_t[]> ranges;
+    std::unique_ptr<std::atomic<std::uint8_t>[]> state;
+  };
+  // A sample's state: missing, being filled by one thread (others wait), or ready to read.
+  static constexpr std::uint8_t kMissing = 0, kFilling = 1, kReady = 2;
+  // A free sample to fill: its tile, its row in the tile, its sample coordinates.
+  struct SampleRef {
+    std::size_t tile, row;
+    int sx, sy;
+    auto operator<=>(const SampleRef&) const = default;
+  };
 
   ExpectedRangeTable() = default;
 
@@ -153,15 +172,16 @@ class ExpectedRangeTable final : public RangeOracle {
   int tiles_y_ = 0;
   // One bit per grid cell, so that occupied cells read 0 even between samples.
   std::vector<std::uint64_t> free_bits_;
-  // Per tile: its kTile * kTile samples' rows of `headings` ranges, row-major, once filled;
-  // nullptr before, and for ever for a tile without a free sample. Published with release
-  // order, so a reader that sees the pointer sees the ranges. The table owns them.
-  std::unique_ptr<std::atomic<std::uint16_t*>[]> tiles_;
-  std::vector<std::uint8_t> tile_has_free_;  // per tile: 1 when it holds a free sample
-  std::size_t needed_ = 0;                   // tiles with a free sample
-  mutable std::atomic<std::size_t> filled_{0};
-  // Set while tiles are missing, and let go once all are in. Shared with the threads filling a
-  // tile at that moment.
+  // Per tile, once made; nullptr before, and for ever for a tile without a free sample.
+  // Published with release order, and each sample's state likewise, so that a reader that sees
+  // a sample ready sees its ranges. The table owns them.
+  std::unique_ptr<std::atomic<Tile*>[]> tiles_;
+  std::vector<std::uint8_t> tile_has_free_;     // per tile: 1 when it holds a free sample
+  std::size_t needed_ = 0;                      // free samples
+  mutable std::atomic<std::size_t> filled_{0};  // free samples filled
+  mutable std::atomic<std::size_t> made_{0};    // tiles made
+  // Set while samples are missing, and let go once all are in. Shared with the threads filling a
+  // sample at that moment.
   mutable std::shared_ptr<const Filler> filler_;
   mutable std::mutex fill_mutex_;
   std::filesystem::path cache_dir_;  // where the whole table is kept, if anywhere
@@ -169,11 +189,13 @@ class ExpectedRangeTable final : public RangeOracle {
 
   const std::uint16_t* sample_row(int sx, int sy) const {
     const std::size_t t = static_cast<std::size_t>(sy / kTile) * tiles_x_ + sx / kTile;
-    const std::uint16_t* tile = tiles_[t].load(std::memory_order_acquire);
+    Tile* tile = tiles_[t].load(std::memory_order_acquire);
     if (!tile)
-      tile = fill_tile(t);
-    return tile + (static_cast<std::size_t>(sy % kTile) * kTile + sx % kTile) *
-                      static_cast<std::size_t>(headings_);
+      tile = &tile_at(t);
+    const std::size_t r = static_cast<std::size_t>(sy % kTile) * kTile + sx % kTile;
+    if (tile->state[r].load(std::memory_order_acquire) != kReady)
+      fill_sample(*tile, r, sx, sy);
+    return tile->ranges.get() + r * static_cast<std::size_t>(headings_);
   }
 
   // The stored range of a sample's row for the nearest stored heading. Headings from particles
@@ -201,17 +223,24 @@ class ExpectedRangeTable final : public RangeOracle {
   }
   bool sample_free(int sx, int sy) const { return cell_free(sx * stride_, sy * stride_); }
   double lookup_strided(int cx, int cy, double heading) const;
-  // Fills tile t if it is still missing, and returns it.
-  const std::uint16_t* fill_tile(std::size_t t) const;
-  // Puts a tile filled here in place unless another thread was first, and keeps the table in
-  // the cache if that was its last; returns the tile in place.
-  std::uint16_t* publish(std::size_t t, std::unique_ptr<std::uint16_t[]> tile) const;
-  // The same, without the cache; true when it was the last tile.
-  bool publish_loaded(std::size_t t, std::unique_ptr<std::uint16_t[]> tile) const;
-  void fill_tiles(const std::vector<std::size_t>& missing) const;
+  // The free sample a strided lookup of cell (cx, cy) answers from; false when none is.
+  bool nearest_sample(int cx, int cy, int& sx, int& sy) const;
+  // Tile t, made now if it is still missing.
+  Tile& tile_at(std::size_t t) const;
+  // Fills a sample of a tile if no thread has, or waits for the thread that is filling it.
+  void fill_sample(Tile& tile, std::size_t row, int sx, int sy) const;
+  // Fills a sample this thread has claimed (kFilling), and marks it ready.
+  void write_sample(const Filler& filler, Tile& tile, std::size_t row, int sx, int sy,
+                    std::vector<double>& ray) const;
+  // Counts `n` samples filled; the one that fills the last lets the filler go and keeps the
+  // table in the cache.
+  void count_filled(std::size_t n) const;
+  // Adds free sample (sx, sy) to `missing` unless it is ready.
+  void add_if_missing(int sx, int sy, std::vector<SampleRef>& missing) const;
+  // Fills the missing ones of these samples on all cores.
+  void fill_samples(std::vector<SampleRef> samples) const;
   std::shared_ptr<const Filler> filler() const;
-  std::unique_ptr<std::uint16_t[]> make_tile(const Filler& filler, std::size_t t) const;
-  // Puts in the missing tiles of a stream `write` made from this very table (same layout,
+  // Puts in the missing samples of a stream `write` made from this very table (same layout,
   // occupancy and parameters, range data intact); false, and nothing changed, otherwise.
   bool load_tiles(std::istream& in) const;
 };

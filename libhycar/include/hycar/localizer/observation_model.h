@@ -35,8 +35,6 @@ class ObservationModel {
   int kinds() const { return static_cast<int>(kinds_.size()); }
   // Memory the oracles keep, all kinds together.
   std::size_t table_bytes() const;
-  // Every oracle ready for queries from anywhere (RangeOracle::fill_all).
-  void fill_oracles() const;
 
   // What mount `mount` should read with the robot at `robot`.
   double expected(int mount, const mrpt::math::TPose2D& robot) const {

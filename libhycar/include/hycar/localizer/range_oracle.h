@@ -14,9 +14,6 @@ class RangeOracle {
   virtual double expected(double x, double y, double heading) const = 0;
   // Memory the oracle keeps, in bytes, for reports against memory caps.
   virtual std::size_t bytes() const = 0;
-  // Makes every answer ready, for queries from anywhere on the map at once (a global draw).
-  // Oracles that prepare nothing lazily have nothing to do.
-  virtual void fill_all() const {}
 };
 
 }  // namespace hycar::localizer
