@@ -2,7 +2,9 @@
 
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2_algorithms.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/convex_hull_2.h>
 
 #include <algorithm>
 #include <cmath>
@@ -204,6 +206,36 @@ std::vector<TSegment2D> open_sides(const std::vector<TSegment2D>& walls, double 
            std::tie(b.point1.x, b.point1.y, b.point2.x, b.point2.y);
   });
   return out;
+}
+
+double hull_area(const std::vector<mrpt::math::TSegment2D>& lines) {
+  std::vector<CGAL::Epick::Point_2> points, hull;
+  for (const auto& l : lines) {
+    points.emplace_back(l.point1.x, l.point1.y);
+    points.emplace_back(l.point2.x, l.point2.y);
+  }
+  CGAL::convex_hull_2(points.begin(), points.end(), std::back_inserter(hull));
+  return std::abs(CGAL::polygon_area_2(hull.begin(), hull.end(), CGAL::Epick()));
+}
+
+double smaller_extent(const std::vector<mrpt::math::TSegment2D>& lines) {
+  std::vector<double> xs, ys;
+  for (const auto& l : lines) {
+    for (const TPoint2D& p : {l.point1, l.point2}) {
+      xs.push_back(p.x);
+      ys.push_back(p.y);
+    }
+  }
+  auto span = [](std::vector<double>& v) {
+    const auto lo =
+        v.size() > 4 ? std::max(1L, static_cast<long>(0.02 * static_cast<double>(v.size()))) : 0L;
+    const auto hi = static_cast<long>(v.size()) - 1 - lo;
+    std::nth_element(v.begin(), v.begin() + lo, v.end());
+    const double low = v[static_cast<std::size_t>(lo)];
+    std::nth_element(v.begin(), v.begin() + hi, v.end());
+    return v[static_cast<std::size_t>(hi)] - low;
+  };
+  return std::min(span(xs), span(ys));
 }
 
 }  // namespace hycar::maps

@@ -24,4 +24,12 @@ namespace hycar::maps {
 std::vector<mrpt::math::TSegment2D> open_sides(const std::vector<mrpt::math::TSegment2D>& walls,
                                                double spacing, double widest);
 
+// The area of the convex hull of the lines' ends.
+double hull_area(const std::vector<mrpt::math::TSegment2D>& lines);
+
+// The smaller side of the box that holds all but the outer 2 % (one at least) of the lines' ends
+// on each side: a stray line kilometres long (a survey's axis left on the wall layer) does not
+// make the building that large.
+double smaller_extent(const std::vector<mrpt::math::TSegment2D>& lines);
+
 }  // namespace hycar::maps
