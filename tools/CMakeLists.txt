@@ -5,7 +5,7 @@ foreach(tool dxf2grid dxf2topo)
 endforeach()
 
 # Generates the shipped blueprints maps/trinity.dxf and maps/office.dxf (see maps/README.md).
-add_executable(hycar-make-maps make_maps.cpp arena3d.cpp)
+add_executable(hycar-make-maps make_maps.cpp arena3d.cpp office_map.cpp map_drawing.cpp)
 target_link_libraries(hycar-make-maps PRIVATE hycar PkgConfig::DXFLIB)
 
 # Draws the corpus of real-style floor plans in tests/data/plans/ (see its manifest.json).
