@@ -171,3 +171,23 @@ TEST_CASE("layering: the ABI adapter and the plug-in read only the controller AB
   }
   check_none(found);
 }
+
+TEST_CASE("structure: no source file of the library, simulator, programs or tools over 500 lines",
+          "[layering]") {
+  // Files a reader can hold in mind: past 500 lines a file holds more than one concept.
+  std::vector<std::string> long_files;
+  for (const char* top : {"libhycar", "simulator", "app", "tools"}) {
+    for (const auto& entry : fs::recursive_directory_iterator(kSourceDir / top)) {
+      const auto ext = entry.path().extension();
+      if (!entry.is_regular_file() || (ext != ".h" && ext != ".cpp" && ext != ".c"))
+        continue;
+      std::ifstream in(entry.path());
+      int lines = 0;
+      for (std::string line; std::getline(in, line);)
+        ++lines;
+      if (lines > 500)
+        long_files.push_back(entry.path().string() + ": " + std::to_string(lines) + " lines");
+    }
+  }
+  check_none(long_files);
+}
