@@ -193,6 +193,16 @@ void SonarMcl::update_weights(double power) {
     sensors[i] = {oracle, dynamic_cast<const ExpectedRangeTable*>(oracle), mount.x, mount.y,
                   mount.theta};
   }
+  // Where each particle's sensors stand, once: the tables are prepared for those positions and
+  // then looked up at them.
+  sensor_at_.clear();
+  sensor_at_.reserve(m_particles.size() * n);
+  for (const auto& particle : m_particles) {
+    const mrpt::math::TPose2D& pose = particle.d;
+    const double c = std::cos(pose.phi), s = std::sin(pose.phi);
+    for (const Sensor& m : sensors)
+      sensor_at_.emplace_back(pose.x + c * m.x - s * m.y, pose.y + s * m.x + c * m.y);
+  }
   // Tables fill their samples on demand: the samples this update's sensors read are filled
   // first, on all cores (a global draw's particles stand on thousands of them).
   std::vector<const ExpectedRangeTable*> tables;
@@ -203,14 +213,10 @@ void SonarMcl::update_weights(double power) {
   }
   for (const ExpectedRangeTable* table : tables) {
     std::vector<mrpt::math::TPoint2D> at;
-    at.reserve(m_particles.size() * n);
-    for (const auto& particle : m_particles) {
-      const mrpt::math::TPose2D& pose = particle.d;
-      const double c = std::cos(pose.phi), s = std::sin(pose.phi);
-      for (const Sensor& m : sensors) {
-        if (m.table == table)
-          at.emplace_back(pose.x + c * m.x - s * m.y, pose.y + s * m.x + c * m.y);
-      }
+    at.reserve(sensor_at_.size());
+    for (std::size_t j = 0; j < sensor_at_.size(); ++j) {
+      if (sensors[j % n].table == table)
+        at.push_back(sensor_at_[j]);
     }
     table->prepare(at);
   }
@@ -221,14 +227,13 @@ void SonarMcl::update_weights(double power) {
     // After a resampling every weight is the same: no exponential to take.
     const double log_prior = particle.log_w - max_log_w;
     prior_[k] = log_prior == 0 ? 1.0 : std::exp(log_prior);
-    const double c = std::cos(pose.phi), s = std::sin(pose.phi);
     float* out = expected_.data() + k * n;
+    const mrpt::math::TPoint2D* at = sensor_at_.data() + k * n;
     bool off = false;
     for (std::size_t i = 0; i < n; ++i) {
       const Sensor& m = sensors[i];
-      const double sx = pose.x + c * m.x - s * m.y, sy = pose.y + s * m.x + c * m.y;
-      const double e = m.table ? m.table->lookup(sx, sy, pose.phi + m.theta)
-                               : m.oracle->expected(sx, sy, pose.phi + m.theta);
+      const double e = m.table ? m.table->lookup(at[i].x, at[i].y, pose.phi + m.theta)
+                               : m.oracle->expected(at[i].x, at[i].y, pose.phi + m.theta);
       // The oracle answers 0 only outside free space; a sensor mounted off the body's centre
       // may still stand in free space when the centre does not, so test every mount.
       off = off || e <= 0;

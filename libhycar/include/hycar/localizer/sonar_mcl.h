@@ -1,5 +1,6 @@
 #pragma once
 
+#include <mrpt/math/TPoint2D.h>
 #include <mrpt/slam/CMonteCarloLocalization2D.h>
 
 #include <functional>
@@ -84,6 +85,8 @@ class SonarMcl : public mrpt::slam::CMonteCarloLocalization2D {
   UpdateReport report_;
   // Scratch kept between updates so the hot loop does not allocate: expected[k * n + i].
   std::vector<float> expected_;
+  // Per particle and reading: where the sensor stands, for the table look-ups.
+  std::vector<mrpt::math::TPoint2D> sensor_at_;
   std::vector<double> prior_;
   std::vector<char> off_map_;  // per particle: some mount stands outside free space
   std::vector<SonarModel::Reading> prepared_;
