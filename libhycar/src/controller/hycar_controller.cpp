@@ -64,8 +64,9 @@ HycarController::HycarController(const RobotModel& robot, HycarConfig config, st
   }
   vital_ =
       std::make_unique<VitalModule>(config_.vital, robot, module_seed(seed, kVitalStream), board_);
-  functional_ = std::make_unique<FunctionalModule>(config_.functional, config_.mission,
-                                                   std::move(goals), robot, map_, board_);
+  functional_ =
+      std::make_unique<FunctionalModule>(config_.functional, config_.mission, std::move(goals),
+                                         robot, config_.vital.target_speed, map_, board_);
   deliberative_ = std::make_unique<DeliberativeModule>(config_.planner, map_, board_);
   scheduler_ = Scheduler::create(
       config_.hycar, {localizer_.get(), vital_.get(), functional_.get(), deliberative_.get()},

@@ -13,8 +13,10 @@ const config::SectionSchema<MissionOptions>& MissionOptions::schema() {
           {"goals", &O::goals, "", {}, "goals in order: X Y in m, or a room label, each"},
           {"goal_tolerance", &O::goal_tolerance, "m", Range::above(0),
            "a goal is reached when the estimate is this close to it"},
-          {"goal_timeout_s", &O::goal_timeout_s, "s", Range::above(0),
-           "a goal not reached within this time is given up"},
+          {"goal_timeout_s", &O::goal_timeout_s, "s", Range::at_least(0),
+           "a goal not reached within this time is given up; 0: the goal's own time, 3000 "
+           "cycles plus four times its first plan's length at [vital] target_speed (3000 "
+           "cycles alone until a plan is found)"},
           {"init",
            config::enum_member<&O::init>(),
            "",
@@ -43,13 +45,16 @@ MissionOptions MissionOptions::for_run(int index) const {
   return one;
 }
 
-SequencerOptions FunctionalOptions::sequencer(const MissionOptions& mission) const {
+SequencerOptions FunctionalOptions::sequencer(const MissionOptions& mission, double cycle_time,
+                                              double cruise) const {
   return {.localized_cycles = localized_cycles,
           .lost_cycles = lost_cycles,
           .recover_s = recover_s,
           .max_replans = max_replans,
           .replan_progress_m = replan_progress_m,
-          .goal_timeout_s = mission.goal_timeout_s};
+          .goal_timeout_s = mission.goal_timeout_s,
+          .cycle_time = cycle_time,
+          .cruise = cruise};
 }
 
 MapUpdater::Options FunctionalOptions::map_updater() const {

@@ -30,6 +30,7 @@ const char* to_string(SequencerState state) {
 
 Sequencer::Sequencer(const SequencerOptions& options, int goals, bool start_localized)
     : options_(options), goals_(goals) {
+  start_goal(0);
   // Told where it starts, the robot plans at once; lost, it first wanders until localized.
   enter(goals == 0 ? SequencerState::Finished
                    : (start_localized ? SequencerState::Planning : SequencerState::Localizing),
@@ -43,6 +44,19 @@ void Sequencer::enter(SequencerState state, double time) {
     plan_nearest_m_ = -1;
   out_.state = state;
   entered_at_ = time;
+}
+
+void Sequencer::start_goal(double time) {
+  goal_measured_ = options_.goal_timeout_s > 0;
+  goal_deadline_ =
+      time + (goal_measured_ ? options_.goal_timeout_s : kGoalBaseCycles * options_.cycle_time);
+}
+
+void Sequencer::measure_goal(double length) {
+  if (goal_measured_ || length < 0)
+    return;
+  goal_measured_ = true;
+  goal_deadline_ += kGoalPlanFactor * length / options_.cruise;
 }
 
 void Sequencer::next_goal(double time, bool reached) {
@@ -63,8 +77,7 @@ const SequencerOutputs& Sequencer::step(const SequencerInputs& in) {
   const bool goal_active = out_.state != SequencerState::Finished &&
                            out_.state != SequencerState::GoalReached &&
                            out_.state != SequencerState::GoalFailed;
-  if (goal_active && out_.state != SequencerState::Localizing &&
-      in.time - goal_started_at_ > options_.goal_timeout_s) {
+  if (goal_active && out_.state != SequencerState::Localizing && in.time > goal_deadline_) {
     next_goal(in.time, false);
     return out_;
   }
@@ -78,9 +91,10 @@ const SequencerOutputs& Sequencer::step(const SequencerInputs& in) {
     case SequencerState::Planning:
       if (lost)
         enter(SequencerState::Localizing, in.time);
-      else if (in.plan_ready && in.plan_found)
+      else if (in.plan_ready && in.plan_found) {
+        measure_goal(in.remaining_m);
         enter(SequencerState::Following, in.time);
-      else if (in.plan_ready)
+      } else if (in.plan_ready)
         retry(in.time, false);  // no path from here: perhaps from a little way off
       break;
     case SequencerState::Following:
@@ -100,7 +114,7 @@ const SequencerOutputs& Sequencer::step(const SequencerInputs& in) {
     case SequencerState::GoalFailed:
       ++out_.goal;
       goal_replans_ = 0;
-      goal_started_at_ = in.time;
+      start_goal(in.time);
       if (out_.goal >= goals_) {
         enter(SequencerState::Finished, in.time);
       } else {

@@ -1,5 +1,7 @@
 #include "door_swings.h"
 
+#include <mrpt/core/bits_math.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -11,11 +13,6 @@ namespace hycar::maps {
 namespace {
 
 using mrpt::math::TPoint2D;
-
-constexpr double kPi = 3.14159265358979323846;
-double deg2rad(double d) {
-  return d * kPi / 180.0;
-}
 
 double squared(double v) {
   return v * v;
@@ -35,7 +32,7 @@ std::optional<std::size_t> leaf_of(const DoorSwing& s, const TPoint2D& tip, cons
   const double near2 = squared(std::max(tol, 0.1 * s.radius));
   auto angle_to = [&](const TPoint2D& from, const TPoint2D& a, const TPoint2D& b) {
     return std::abs(std::remainder(
-        std::atan2(b.y - from.y, b.x - from.x) - std::atan2(a.y - from.y, a.x - from.x), 2 * kPi));
+        std::atan2(b.y - from.y, b.x - from.x) - std::atan2(a.y - from.y, a.x - from.x), 2 * M_PI));
   };
   for (std::size_t i = 0; i < walls.size(); ++i) {
     const Path& p = walls[i];
@@ -48,7 +45,7 @@ std::optional<std::size_t> leaf_of(const DoorSwing& s, const TPoint2D& tip, cons
       if (dist2(root, s.hinge) > near2 || std::abs(len - s.radius) > 0.15 * s.radius)
         continue;
       if (angle_to(s.hinge, out, tip) < angle_to(s.hinge, out, other) &&
-          angle_to(s.hinge, out, tip) < deg2rad(15.0))
+          angle_to(s.hinge, out, tip) < mrpt::DEG2RAD(15.0))
         return i;
     }
   }

@@ -1,3 +1,5 @@
+#include <mrpt/core/bits_math.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -27,9 +29,6 @@ using mrpt::math::TPoint2D;
 using namespace dxf;
 
 constexpr double kPi = 3.14159265358979323846;
-double deg2rad(double d) {
-  return d * kPi / 180.0;
-}
 
 enum class Role { Ignore, Door, Obstacle, Label, Region, Centerline, Wall, Unassigned };
 
@@ -148,7 +147,7 @@ class Expander {
                        "blocks nest deeper than [dxf] max_block_depth = " +
                            std::to_string(o_.max_block_depth) + " (a block inserting itself?)");
     }
-    const double ang = deg2rad(ins.angle_deg);
+    const double ang = mrpt::DEG2RAD(ins.angle_deg);
     const double ca = std::cos(ang), sa = std::sin(ang);
     const Block& block = it->second;
     for (int r = 0; r < ins.rows; ++r) {
@@ -260,13 +259,13 @@ class Expander {
     add_path(role == Role::Door ? Role::Obstacle : role, layer, std::move(p));
   }
   void emit(const RawArc& a, Role role, const std::string& layer, const Transform& t) {
-    const double a0 = deg2rad(a.a0_deg);
-    double a1 = deg2rad(a.a1_deg);
+    const double a0 = mrpt::DEG2RAD(a.a0_deg);
+    double a1 = mrpt::DEG2RAD(a.a1_deg);
     while (a1 <= a0)
       a1 += 2 * kPi;
     const double span = a1 - a0;
     const double r_m = a.r * t.scale();
-    const bool quarter = std::abs(span - kPi / 2) < deg2rad(15.0);
+    const bool quarter = std::abs(span - kPi / 2) < mrpt::DEG2RAD(15.0);
     const bool swing_layer = role == Role::Door || (role == Role::Wall && o_.arcs_are_doors);
     if (swing_layer && quarter && t.conformal())
       quarter_arc_radii_.push_back(r_m);
@@ -283,7 +282,7 @@ class Expander {
       p.points.push_back(t.apply(q));
     // A door drawn ajar (hal9k's swings open 16 degrees) is a swing only where its leaf is
     // drawn too; until that is known, its arc is a wall line like any other.
-    const bool ajar = span >= deg2rad(3.0) && span <= kPi;
+    const bool ajar = span >= mrpt::DEG2RAD(3.0) && span <= kPi;
     if (role == Role::Wall && o_.arcs_are_doors && ajar && door_sized && t.conformal())
       ajar_swings_.push_back({swing, out_.walls.size()});
     add_path(role, layer, std::move(p));

@@ -251,6 +251,34 @@ TEST_CASE("sequencer: a goal past its timeout is given up", "[functional]") {
   CHECK(s.step(at(10.6)).goal == 1);
 }
 
+TEST_CASE("sequencer: a goal's own time is measured on its first plan", "[functional]") {
+  auto o = options();
+  o.goal_timeout_s = 0;
+  o.cycle_time = 0.01;  // a base of 30 s
+  o.cruise = 0.5;
+  Sequencer s(o, 2, true);
+  REQUIRE(s.step(at(0)).request_plan);
+  // A 20 m plan: four times its 40 s drive on top of the base, 190 s in all.
+  auto first = at(0.1);
+  first.plan_ready = first.plan_found = true;
+  first.remaining_m = 20;
+  REQUIRE(s.step(first).state == SequencerState::Following);
+  // A later, shorter plan of the same goal does not shorten its time.
+  auto shorter = at(50);
+  shorter.path_blocked = true;
+  REQUIRE(s.step(shorter).state == SequencerState::Planning);
+  auto replan = at(50.1);
+  replan.plan_ready = replan.plan_found = true;
+  replan.remaining_m = 2;
+  REQUIRE(s.step(replan).state == SequencerState::Following);
+  CHECK(s.step(at(189)).state == SequencerState::Following);
+  CHECK(s.step(at(190.5)).state == SequencerState::GoalFailed);
+  // The next goal starts again from the base: given up 30 s on while no plan is found.
+  CHECK(s.step(at(191)).state == SequencerState::Planning);
+  CHECK(s.step(at(220)).state == SequencerState::Planning);
+  CHECK(s.step(at(221.5)).state == SequencerState::GoalFailed);
+}
+
 TEST_CASE("sequencer: the dot drawing has every state and names behaviours", "[functional]") {
   std::ostringstream dot;
   Sequencer::write_dot(dot);

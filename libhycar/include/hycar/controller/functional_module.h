@@ -26,7 +26,7 @@ class FunctionalModule final : public Module {
  public:
   FunctionalModule(const functional::FunctionalOptions& options,
                    const functional::MissionOptions& mission,
-                   std::vector<mrpt::math::TPoint2D> goals, const RobotModel& robot,
+                   std::vector<mrpt::math::TPoint2D> goals, const RobotModel& robot, double cruise,
                    std::shared_ptr<const deliberative::PlanningMap> map, Board& board);
   const char* name() const override { return "functional"; }
   void step(const SensorFrame& frame) override;

@@ -49,7 +49,9 @@ struct FunctionalOptions {
   double overlay_held_decay_per_second = MapUpdater::Options{}.held_decay_per_second;
   double overlay_max_range = MapUpdater::Options{}.max_range_used;
 
-  SequencerOptions sequencer(const MissionOptions& mission) const;
+  // The sequencer's options, a goal's own time measured at `cruise` (m/s) over `cycle_time` (s)
+  // cycles.
+  SequencerOptions sequencer(const MissionOptions& mission, double cycle_time, double cruise) const;
   MapUpdater::Options map_updater() const;
   PlanMonitorOptions monitor(const MissionOptions& mission) const;
 

@@ -37,8 +37,22 @@ struct SequencerOptions {
   // 98 at 50; the two left ran out of time).
   int max_replans = 50;
   double replan_progress_m = 0.25;
-  double goal_timeout_s = 300;  // per goal
+  // A goal not reached within this time is given up. 0: the goal's own time, measured on its
+  // first plan: kGoalBaseCycles cycles, plus kGoalPlanFactor times the plan's length at
+  // `cruise` (its cycles alone until that plan is found).
+  double goal_timeout_s = 0;
+  double cycle_time = 0.1;  // s
+  double cruise = 0.1;      // m/s: the speed the plan is driven at
 };
+
+// The goal's own time (goal_timeout_s = 0). The base is the 300 s every goal had before it
+// was measured, at the paper's 0.1 s cycles: a goal too near for its plan to count is still
+// given the time to localize, re-plan and recover. Four times the first plan's drive leaves
+// room for a detour round a closed way as long again as the plan and back, and for
+// re-plans: an office leg of 54 m planned drove 114 m round a blocked corridor, and meeting a
+// walker and a trolley on the way round took a further 400 s at 0.25 m/s.
+inline constexpr double kGoalBaseCycles = 3000;
+inline constexpr double kGoalPlanFactor = 4;
 
 // What the sequencer looks at each cycle, all from the blackboard.
 struct SequencerInputs {
@@ -82,6 +96,10 @@ class Sequencer {
  private:
   void enter(SequencerState state, double time);
   void next_goal(double time, bool reached);
+  // A new goal from `time`: its deadline before any plan is found.
+  void start_goal(double time);
+  // The goal's first plan, `length` m long, sets its deadline (goal_timeout_s = 0).
+  void measure_goal(double length);
   void step_following(const SequencerInputs& in);
   // Another try at the goal: re-plan at once (the way is blocked) or after recovering (no
   // progress, or no path from here); past max_replans the goal is given up.
@@ -91,7 +109,8 @@ class Sequencer {
   int goals_;
   SequencerOutputs out_;
   double entered_at_ = 0;
-  double goal_started_at_ = 0;
+  double goal_deadline_ = 0;    // when the current goal is given up
+  bool goal_measured_ = false;  // its first plan has set goal_deadline_
   int localized_streak_ = 0;
   int lost_streak_ = 0;
   int goal_replans_ = 0;          // re-plans since the last progress along a plan
