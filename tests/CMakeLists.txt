@@ -82,7 +82,7 @@ add_dependencies(hycar_tests hycar_app hycar-dxf2grid hycar-dxf2topo hycar-dxf2m
 # reports the test skipped (--skip-missing exits 77), not passed.
 set(HYCAR_FLOORPLANS_DIR "${CMAKE_SOURCE_DIR}/../shared/floorplans" CACHE PATH
     "floor-plan corpus (manifest.json and plans/) the floorplans test scores")
-set(HYCAR_FLOORPLANS_MIN_PASS 7 CACHE STRING
+set(HYCAR_FLOORPLANS_MIN_PASS 8 CACHE STRING
     "how many plans of the corpus must pass for the floorplans test to pass")
 add_test(NAME floorplans
          COMMAND hycar_app score-plans ${HYCAR_FLOORPLANS_DIR}/manifest.json

@@ -129,6 +129,37 @@ class OpenSideFinder {
     return any;
   }
 
+  // Gives the outside the wedges the disc could not reach: a face on the outside's border goes
+  // to the outside when that shortens the closing, the length of its border that lies along no
+  // wall. Where a wall meets the closing at an acute angle (oliland's lobby wall, which runs on
+  // below where a diagonal closing met it), the closing slides along the wall, face by face,
+  // to the shortest line across: the 2.3 m between the column and the office wall above, not
+  // the 6.9 m diagonal. A closing square to its walls, or across a doorway, is already the
+  // shortest and stays.
+  void peel_wedges(const SegmentGrid& walls, double eps) {
+    std::deque<Face> queue;
+    for (auto f = dt_.finite_faces_begin(); f != dt_.finite_faces_end(); ++f) {
+      if (f->info() != kOutside)
+        queue.push_back(f);
+    }
+    while (!queue.empty()) {
+      const Face f = queue.front();
+      queue.pop_front();
+      if (f->info() == kOutside)
+        continue;
+      const std::vector<Face> peeled = peel_from(f, walls, eps);
+      for (const Face g : peeled)
+        g->info() = kOutside;
+      for (const Face g : peeled) {
+        for (int i = 0; i < 3; ++i) {
+          const Face n = g->neighbor(i);
+          if (!dt_.is_infinite(n) && n->info() != kOutside)
+            queue.push_back(n);
+        }
+      }
+    }
+  }
+
   // The edges between the outside and the rest, but those along a wall.
   std::vector<TSegment2D> envelope_gaps(const SegmentGrid& walls, double eps) const {
     std::vector<TSegment2D> out;
@@ -136,9 +167,7 @@ class OpenSideFinder {
       for (int i = 0; i < 3; ++i) {
         if (f->info() == kOutside || f->neighbor(i)->info() != kOutside)
           continue;
-        const auto& a = f->vertex(Delaunay::ccw(i))->point();
-        const auto& b = f->vertex(Delaunay::cw(i))->point();
-        const TSegment2D e{{a.x(), a.y()}, {b.x(), b.y()}};
+        const TSegment2D e = edge(f, i);
         if (!along_a_wall(walls, e, eps))
           out.push_back(e);
       }
@@ -148,6 +177,59 @@ class OpenSideFinder {
 
  private:
   double area_of(Face f) const { return std::abs(dt_.triangle(f).area()); }
+
+  TSegment2D edge(Face f, int i) const {
+    const auto& a = f->vertex(Delaunay::ccw(i))->point();
+    const auto& b = f->vertex(Delaunay::cw(i))->point();
+    return {{a.x(), a.y()}, {b.x(), b.y()}};
+  }
+
+  // The change in the closing's length with the faces `group` outside: their edges to the
+  // outside leave it, their edges to the rest join it, and edges along a wall cost nothing.
+  double closing_change(std::initializer_list<Face> group, const SegmentGrid& walls,
+                        double eps) const {
+    double change = 0;
+    for (const Face f : group) {
+      for (int i = 0; i < 3; ++i) {
+        const Face n = f->neighbor(i);
+        if (std::find(group.begin(), group.end(), n) != group.end())
+          continue;
+        const TSegment2D e = edge(f, i);
+        const double cost = along_a_wall(walls, e, eps) ? 0 : e.length();
+        change += n->info() == kOutside ? -cost : cost;
+      }
+    }
+    return change;
+  }
+
+  // The faces to give the outside next from f, on the outside's border: f alone when that
+  // shortens the closing, else f with the neighbour that shortens it most. (A wedge's face
+  // between the closing and a column's corner lengthens it alone; with the face beyond it, the
+  // closing comes off the diagonal.) Empty when neither does.
+  std::vector<Face> peel_from(Face f, const SegmentGrid& walls, double eps) const {
+    bool on_border = false;
+    for (int i = 0; i < 3; ++i)
+      on_border = on_border || f->neighbor(i)->info() == kOutside;
+    if (!on_border)
+      return {};
+    if (closing_change({f}, walls, eps) < -eps)
+      return {f};
+    Face best;
+    double best_change = -eps;
+    for (int i = 0; i < 3; ++i) {
+      const Face g = f->neighbor(i);
+      if (dt_.is_infinite(g) || g->info() == kOutside)
+        continue;
+      const double change = closing_change({f, g}, walls, eps);
+      if (change < best_change) {
+        best_change = change;
+        best = g;
+      }
+    }
+    if (best == Face())
+      return {};
+    return {f, best};
+  }
 
   double length(Face f, int i) const {
     return std::sqrt(CGAL::squared_distance(f->vertex(Delaunay::ccw(i))->point(),
@@ -195,8 +277,10 @@ std::vector<TSegment2D> open_sides(const std::vector<TSegment2D>& walls, double 
   finder.flood();
   if (!finder.sort_stretches(0.05 * finder.hull_area()))
     return {};
-  std::vector<TSegment2D> out =
-      finder.envelope_gaps(SegmentGrid(walls, std::max(spacing, 0.25)), 1e-6 + 1e-9 * widest);
+  const SegmentGrid grid(walls, std::max(spacing, 0.25));
+  const double eps = 1e-6 + 1e-9 * widest;
+  finder.peel_wedges(grid, eps);
+  std::vector<TSegment2D> out = finder.envelope_gaps(grid, eps);
   for (auto& s : out) {
     if (std::tie(s.point2.x, s.point2.y) < std::tie(s.point1.x, s.point1.y))
       std::swap(s.point1, s.point2);

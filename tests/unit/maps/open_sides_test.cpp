@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "hycar/maps/dxf_drawing.h"
 #include "hycar/maps/dxf_options.h"
 #include "hycar/maps/dxf_writer.h"
@@ -28,7 +30,56 @@ double total_length(const std::vector<TSegment2D>& sides) {
   return sum;
 }
 
+// oliland's lobby: a 33 x 20 m floor open to the east between the lobby's east wall, which ends
+// at (30, 7), and an office's south wall above it, which runs on east to x = 33. The short way
+// across is the 5 m up x = 30; the disc stops at the 5.8 m diagonal from the lobby wall's end
+// to the office wall's end. With `column`, the lobby wall ends in a 0.6 m column, as there.
+std::vector<TSegment2D> lobby_wedge(bool column) {
+  std::vector<TSegment2D> walls = {{{0, 0}, {30, 0}},   {{30, 0}, {30, 7}},   {{0, 0}, {0, 20}},
+                                   {{0, 20}, {33, 20}}, {{33, 20}, {33, 12}}, {{33, 12}, {20, 12}}};
+  if (column) {
+    walls.push_back({{29.7, 7}, {30.3, 7}});
+    walls.push_back({{30.3, 7}, {30.3, 7.6}});
+    walls.push_back({{30.3, 7.6}, {29.7, 7.6}});
+    walls.push_back({{29.7, 7.6}, {29.7, 7}});
+  }
+  return walls;
+}
+
+TSegment2D turned(const TSegment2D& s, double angle) {
+  auto turn = [&](const TPoint2D& p) {
+    return TPoint2D{p.x * std::cos(angle) - p.y * std::sin(angle),
+                    p.x * std::sin(angle) + p.y * std::cos(angle)};
+  };
+  return {turn(s.point1), turn(s.point2)};
+}
+
 }  // namespace
+
+TEST_CASE("a closing that meets a wall at an acute angle comes back to the shortest line across",
+          "[maps][open_sides]") {
+  for (const bool column : {false, true}) {
+    for (const double deg : {0.0, 17.0, 33.0}) {
+      INFO("column " << column << ", turned " << deg << " degrees");
+      const double a = deg * M_PI / 180;
+      std::vector<TSegment2D> walls;
+      for (const auto& w : lobby_wedge(column))
+        walls.push_back(turned(w, a));
+      const auto sides = open_sides(walls, 0.8, 0.33 * 20);
+      REQUIRE_FALSE(sides.empty());
+      // Up x = 30 (the column's side), from the lobby wall's end to the office wall: not out to
+      // the office wall's end at x = 33.
+      for (const auto& turned_side : sides) {
+        const TSegment2D s = turned(turned_side, -a);
+        for (const TPoint2D& p : {s.point1, s.point2}) {
+          CHECK(p.x <= 30.3 + 1e-6);
+          CHECK(p.x >= 29.7 - 1e-6);
+        }
+      }
+      CHECK(total_length(sides) == Approx(column ? 4.4 : 5.0).margin(0.1));
+    }
+  }
+}
 
 TEST_CASE("the side the walls leave open is closed between their ends", "[maps][open_sides]") {
   const auto sides = open_sides(open_corner(), 0.8, 0.33 * 20);
