@@ -10,57 +10,17 @@
 #include "hycar/maps/grid_map.h"
 #include "hycar/maps/polygon_map.h"
 #include "hycar/maps/topo_map.h"
+#include "support/plan_views.h"
 #include "support/region_graph.h"
 #include "support/temp_dir.h"
 
 using namespace hycar;
 using namespace hycar::maps;
 using V = DxfWriter::Vertex;
+using hycar::test::drawn;
+using hycar::test::PlanViews;
 
 namespace {
-
-// A plan through all three views, with the defaults a user without a config gets, but whole
-// rooms as regions so that regions count rooms.
-struct Plan {
-  PolygonMap polygons;
-  GridMap grid;
-  TopoMap topo;
-
-  explicit Plan(const std::filesystem::path& dxf, const DxfOptions& o = {}) {
-    polygons = PolygonMap::from_drawing(read_dxf(dxf, o), o);
-    GridOptions g;
-    g.resolution = 0.05;
-    g.robot_radius = 0.1;
-    grid = GridMap::rasterize(polygons, g);
-    TopoOptions t;
-    t.decomposition = Decomposition::Rooms;
-    topo = TopoMap::build(polygons, grid, t);
-  }
-
-  std::size_t gap_doors() const {
-    std::size_t n = 0;
-    for (const Door& d : polygons.doors())
-      n += d.from_wall_gap;
-    return n;
-  }
-
-  // Every region reached from region 0 through traversable door portals.
-  bool connected_through_doors() const {
-    return test::all_reached(topo, [](const RegionEdge& e) {
-      return std::any_of(e.portals.begin(), e.portals.end(),
-                         [](const Portal& p) { return p.door && p.traversable; });
-    });
-  }
-
-  WallStyle style_of(const std::string& layer) const {
-    for (const auto& s : polygons.wall_styles()) {
-      if (s.layer == layer)
-        return s.style;
-    }
-    FAIL("no wall style for layer " << layer);
-    return WallStyle::Auto;
-  }
-};
 
 // Three rooms of 4 x 3 m in a row, drawn with one line per wall (metres): the partitions at
 // x 4 and 8 stop `gap` short of each other around y 1.0 .. 1.0 + gap.
@@ -82,14 +42,6 @@ void write_single_line_row(const std::filesystem::path& path, double gap, bool s
   w.save(path);
 }
 
-// The plan `write` draws into a file, through all three views.
-template <class Write>
-Plan drawn(Write&& write) {
-  test::TempDir dir;
-  write(dir.file("plan.dxf"));
-  return Plan(dir.file("plan.dxf"));
-}
-
 // Rooms of a 12 x 3 m row inside 0.1 m thick single-line walls, less the two partition pieces
 // that stand in it (each 0.1 m wide, 2.1 m of it inside the rooms once the body runs 5 cm past
 // the wall ends).
@@ -101,7 +53,7 @@ TEST_CASE("single-line walls are centre-lines and their gaps doors between the r
           "[maps][gaps]") {
   test::TempDir dir;
   write_single_line_row(dir.file("row.dxf"), 0.9);
-  const Plan plan(dir.file("row.dxf"));
+  const PlanViews plan(dir.file("row.dxf"));
   CHECK(plan.style_of("WALL") == WallStyle::Single);
   CHECK(plan.polygons.free_area() == Approx(kRowFreeArea).epsilon(0.002));
   CHECK(plan.polygons.max_corner().x - plan.polygons.min_corner().x == Approx(12.1));
@@ -128,7 +80,7 @@ TEST_CASE("rooms along a corridor open onto it through gaps in one wall line", "
   w.line("WALL", 4, 2, 4, 5);
   w.line("WALL", 8, 2, 8, 5);
   w.save(dir.file("corridor.dxf"));
-  const Plan plan(dir.file("corridor.dxf"));
+  const PlanViews plan(dir.file("corridor.dxf"));
   CHECK(plan.gap_doors() == 3);
   CHECK(plan.topo.regions().size() == 4);
   CHECK(plan.topo.edges().size() == 3);
@@ -141,7 +93,7 @@ TEST_CASE("a gap wider than max_opening_width between rooms stays an opening", "
   DxfOptions o;
   o.door_max_width = 1.5;
   o.max_opening_width = 1.5;
-  const Plan plan(dir.file("wide.dxf"), o);
+  const PlanViews plan(dir.file("wide.dxf"), o);
   CHECK(plan.gap_doors() == 0);
   CHECK(plan.polygons.doors().empty());
   // One room: nothing separates the three parts of the row.
@@ -175,7 +127,7 @@ TEST_CASE("a gap wider than door_max_width between rooms is a wide doorway", "[m
   write_single_line_row(dir.file("wide.dxf"), 1.9);
   DxfOptions o;
   o.door_max_width = 1.5;
-  const Plan plan(dir.file("wide.dxf"), o);
+  const PlanViews plan(dir.file("wide.dxf"), o);
   REQUIRE(plan.gap_doors() == 2);
   for (const Door& d : plan.polygons.doors())
     CHECK(d.wide);
@@ -187,7 +139,7 @@ TEST_CASE("an opening to the outside wider than a door is closed, a door of the 
           "[maps][gaps]") {
   test::TempDir dir;
   write_row_with_entrance(dir.file("garage.dxf"), 3.0);
-  const Plan plan(dir.file("garage.dxf"));
+  const PlanViews plan(dir.file("garage.dxf"));
   CHECK_FALSE(plan.polygons.is_free({10, -0.5}));  // outside the entrance
   CHECK(plan.polygons.is_free({10, 0.02}));        // on its inner half
   // Closed at the wall's centre-line: the rooms, and the entrance's inner half, 2.9 m (the gap
@@ -209,7 +161,7 @@ TEST_CASE("an opening to the outside wider than a door is closed, a door of the 
   // Wider than max_opening_width it is left open: the east room is part of the outside.
   DxfOptions narrow;
   narrow.max_opening_width = 2.5;
-  const Plan open(dir.file("garage.dxf"), narrow);
+  const PlanViews open(dir.file("garage.dxf"), narrow);
   CHECK_FALSE(open.polygons.is_free({10, 1.5}));
   CHECK(open.topo.regions().size() == 2);
   CHECK(open.gap_doors() == 2);
@@ -224,7 +176,7 @@ TEST_CASE("a wide gap closed across a wall drawn at an angle leaves no sliver of
     INFO(degrees << " degrees");
     test::TempDir dir;
     write_row_with_entrance(dir.file("turned.dxf"), 3.0, degrees);
-    const Plan plan(dir.file("turned.dxf"));
+    const PlanViews plan(dir.file("turned.dxf"));
     CHECK(plan.gap_doors() == 3);
     CHECK(plan.topo.regions().size() == 3);
     for (const auto& r : plan.topo.regions())
@@ -238,7 +190,7 @@ TEST_CASE("a front door drawn open does not make the doorways between rooms exte
   // The garage plan of the corpus: double-line walls, the front door and the doorways swings in
   // gaps. With the front door's gap open, the building's inside is joined to the outside. The
   // doorways must stay doorways between rooms, not be shut as if they opened onto it.
-  const Plan plan(std::filesystem::path(HYCAR_TEST_DATA_DIR) / "plans" / "garage.dxf");
+  const PlanViews plan(std::filesystem::path(HYCAR_TEST_DATA_DIR) / "plans" / "garage.dxf");
   CHECK_FALSE(plan.polygons.is_free({1.45, -0.5}));  // outside the front door
   CHECK_FALSE(plan.polygons.is_free({7.3, -0.5}));   // outside the garage door
   CHECK_FALSE(plan.polygons.is_free({4.2, 8.5}));    // outside the patio opening
@@ -250,7 +202,7 @@ TEST_CASE("a front door drawn open does not make the doorways between rooms exte
 TEST_CASE("a swing arc in a wall gap gives one door, not two", "[maps][gaps]") {
   test::TempDir dir;
   write_single_line_row(dir.file("swing.dxf"), 0.9, true);
-  const Plan plan(dir.file("swing.dxf"));
+  const PlanViews plan(dir.file("swing.dxf"));
   // The swing door and the second partition's gap.
   REQUIRE(plan.polygons.doors().size() == 2);
   CHECK(plan.gap_doors() == 1);
@@ -266,7 +218,7 @@ TEST_CASE("wall_style double keeps single lines as faces without thickness", "[m
   write_single_line_row(dir.file("row.dxf"), 0.9);
   DxfOptions o = DxfOptions::schema().load(
       config::ConfigFile::from_text("[dxf]\nwall_style = double\n", "double.ini"));
-  const Plan plan(dir.file("row.dxf"), o);
+  const PlanViews plan(dir.file("row.dxf"), o);
   CHECK(plan.style_of("WALL") == WallStyle::Double);
   // Today's reading of such a plan: lines without thickness, and a lone face end is no wall
   // end, so the rooms run into each other.
@@ -331,7 +283,7 @@ TEST_CASE("an open entrance in double-line walls in inches does not empty the bu
           "[maps][gaps]") {
   test::TempDir dir;
   write_open_entrance(dir.file("shop.dxf"));
-  const Plan plan(dir.file("shop.dxf"));
+  const PlanViews plan(dir.file("shop.dxf"));
   CHECK(plan.style_of("A-WALL") == WallStyle::Double);
   CHECK(plan.polygons.max_corner().x - plan.polygons.min_corner().x ==
         Approx(480 * kInch).epsilon(1e-6));
@@ -352,14 +304,14 @@ TEST_CASE("without the gaps closed the open entrance would leave no free space",
   o.door_max_width = 0.5;  // the 0.91 m entrance is no door now, nor an entrance
   o.max_opening_width = 0.5;
   o.open_side_share = 0;  // nor closed as a side the walls leave open
-  CHECK_THROWS_WITH(Plan(dir.file("shop.dxf"), o),
+  CHECK_THROWS_WITH(PlanViews(dir.file("shop.dxf"), o),
                     Catch::Contains("the walls enclose no free space"));
 }
 
 TEST_CASE("an entrance with a door swing is closed once and one door", "[maps][gaps]") {
   test::TempDir dir;
   write_open_entrance(dir.file("swing.dxf"), {}, true);
-  const Plan plan(dir.file("swing.dxf"));
+  const PlanViews plan(dir.file("swing.dxf"));
   CHECK(plan.polygons.free_area() == Approx(kShopFreeArea).epsilon(0.002));
   CHECK_FALSE(plan.polygons.is_free({118 * kInch, -10 * kInch}));
   REQUIRE(plan.polygons.doors().size() == 2);
@@ -372,131 +324,8 @@ TEST_CASE("a window's opening is no doorway", "[maps][gaps]") {
   write_open_entrance(dir.file("window.dxf"), "FENSTER");
   DxfOptions o;
   o.wall_layers = {"A-WALL", "FENSTER"};
-  const Plan plan(dir.file("window.dxf"), o);
+  const PlanViews plan(dir.file("window.dxf"), o);
   CHECK(plan.gap_doors() == 2);  // the entrance and the inner doorway only
   CHECK_FALSE(plan.polygons.is_free({324 * kInch, 357 * kInch}));  // between the panes
   CHECK(plan.polygons.free_area() == Approx(kShopFreeArea).epsilon(0.002));
-}
-
-namespace {
-
-// Double-line outer walls (0.3 m, closed outlines) on one layer, single-line partitions on
-// another: a 10 x 6 m flat inside, three rooms, the partitions' gaps 0.9 m wide. The east
-// partition ends 0.9 m short of the middle of the north one: no doorway, but a T missed.
-void write_mixed(const std::filesystem::path& path) {
-  DxfWriter w(6);
-  w.polyline("WALL-EXT", {V{-0.3, -0.3}, V{10.3, -0.3}, V{10.3, 6.3}, V{-0.3, 6.3}}, true);
-  w.polyline("WALL-EXT", {V{0, 0}, V{10, 0}, V{10, 6}, V{0, 6}}, true);
-  w.line("WALL-INT", 5, 0, 5, 2.0);
-  w.line("WALL-INT", 5, 2.9, 5, 6);
-  w.line("WALL-INT", 5, 3.5, 7, 3.5);
-  w.line("WALL-INT", 7.9, 3.5, 10, 3.5);
-  w.line("WALL-INT", 7.5, 0, 7.5, 2.6);
-  w.save(path);
-}
-
-}  // namespace
-
-TEST_CASE("a drawing may mix double-line and single-line wall layers", "[maps][gaps]") {
-  test::TempDir dir;
-  write_mixed(dir.file("mixed.dxf"));
-  const Plan plan(dir.file("mixed.dxf"));
-  CHECK(plan.style_of("WALL-EXT") == WallStyle::Double);
-  CHECK(plan.style_of("WALL-INT") == WallStyle::Single);
-  // The west room, the north-east room and the south-east area; the T missed at x 7.5 leaves
-  // the south-east one room.
-  CHECK(plan.gap_doors() == 2);
-  REQUIRE(plan.topo.regions().size() == 3);
-  CHECK(plan.connected_through_doors());
-  // Partition bodies inside the flat; the one at y 3.5 starts in the body of the one at x 5.
-  const double bodies = 0.1 * (2.05 + 3.15) + 0.1 * (2.0 + 2.15) + 0.1 * 2.65;
-  CHECK(plan.polygons.free_area() == Approx(60.0 - bodies).epsilon(0.002));
-  CHECK(plan.polygons.max_corner().x - plan.polygons.min_corner().x == Approx(10.6));
-}
-
-namespace {
-
-// An 8 x 4 m house in single lines as many plans draw it: each wall's line stops at the face of
-// the 0.3 m wall it meets, half that wall short of its line. A partition at x 4 stops at the
-// faces too, with a 0.9 m doorway (y 1.5 .. 2.4).
-void write_single_lines_to_faces(const std::filesystem::path& path) {
-  DxfWriter w(6);
-  w.line("WALL", 0, 0.15, 8, 0.15);
-  w.line("WALL", 0, 3.85, 8, 3.85);
-  w.line("WALL", 0.15, 0.3, 0.15, 3.7);
-  w.line("WALL", 7.85, 0.3, 7.85, 3.7);
-  w.line("WALL", 4, 0.3, 4, 1.5);
-  w.line("WALL", 4, 2.4, 4, 3.7);
-  w.text("LABEL", 2, 2, 0.2, "West");
-  w.text("LABEL", 6, 2, 0.2, "East");
-  w.save(path);
-}
-
-}  // namespace
-
-TEST_CASE("single-line walls that stop at the face of the wall they meet close their rooms",
-          "[maps][gaps]") {
-  const Plan plan = drawn(write_single_lines_to_faces);
-  CHECK(plan.style_of("WALL") == WallStyle::Single);
-  // Inside the 0.1 m bodies of the outer lines (7.6 x 3.6 m), less the partition's pieces,
-  // which now reach the outer lines.
-  const double partition = 0.1 * ((1.55 - 0.2) + (3.8 - 2.35));
-  CHECK(plan.polygons.free_area() == Approx(7.6 * 3.6 - partition).epsilon(0.002));
-  CHECK_FALSE(plan.polygons.is_free({0.15, 0.2}));  // the corner is wall
-  CHECK(plan.gap_doors() == 1);
-  REQUIRE(plan.topo.regions().size() == 2);
-  CHECK(plan.connected_through_doors());
-}
-
-namespace {
-
-// Two rooms west and east of a double-line partition (faces x 4 and 4.15) inside 0.3 m outer
-// walls, with two doorways whose faces stop open, no jamb lines, and a swing on the wall layer
-// in each: the south one hinged on the west face, the north one on the east face. The plan is
-// a block inserted turned by `angle_deg`.
-void write_open_face_swings(const std::filesystem::path& path, double angle_deg = 0) {
-  DxfWriter w(6);
-  w.begin_block("PLAN", 0, 0);
-  w.polyline("WALL", {V{0, 0}, V{8, 0}, V{8, 4}, V{0, 4}}, true);
-  w.polyline("WALL", {V{-0.3, -0.3}, V{8.3, -0.3}, V{8.3, 4.3}, V{-0.3, 4.3}}, true);
-  for (double x : {4.0, 4.15}) {
-    w.line("WALL", x, 0, x, 0.6);
-    w.line("WALL", x, 1.5, x, 2.4);
-    w.line("WALL", x, 3.3, x, 4);
-  }
-  w.arc("WALL", 4.0, 0.6, 0.9, 90, 180);
-  w.arc("WALL", 4.15, 3.3, 0.9, 270, 360);
-  w.text("LABEL", 2, 2, 0.2, "West");
-  w.text("LABEL", 6, 2, 0.2, "East");
-  w.end_block();
-  w.insert("WALL", "PLAN", 0, 0, 1, 1, angle_deg);
-  w.save(path);
-}
-
-}  // namespace
-
-// Open, the body between the doorways was a channel from the east side of the south door to
-// the west side of the north one, and the two rooms were one. Turned, each door's ends lay beside
-// the wall lines by rounding unless moved onto the corners of the free space, and such a crack
-// joined the rooms too.
-TEST_CASE("swings in gaps between open wall faces part the rooms, at any angle", "[maps][gaps]") {
-  const double angle = GENERATE(0.0, 20.0);
-  INFO("turned by " << angle << " degrees");
-  const Plan plan =
-      drawn([&](const std::filesystem::path& p) { write_open_face_swings(p, angle); });
-  CHECK(plan.style_of("WALL") == WallStyle::Double);
-  CHECK(std::count_if(plan.polygons.doors().begin(), plan.polygons.doors().end(),
-                      [](const Door& d) { return d.from_swing_arc; }) == 2);
-  const double a = angle * 3.14159265358979323846 / 180;
-  const auto turned = [&](double x, double y) {
-    return mrpt::math::TPoint2D{x * std::cos(a) - y * std::sin(a),
-                                x * std::sin(a) + y * std::cos(a)};
-  };
-  CHECK_FALSE(plan.polygons.is_free(turned(4.075, 1.95)));  // in the body between the doorways
-  // The partition's body, its four open ends lengthened by snap_tolerance before they are capped.
-  const double body = 0.15 * (0.6 + 0.9 + 0.7 + 4 * DxfOptions{}.snap_tolerance);
-  CHECK(plan.polygons.free_area() == Approx(32.0 - body).epsilon(1e-6));
-  REQUIRE(plan.topo.regions().size() == 2);
-  CHECK(plan.topo.regions()[0].room != plan.topo.regions()[1].room);
-  CHECK(plan.connected_through_doors());
 }
