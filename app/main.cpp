@@ -279,7 +279,8 @@ int main(int argc, char** argv) {
   config_cmd->add_flag("--sequencer-dot", sequencer_dot,
                        "the functional layer's sequencer automaton, as Graphviz dot");
   config_cmd->add_option("--config", config_file,
-                         "INI file to check and print with defaults filled in");
+                         "INI file to check and print with defaults filled in (a scenario as its "
+                         "run's config.ini, derived values with their formulas)");
 
   cli::LocalizeArgs localize_args;
   auto* localize_cmd = cli::add_localize_command(app, localize_args);
@@ -318,9 +319,7 @@ int main(int argc, char** argv) {
         functional::Sequencer::write_dot(std::cout);
         return 0;
       }
-      cli::MapOptions mo;
-      mo.config = config_file;
-      cli::load_checked_maps_config(mo).write(std::cout);
+      cli::write_effective_config(config_file, std::cout);
       return 0;
     }
     if (*run_cmd) {

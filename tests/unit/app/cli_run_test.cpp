@@ -204,6 +204,35 @@ TEST_CASE("cli: hycar config --sequencer-dot draws the sequencer automaton", "[c
   CHECK(r.out.back() == '\n');
 }
 
+TEST_CASE("cli: hycar config --config prints a scenario as its run would, and checks every key",
+          "[cli]") {
+  Sandbox box;
+  const fs::path tour = kSourceDir / "config/navigation/trinity-tour.ini";
+  const Result r = box.run(exe("hycar") + " config --config " + shell_quote(tour.string()));
+  report(r);
+  REQUIRE(r.exit_code == 0);
+  // The controller's sections, with the values derived from the robot and their formulas.
+  CHECK_THAT(r.out, Contains("; derived from the robot, its sensors and the grid: "));
+  CHECK_THAT(r.out, Contains("; [vital] stop_safety_distance = 2 (v^2 / 2a + v dt) = "));
+  for (const char* section : {"[world]", "[robot]", "[mission]", "[vital]", "[functional]"})
+    CHECK_THAT(r.out, Contains(std::string("\n") + section + "\n"));
+  // What it prints loads back, giving the same values.
+  write_file(box.in("effective.ini"), r.out);
+  const Result again =
+      box.run(exe("hycar") + " config --config " + shell_quote(box.in("effective.ini").string()));
+  REQUIRE(again.exit_code == 0);
+  CHECK_THAT(again.out, Contains("\n[vital]\n"));
+
+  write_file(box.in("bad.ini"), "@include " + tour.string() + "\n[vital]\ntarget_sped = 0.1\n");
+  const Result bad =
+      box.run(exe("hycar") + " config --config " + shell_quote(box.in("bad.ini").string()));
+  report(bad);
+  CHECK(bad.exit_code == 2);
+  CHECK(count_lines(bad.err) == 1);
+  CHECK_THAT(bad.err, Contains("[vital] target_sped") && Contains("target_speed"));
+  CHECK(bad.out.empty());
+}
+
 namespace {
 
 // `hycar run` on the tour with `extra` appended must stop with one line on stderr and exit 2,
