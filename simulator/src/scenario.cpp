@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <utility>
 
 #include "hycar/core/data_path.h"
 #include "hycar/core/input_error.h"
@@ -224,20 +225,20 @@ const SectionSchema<ObstacleOptions>& ObstacleOptions::schema() {
   return s;
 }
 
-const SectionSchema<EventOptions>& EventOptions::schema() {
-  static const SectionSchema<EventOptions> s{
+const SectionSchema<ObstacleEvent>& event_schema() {
+  static const SectionSchema<ObstacleEvent> s{
       "event",
       "A scheduled change to an obstacle: [event.NAME]",
-      {{"time", &EventOptions::time, "s", Range::at_least(0), "when it happens"},
-       {"obstacle", &EventOptions::obstacle, "", {}, "NAME of the [obstacle.NAME] it acts on"},
+      {{"time", &ObstacleEvent::time, "s", Range::at_least(0), "when it happens"},
+       {"obstacle", &ObstacleEvent::obstacle, "", {}, "NAME of the [obstacle.NAME] it acts on"},
        {"action",
-        hycar::config::enum_member<&EventOptions::action>(),
+        hycar::config::enum_member<&ObstacleEvent::action>(),
         "",
         {},
         "what happens",
         {"appear", "disappear", "move_to"}},
-       {"x", &EventOptions::x, "m", {}, "move_to: new x"},
-       {"y", &EventOptions::y, "m", {}, "move_to: new y"}}};
+       {"x", &ObstacleEvent::x, "m", {}, "move_to: new x"},
+       {"y", &ObstacleEvent::y, "m", {}, "move_to: new y"}}};
   return s;
 }
 
@@ -251,7 +252,7 @@ void Scenario::register_sections(hycar::config::SchemaRegistry& registry) {
       .add(LaserOptions::schema())
       .add(ControllerOptions::schema())
       .add_family(ObstacleOptions::schema())
-      .add_family(EventOptions::schema())
+      .add_family(event_schema())
       .add_family(FaultOptions::schema());
 }
 
@@ -298,13 +299,13 @@ Scenario Scenario::from_file(const hycar::config::ConfigFile& file,
   for (const auto& section : file.sections()) {
     if (section.rfind("event.", 0) != 0)
       continue;
-    const EventOptions e = EventOptions::schema().load(file, section);
+    ObstacleEvent e = event_schema().load(file, section);
     bool known = false;
     for (const auto& o : sc.obstacles)
       known = known || o.name == e.obstacle;
     if (!known)
       file.fail(section, "obstacle", "no [obstacle." + e.obstacle + "] section");
-    sc.events.push_back({e.time, e.obstacle, e.action, e.x, e.y});
+    sc.events.push_back(std::move(e));
   }
   if (sc.controller.type == ControllerType::Plugin && sc.controller.library.empty()) {
     file.fail("controller", "library", "type = plugin needs the library's path");
@@ -405,8 +406,7 @@ void Scenario::write(std::ostream& out) const {
   int n = 0;
   for (const auto& e : events) {
     out << "\n";
-    EventOptions::schema().write(out, {e.time, e.obstacle, e.action, e.x, e.y},
-                                 "event." + std::to_string(n++));
+    event_schema().write(out, e, "event." + std::to_string(n++));
   }
   write_faults(out, faults);
 }

@@ -89,10 +89,8 @@ std::unique_ptr<FrameSink> make_video(VideoMode mode, const FrameSinkContext& co
 std::string event_sections(const std::vector<ObstacleEvent>& events) {
   std::ostringstream out;
   for (std::size_t i = 0; i < events.size(); ++i) {
-    const ObstacleEvent& e = events[i];
     out << "\n";
-    EventOptions::schema().write(out, {e.time, e.obstacle, e.action, e.x, e.y},
-                                 "event.live-" + std::to_string(i + 1));
+    event_schema().write(out, events[i], "event.live-" + std::to_string(i + 1));
   }
   return out.str();
 }

@@ -136,7 +136,8 @@ struct ControllerOptions {
   static const hycar::config::SectionSchema<ControllerOptions>& schema();
 };
 
-// [obstacle.NAME] and [event.NAME] sections, read into ObstacleSpec / ObstacleEvent.
+// [obstacle.NAME]: read into an ObstacleSpec, whose heading is in radians and whose waypoints are
+// points.
 struct ObstacleOptions {
   ObstacleShape shape = ObstacleShape::Box;
   double x = 0, y = 0, theta_deg = 0;
@@ -147,13 +148,8 @@ struct ObstacleOptions {
   bool present = true;
   static const hycar::config::SectionSchema<ObstacleOptions>& schema();
 };
-struct EventOptions {
-  double time = 0;
-  std::string obstacle = "";
-  EventAction action = EventAction::Appear;
-  double x = 0, y = 0;
-  static const hycar::config::SectionSchema<EventOptions>& schema();
-};
+// [event.NAME]: read straight into the world's ObstacleEvent, which holds nothing else.
+const hycar::config::SectionSchema<ObstacleEvent>& event_schema();
 
 // A whole experiment as one INI file: maps, world, robot, sensors, obstacles, faults, controller.
 struct Scenario {
