@@ -11,73 +11,76 @@ using hycar::config::Range;
 using hycar::config::SectionSchema;
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
+// How a ring of sensors is read and placed, the same for sonars and infrared rangers: their
+// rate, angles and poses.
+template <class O>
+std::vector<typename SectionSchema<O>::Key> ring_placement() {
+  return {{"period_cycles", &O::period_cycles, "cycles", Range::between(1, 1e6),
+           "read every this many cycles (the sensor's rate)"},
+          {"angles_deg",
+           &O::angles_deg,
+           "deg",
+           {},
+           "mounting angles around the robot (0 = forward, counter-clockwise); empty: count, "
+           "evenly"},
+          {"poses",
+           &O::poses,
+           "m, m, deg",
+           {},
+           "one 'x y theta_deg' or 'x y theta_deg height' mounting pose per sensor; when given, "
+           "count and angles_deg are ignored"}};
+}
+
+// A ring's own `keys`, then its placement's.
+template <class O>
+std::vector<typename SectionSchema<O>::Key> with_ring_placement(
+    std::vector<typename SectionSchema<O>::Key> keys) {
+  for (auto& k : ring_placement<O>())
+    keys.push_back(std::move(k));
+  return keys;
+}
+
 }  // namespace
 
 const SectionSchema<SonarOptions>& SonarOptions::schema() {
   static const SectionSchema<SonarOptions> s{
-      "sonar",
-      "A ring of sonars evenly around the robot, facing outwards",
-      {{"count", &SonarOptions::count, "", Range::between(0, 256), "number of sonars"},
-       {"mount_radius", &SonarOptions::mount_radius, "m", Range::at_least(0),
-        "distance of each sonar from the robot's centre"},
-       {"aperture_deg", &SonarOptions::aperture_deg, "deg", Range::open(0, 180), "cone width"},
-       {"vertical_aperture_deg", &SonarOptions::vertical_aperture_deg, "deg",
-        Range::between(0, 179),
-        "cone height, up and down from the mount (a 3-D model world); 0: aperture_deg, a round "
-        "cone"},
-       {"mount_height", &SonarOptions::mount_height, "m", Range::at_least(0),
-        "height above the floor (a 3-D model world); 0: [world] sensor_height"},
-       {"min_range", &SonarOptions::min_range, "m", Range::at_least(0), "closest echo reported"},
-       {"max_range", &SonarOptions::max_range, "m", Range::above(0), "range when nothing answers"},
-       {"noise", &SonarOptions::noise, "fraction", Range::at_least(0),
-        "sigma relative to the range (paper: 0.05)"},
-       {"period_cycles", &SonarOptions::period_cycles, "cycles", Range::between(1, 1e6),
-        "read every this many cycles (the sensor's rate)"},
-       {"angles_deg",
-        &SonarOptions::angles_deg,
-        "deg",
-        {},
-        "mounting angles around the robot (0 = forward, counter-clockwise); empty: count, "
-        "evenly"},
-       {"poses",
-        &SonarOptions::poses,
-        "m, m, deg",
-        {},
-        "one 'x y theta_deg' or 'x y theta_deg height' mounting pose per sensor; when given, "
-        "count and angles_deg are ignored"}}};
+      "sonar", "A ring of sonars evenly around the robot, facing outwards",
+      with_ring_placement<SonarOptions>(
+          {{"count", &SonarOptions::count, "", Range::between(0, 256), "number of sonars"},
+           {"mount_radius", &SonarOptions::mount_radius, "m", Range::at_least(0),
+            "distance of each sonar from the robot's centre"},
+           {"aperture_deg", &SonarOptions::aperture_deg, "deg", Range::open(0, 180), "cone width"},
+           {"vertical_aperture_deg", &SonarOptions::vertical_aperture_deg, "deg",
+            Range::between(0, 179),
+            "cone height, up and down from the mount (a 3-D model world); 0: aperture_deg, a round "
+            "cone"},
+           {"mount_height", &SonarOptions::mount_height, "m", Range::at_least(0),
+            "height above the floor (a 3-D model world); 0: [world] sensor_height"},
+           {"min_range", &SonarOptions::min_range, "m", Range::at_least(0),
+            "closest echo reported"},
+           {"max_range", &SonarOptions::max_range, "m", Range::above(0),
+            "range when nothing answers"},
+           {"noise", &SonarOptions::noise, "fraction", Range::at_least(0),
+            "sigma relative to the range (paper: 0.05)"}})};
   return s;
 }
 
 const SectionSchema<InfraredOptions>& InfraredOptions::schema() {
   static const SectionSchema<InfraredOptions> s{
-      "infrared",
-      "Narrow-beam infrared rangers evenly around the robot",
-      {{"count", &InfraredOptions::count, "", Range::between(0, 256), "number of sensors"},
-       {"mount_radius", &InfraredOptions::mount_radius, "m", Range::at_least(0),
-        "distance from the robot's centre"},
-       {"vertical_aperture_deg", &InfraredOptions::vertical_aperture_deg, "deg",
-        Range::between(0, 179),
-        "spread of the beam up and down from the mount (a 3-D model world); 0: a beam"},
-       {"mount_height", &InfraredOptions::mount_height, "m", Range::at_least(0),
-        "height above the floor (a 3-D model world); 0: [world] sensor_height"},
-       {"min_range", &InfraredOptions::min_range, "m", Range::at_least(0), "closest reading"},
-       {"max_range", &InfraredOptions::max_range, "m", Range::above(0), "longest reading"},
-       {"noise", &InfraredOptions::noise, "fraction", Range::at_least(0),
-        "sigma relative to the range"},
-       {"period_cycles", &InfraredOptions::period_cycles, "cycles", Range::between(1, 1e6),
-        "read every this many cycles (the sensor's rate)"},
-       {"angles_deg",
-        &InfraredOptions::angles_deg,
-        "deg",
-        {},
-        "mounting angles around the robot (0 = forward, counter-clockwise); empty: count, "
-        "evenly"},
-       {"poses",
-        &InfraredOptions::poses,
-        "m, m, deg",
-        {},
-        "one 'x y theta_deg' or 'x y theta_deg height' mounting pose per sensor; when given, "
-        "count and angles_deg are ignored"}}};
+      "infrared", "Narrow-beam infrared rangers evenly around the robot",
+      with_ring_placement<InfraredOptions>(
+          {{"count", &InfraredOptions::count, "", Range::between(0, 256), "number of sensors"},
+           {"mount_radius", &InfraredOptions::mount_radius, "m", Range::at_least(0),
+            "distance from the robot's centre"},
+           {"vertical_aperture_deg", &InfraredOptions::vertical_aperture_deg, "deg",
+            Range::between(0, 179),
+            "spread of the beam up and down from the mount (a 3-D model world); 0: a beam"},
+           {"mount_height", &InfraredOptions::mount_height, "m", Range::at_least(0),
+            "height above the floor (a 3-D model world); 0: [world] sensor_height"},
+           {"min_range", &InfraredOptions::min_range, "m", Range::at_least(0), "closest reading"},
+           {"max_range", &InfraredOptions::max_range, "m", Range::above(0), "longest reading"},
+           {"noise", &InfraredOptions::noise, "fraction", Range::at_least(0),
+            "sigma relative to the range"}})};
   return s;
 }
 
