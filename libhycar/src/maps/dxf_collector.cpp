@@ -32,6 +32,8 @@ void count_layers(const Collector& c, const std::vector<RawEntity>& entities,
             return g.multiline ? "MTEXT" : "TEXT";
           else if constexpr (std::is_same_v<G, RawHatch>)
             return "HATCH";
+          else if constexpr (std::is_same_v<G, RawSpline>)
+            return "SPLINE";
           else if constexpr (std::is_same_v<G, RawOther>)
             return g.type;
           else

@@ -17,6 +17,7 @@
 #include <variant>
 #include <vector>
 
+#include "dxf_spline.h"
 #include "hycar/maps/drawing_text.h"
 #include "hycar/maps/layer_roles.h"
 
@@ -56,6 +57,10 @@ struct RawInsert {
   int cols, rows;
   double col_spacing, row_spacing;
 };
+// A SPLINE as drawn: its control points, knots and fit points arrive one by one after it.
+struct RawSpline {
+  SplineCurve curve;
+};
 struct RawHatch {
   std::vector<RawPolyline> loops;
 };
@@ -63,8 +68,8 @@ struct RawHatch {
 struct RawOther {
   const char* type;
 };
-using RawGeometry =
-    std::variant<RawLine, RawPolyline, RawArc, RawCircle, RawText, RawInsert, RawHatch, RawOther>;
+using RawGeometry = std::variant<RawLine, RawPolyline, RawArc, RawCircle, RawText, RawInsert,
+                                 RawHatch, RawSpline, RawOther>;
 struct RawEntity {
   std::string layer;
   int line = 0;
@@ -205,6 +210,26 @@ class Collector final : public DL_CreationAdapter {
     }
   }
 
+  void addSpline(const DL_SplineData& d) override {
+    add("SPLINE",
+        RawSpline{SplineCurve{.degree = static_cast<int>(d.degree), .closed = (d.flags & 1) != 0}});
+    spline_ = &std::get<RawSpline>(target().back().geometry).curve;
+  }
+  void addControlPoint(const DL_ControlPointData& d) override {
+    if (!spline_)
+      return;
+    spline_->control.push_back(xy(d.x, d.y));
+    spline_->weights.push_back(d.w);
+  }
+  void addKnot(const DL_KnotData& d) override {
+    if (spline_)
+      spline_->knots.push_back(d.k);
+  }
+  void addFitPoint(const DL_FitPointData& d) override {
+    if (spline_)
+      spline_->fit.push_back(xy(d.x, d.y));
+  }
+
   void addPoint(const DL_PointData&) override { other("POINT"); }
   void add3dFace(const DL_3dFaceData&) override { other("3DFACE"); }
   void addSolid(const DL_SolidData&) override { other("SOLID"); }
@@ -250,6 +275,7 @@ class Collector final : public DL_CreationAdapter {
   void add(const char* type, RawGeometry g) {
     close_polyline();
     hatch_ = nullptr;
+    spline_ = nullptr;
     ++counts[type];
     target().push_back({layer(), line(), std::move(g)});
   }
@@ -264,6 +290,7 @@ class Collector final : public DL_CreationAdapter {
   std::optional<RawEntity> polyline_;
   bool polyline_mirrored_ = false;
   RawHatch* hatch_ = nullptr;
+  SplineCurve* spline_ = nullptr;  // the SPLINE its points and knots still arrive for
   std::string mtext_chunks_;
   std::optional<DrawingText> text_;
   std::unordered_map<std::string, std::string> printable_;

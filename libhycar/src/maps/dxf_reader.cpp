@@ -99,6 +99,11 @@ class Expander {
       out_.warnings.push_back("ignored " + std::to_string(n) + " entities on layer '" + layer +
                               "' (in no [dxf] *_layers list)");
     }
+    if (unreadable_splines_ > 0) {
+      out_.warnings.push_back(std::to_string(unreadable_splines_) +
+                              " SPLINEs have neither a consistent knot vector nor fit points; "
+                              "skipped");
+    }
     if (missing_blocks_ > 0) {
       out_.warnings.push_back(std::to_string(missing_blocks_) +
                               " INSERTs name blocks the file does not define; skipped");
@@ -129,6 +134,13 @@ class Expander {
         unassigned_lines_.push_back(std::move(line));
       } else if (const auto* l = std::get_if<RawLine>(&e.geometry)) {
         unassigned_lines_.push_back({{t.apply(l->a), t.apply(l->b)}, false, layer});
+      } else if (const auto* sp = std::get_if<RawSpline>(&e.geometry)) {
+        Path curve = spline_path(*sp, t);
+        curve.layer = layer;
+        if (curve.closed && curve.points.size() >= 3)
+          out_.unassigned_outlines.push_back(std::move(curve));
+        else if (!curve.closed && curve.points.size() >= 2)
+          unassigned_lines_.push_back(std::move(curve));
       }
       return;
     }
@@ -219,6 +231,29 @@ class Expander {
     return p;
   }
 
+  // The curve in the drawing, in chords within [dxf] arc_tolerance of it. An affine map takes a
+  // NURBS curve to the one of the mapped control points, so the block's transform is applied
+  // to them, not to the chords.
+  Path spline_path(const RawSpline& sp, const Transform& t) {
+    SplineCurve curve = sp.curve;
+    for (auto& q : curve.control)
+      q = t.apply(q);
+    for (auto& q : curve.fit)
+      q = t.apply(q);
+    auto points = spline_points(curve, o_.arc_tolerance);
+    if (!points) {
+      ++unreadable_splines_;
+      return {};
+    }
+    Path p{std::move(*points), curve.closed, {}};
+    const bool meets = p.points.size() >= 2 && p.points.front() == p.points.back();
+    if (meets)
+      p.closed = true;
+    if (p.closed && meets)
+      p.points.pop_back();
+    return p;
+  }
+
   void add_path(Role role, const std::string& layer, Path p) {
     if (p.points.size() < 2)
       return;
@@ -297,6 +332,12 @@ class Expander {
     }
     out_.labels.push_back({txt.text, at, layer});
   }
+  // On a door layer a curve is a swing, often drawn as a few spline pieces, or part of the
+  // symbol: never the straight leaf or threshold a door line is, so it is left out there.
+  void emit(const RawSpline& sp, Role role, const std::string& layer, const Transform& t) {
+    if (role != Role::Door)
+      add_path(role, layer, spline_path(sp, t));
+  }
   void emit(const RawInsert&, Role, const std::string&, const Transform&) {}
   void emit(const RawOther&, Role, const std::string&, const Transform&) {}
   void emit(const RawHatch& h, Role, const std::string& layer, const Transform& t) {
@@ -323,6 +364,7 @@ class Expander {
   // Open lines on layers of no role, for adopt_wall_continuations.
   std::vector<Path> unassigned_lines_;
   int missing_blocks_ = 0;
+  int unreadable_splines_ = 0;
 };
 
 InputError no_wall_geometry(const DxfDrawing& d) {

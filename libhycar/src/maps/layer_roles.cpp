@@ -286,7 +286,7 @@ const char* name_of(GeometryRole role) {
 }
 
 int LayerContent::linework() const {
-  return count_of({"LINE", "POLYLINE", "ARC", "CIRCLE"});
+  return count_of({"LINE", "POLYLINE", "ARC", "CIRCLE", "SPLINE"});
 }
 
 int LayerContent::texts() const {

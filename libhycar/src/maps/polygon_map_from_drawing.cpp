@@ -17,6 +17,7 @@
 #include "hycar/maps/dxf_options.h"
 #include "hycar/maps/exact_junctions.h"
 #include "hycar/maps/open_sides.h"
+#include "hycar/maps/plane_vector.h"
 #include "hycar/maps/polygon_map.h"
 #include "hycar/maps/room_outlines.h"
 #include "hycar/maps/wall_bodies.h"
@@ -80,9 +81,13 @@ struct FaceMeasure {
   double width() const { return perimeter > 0 ? 2 * area / perimeter : 0.0; }
 };
 
+// A face's area, and the perimeter its width is judged by. The outline counts, and so does a
+// hole at least as large as the face: the inside of a ring of wall. A smaller hole is a thing
+// standing in the face (a column, a basin, a WC pan drawn on the structure layer), and does
+// not make a room narrower than a wall.
 FaceMeasure measure(Arrangement::Face_const_handle f) {
-  double area2 = 0, perimeter = 0;
   auto walk = [&](Arrangement::Ccb_halfedge_const_circulator first) {
+    double area2 = 0, perimeter = 0;
     auto he = first;
     do {
       const auto& s = he->source()->point();
@@ -92,11 +97,21 @@ FaceMeasure measure(Arrangement::Face_const_handle f) {
       if (he->twin()->face() != f)
         perimeter += std::hypot(tx - sx, ty - sy);
     } while (++he != first);
+    return FaceMeasure{.area = std::abs(area2) / 2, .perimeter = perimeter};
   };
-  walk(f->outer_ccb());
-  for (auto inner = f->inner_ccbs_begin(); inner != f->inner_ccbs_end(); ++inner)
-    walk(*inner);
-  return {.area = std::abs(area2) / 2, .perimeter = perimeter};
+  const FaceMeasure outer = walk(f->outer_ccb());
+  std::vector<FaceMeasure> holes;
+  double area = outer.area;
+  for (auto inner = f->inner_ccbs_begin(); inner != f->inner_ccbs_end(); ++inner) {
+    holes.push_back(walk(*inner));
+    area -= holes.back().area;
+  }
+  double perimeter = outer.perimeter;
+  for (const FaceMeasure& h : holes) {
+    if (h.area >= area)
+      perimeter += h.perimeter;
+  }
+  return {.area = area, .perimeter = perimeter};
 }
 
 // Merges neighbouring faces of the same kind so that what remains are the maximal free and
@@ -347,6 +362,32 @@ std::vector<mrpt::math::TSegment2D> close_open_sides(const DxfOptions& options, 
   return sides;
 }
 
+bool ring_runs_along(const mrpt::math::TPolygon2D& ring, const mrpt::math::TSegment2D& side) {
+  const mrpt::math::TPoint2D mid{(side.point1.x + side.point2.x) / 2,
+                                 (side.point1.y + side.point2.y) / 2};
+  const double eps = 1e-6 * std::max(1.0, side.length());
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    if (plane::distance_to_segment(mid, ring[i], ring[(i + 1) % ring.size()]) <= eps)
+      return true;
+  }
+  return false;
+}
+
+// Free space that a closed open side walls in, with no way into the building's main floor
+// (polygons[0]): it lay outside before the side was closed, a planter or a recess of the
+// facade open only to the outside (oliland's 6.6 m2 strip between its south facade and a low
+// wall). A room sealed by walls alone stays: it touches no closing.
+void drop_sealed_pockets(std::vector<PolygonWithHoles>& polygons,
+                         const std::vector<mrpt::math::TSegment2D>& closings) {
+  if (closings.empty() || polygons.size() < 2)
+    return;
+  const auto pocket = [&](const PolygonWithHoles& p) {
+    return std::any_of(closings.begin(), closings.end(),
+                       [&](const auto& side) { return ring_runs_along(p.outer, side); });
+  };
+  polygons.erase(std::remove_if(polygons.begin() + 1, polygons.end(), pocket), polygons.end());
+}
+
 }  // namespace
 
 PolygonMap PolygonMap::from_drawing(const DxfDrawing& drawing, const DxfOptions& options) {
@@ -430,6 +471,8 @@ PolygonMap PolygonMap::from_drawing(const DxfDrawing& drawing, const DxfOptions&
       return aa > ab;
     return a.outer.front().x < b.outer.front().x;
   });
+
+  drop_sealed_pockets(polygons, open);
 
   std::vector<Door> doors = drawing.doors;
   // Twice the snapping distance: the wall ends a swing was drawn to were lengthened by it.

@@ -124,3 +124,25 @@ TEST_CASE("a plan with an open corner converts to its interior, with open_side_s
   CHECK_THROWS_WITH(PolygonMap::from_drawing(read_dxf(dir.file("open.dxf"), o), o),
                     Catch::Contains("enclose no free space"));
 }
+
+TEST_CASE("free space walled in only by a closed open side was outside: it is left out",
+          "[maps][open_sides]") {
+  // The open corner's plan, with a planter along the outside of its south wall: a 0.7 m strip
+  // between the wall and a low wall, ending at x = 20 and open to the west, where the closing
+  // crosses its mouth. Closed at both ends, it is a room with no door, and stays.
+  test::TempDir dir;
+  for (const bool open_mouth : {true, false}) {
+    DxfWriter w(6);
+    w.polyline("WALL", {V{25, 20}, V{0, 20}, V{0, 0}, V{30, 0}, V{30, 16}}, false);
+    std::vector<V> planter = {V{0, -0.7}, V{20, -0.7}, V{20, 0}};
+    if (!open_mouth)
+      planter.insert(planter.begin(), V{0, 0});
+    w.polyline("WALL", planter, false);
+    w.save(dir.file("planter.dxf"));
+    DxfOptions o;
+    const PolygonMap map = PolygonMap::from_drawing(read_dxf(dir.file("planter.dxf"), o), o);
+    INFO("planter open to the west: " << open_mouth);
+    CHECK(map.is_free({15, 10}));
+    CHECK(map.is_free({10, -0.35}) == !open_mouth);
+  }
+}

@@ -159,3 +159,29 @@ TEST_CASE("furniture is left out of the map unless obstacle_layers names it", "[
   CHECK(kept.free_area() == Approx(15.5).epsilon(1e-6));
   CHECK_FALSE(kept.is_free({1.5, 1.25}));
 }
+
+TEST_CASE("fittings drawn on the walls' layer do not make a small room a wall", "[maps][polygon]") {
+  // A 1.0 x 1.6 m WC inside 0.1 m double-line walls, its door a gap, with a pan and a basin
+  // drawn as closed outlines on the walls' layer (oliland draws its WC fittings so). Counted
+  // with the fittings' outlines, its width (twice the area over the perimeter) would be
+  // 2 (1.6 - 0.4) / (5.2 + 3.6) = 0.27 m, under max_wall_thickness: a wall's body.
+  test::TempDir dir;
+  DxfWriter w(6);
+  using V = DxfWriter::Vertex;
+  w.polyline("WALLS", {V{0.4, 0}, V{0, 0}, V{0, 1.6}, V{1.0, 1.6}, V{1.0, 0}, V{0.9, 0}}, false);
+  w.polyline("WALLS",
+             {V{0.4, -0.1}, V{-0.1, -0.1}, V{-0.1, 1.7}, V{1.1, 1.7}, V{1.1, -0.1}, V{0.9, -0.1}},
+             false);
+  w.polyline("WALLS", {V{0.1, 1.0}, V{0.5, 1.0}, V{0.5, 1.5}, V{0.1, 1.5}}, true);  // pan
+  w.polyline("WALLS", {V{0.5, 0.2}, V{0.9, 0.2}, V{0.9, 0.7}, V{0.5, 0.7}}, true);  // basin
+  w.save(dir.file("wc.dxf"));
+  DxfOptions o;
+  const PolygonMap map = polygon_map_of(dir.file("wc.dxf"), o);
+  CHECK(map.is_free({0.25, 0.5}));
+  CHECK(map.is_free({0.75, 1.3}));
+  CHECK_FALSE(map.is_free({0.3, 1.25}));  // in the pan
+  CHECK_FALSE(map.is_free({0.7, 0.45}));  // in the basin
+  CHECK(map.free_area() == Approx(1.6 - 0.4).margin(0.05));
+  // A ring of wall still is one: the hole it holds is larger than its body.
+  CHECK_FALSE(map.is_free({-0.05, 0.8}));
+}

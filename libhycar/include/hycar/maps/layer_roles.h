@@ -25,7 +25,7 @@ enum class RoleSource { Pattern, Name, Content, None };
 struct LayerContent {
   std::map<std::string, int> by_type;
 
-  int linework() const;  // LINE, polylines, ARC, CIRCLE: what can be walls
+  int linework() const;  // LINE, polylines, ARC, CIRCLE, SPLINE: what can be walls
   int texts() const;     // TEXT and MTEXT
   int total() const;
   int count_of(std::initializer_list<const char*> types) const;
