@@ -10,6 +10,9 @@ namespace {
 constexpr int kMaxDegree = 11;
 // Halvings of one knot span while a chord is farther than the tolerance from the curve.
 constexpr int kMaxDepth = 16;
+// Past this many points a curve is refined no further: a damaged file's spline of thousands of
+// spans at a kilometre's scale must not take the reader's memory.
+constexpr std::size_t kMaxPoints = std::size_t{1} << 20;
 
 struct Homogeneous {
   double x, y, w;
@@ -70,7 +73,7 @@ void refine(const SplineCurve& s, std::size_t k, double u0, double u1, const TPo
             const TPoint2D& b, double tol, int depth, std::vector<TPoint2D>& out) {
   const double um = 0.5 * (u0 + u1);
   const TPoint2D m = evaluate(s, k, um);
-  if (depth < kMaxDepth && off_chord(a, b, m) > tol) {
+  if (depth < kMaxDepth && out.size() < kMaxPoints && off_chord(a, b, m) > tol) {
     refine(s, k, u0, um, a, m, tol, depth + 1, out);
     refine(s, k, um, u1, m, b, tol, depth + 1, out);
     return;
