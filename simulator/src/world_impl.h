@@ -128,11 +128,14 @@ struct World::Impl : public b2ContactListener {
     c.other_closing =
         -b2Dot(other->GetBody()->GetLinearVelocityFromWorldPoint(at), normal) / kUnitsPerMetre;
     // Only a body in motion can drive into the robot: touching a wall or a standing obstacle is
-    // the robot's doing even when it grazes at no closing speed.
+    // the robot's doing even when it grazes at no closing speed. Against a moving body, the one
+    // that closed the gap faster did it: a walker who runs into a robot creeping forward at a
+    // few mm/s drove into it.
     const double other_speed = other->GetBody()->GetLinearVelocity().Length() / kUnitsPerMetre;
-    c.cause = c.robot_closing > kClosingSpeedEpsilon || other_speed <= kClosingSpeedEpsilon
-                  ? ContactCause::Robot
-                  : ContactCause::Other;
+    const bool robot_closed =
+        c.robot_closing > kClosingSpeedEpsilon && c.robot_closing >= c.other_closing;
+    c.cause = robot_closed || other_speed <= kClosingSpeedEpsilon ? ContactCause::Robot
+                                                                  : ContactCause::Other;
     return c;
   }
 };

@@ -43,9 +43,10 @@ struct ObstacleEvent {
   double x = 0, y = 0;
 };
 
-// Who drove into whom at a contact: the robot, when its own velocity at the contact point closed
-// the gap or the other body stood still; otherwise the other body (a moving obstacle, or another
-// robot) drove into, or brushed, a robot that was standing, sliding past or moving away.
+// Who drove into whom at a contact: the robot, when the other body stood still, or when the
+// robot's own velocity at the contact point closed the gap at least as fast as the other's;
+// otherwise the other body (a moving obstacle, or another robot) drove into, or brushed, a robot
+// that was standing, creeping, sliding past or moving away.
 enum class ContactCause { Robot, Other };
 
 struct Collision {

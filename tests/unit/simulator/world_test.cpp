@@ -207,6 +207,30 @@ TEST_CASE("a moving obstacle driving into a robot standing still is the obstacle
   CHECK(c.robot_closing == Approx(0.0).margin(1e-3));
 }
 
+TEST_CASE("at a contact with a moving body, the one that closed the gap faster caused it",
+          "[simulator][world]") {
+  // A cart coming at 0.3 m/s, and the robot meeting it head on at 0.02 m/s (creeping), then at
+  // 0.5 m/s (driving into it).
+  for (const double robot_speed : {0.02, 0.5}) {
+    World w;
+    add_room(w);
+    ObstacleSpec cart = square("cart", 2.5, 2.0, 0.06);
+    cart.waypoints = {{0.5, 2.0}};
+    cart.speed = 0.3;
+    cart.cyclic = false;
+    w.add_obstacle(cart);
+    w.place_robot(0.08, 0.06, {1.0, 2.0, 0.0});
+    for (int i = 0; i < 80 && w.collisions().empty(); ++i)
+      w.step({robot_speed * 0.1, 0.0, 0.0}, 0.1);
+    REQUIRE(!w.collisions().empty());
+    const Collision& c = w.collisions().front();
+    INFO("robot at " << robot_speed << " m/s");
+    CHECK(c.other_closing == Approx(0.3).margin(0.02));
+    CHECK(c.robot_closing == Approx(robot_speed).margin(0.02));
+    CHECK(c.cause == (robot_speed > 0.3 ? ContactCause::Robot : ContactCause::Other));
+  }
+}
+
 TEST_CASE("bad sensor specs are refused by key", "[simulator][sensors][bad-input]") {
   RangeSensorSpec s;
   s.min_range = 1.0;
