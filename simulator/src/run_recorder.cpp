@@ -182,7 +182,7 @@ void RunRecorder::record(const CycleRecord& c, const std::string& observer_cells
 void RunRecorder::write(const fs::path& run_dir, const Scenario& sc, std::uint64_t seed,
                         const std::string& controller, const std::map<std::string, double>& m,
                         double wall_s, const hycar::maps::Environment& env, const World& world,
-                        const std::string& config, FrameSink* video) const {
+                        const std::string& config, const std::vector<FrameSink*>& sinks) const {
   nlohmann::json j;
   j["scenario"] = sc.file;
   j["seed"] = seed;
@@ -225,8 +225,10 @@ void RunRecorder::write(const fs::path& run_dir, const Scenario& sc, std::uint64
       o->write_files(dir);
     hycar::write_atomically(dir / "timing.json", [&](std::ostream& o) { o << timing.str(); });
     draw_figure(dir / "figure.png", env, world, truth_, odom_path_, observers_, obstacle_paths_);
-    if (video)
-      video->finish_into(dir);
+    for (FrameSink* sink : sinks) {
+      if (sink)
+        sink->finish_into(dir);
+    }
     // Last, so that a run directory with metrics.json is a finished run.
     hycar::write_atomically(dir / "metrics.json", [&](std::ostream& o) { o << j.dump(1) << "\n"; });
   });

@@ -49,7 +49,7 @@ class RunRecorder {
   void write(const std::filesystem::path& run_dir, const Scenario& scenario, std::uint64_t seed,
              const std::string& controller, const std::map<std::string, double>& metrics,
              double wall_s, const hycar::maps::Environment& env, const World& world,
-             const std::string& config, FrameSink* video) const;
+             const std::string& config, const std::vector<FrameSink*>& sinks) const;
 
  private:
   const std::vector<RangeSensorSpec>& sensors_;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "hycar/core/input_error.h"
+#include "simrob3d/drawing_log.h"
 #include "simrob3d/world_builder.h"
 
 namespace simrob3d {
@@ -87,9 +88,16 @@ RunReplay::RunReplay(Scenario scenario, const fs::path& run_dir)
   }
   if (cycles_.empty())
     throw hycar::InputError({.file = csv.string()}, "the run has no cycles");
+  drawings_ = read_drawing_log(run_dir / "drawing.txt");
   map_ = std::make_unique<hycar::maps::Environment>(hycar::maps::Environment::build(
       scenario_.resolve(scenario_.world.map), scenario_.maps, false));
   restart();
+}
+
+const FrameDrawing& RunReplay::drawing(int cycle) const {
+  static const FrameDrawing none;
+  auto it = drawings_.upper_bound(cycle);
+  return it == drawings_.begin() ? none : (--it)->second;
 }
 
 int RunReplay::cycle_at(double time) const {

@@ -75,7 +75,14 @@ const SectionSchema<RunOptions>& RunOptions::schema() {
        {"video_period_cycles", &RunOptions::video_period_cycles, "", Range::between(1, 1e6),
         "cycles per video frame"},
        {"video_fps", &RunOptions::video_fps, "", Range::between(1, 120),
-        "video frames per second of playback"}}};
+        "video frames per second of playback"},
+       {"record_drawing",
+        &RunOptions::record_drawing,
+        "",
+        {},
+        "also write drawing.txt: what the observers draw (estimate, particles, plans, overlay "
+        "cells, captions) every video_period_cycles cycles, which hycar view then draws over "
+        "the finished run"}}};
   return s;
 }
 

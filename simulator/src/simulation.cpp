@@ -16,6 +16,7 @@
 #include "run_video.h"
 #include "simrob3d/clearance.h"
 #include "simrob3d/controller_plugin.h"
+#include "simrob3d/drawing_log.h"
 #include "simrob3d/fault_injector.h"
 #include "simrob3d/frame_sink.h"
 #include "simrob3d/model_import.h"
@@ -118,7 +119,9 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
   const VideoMode video_mode = hooks.video != VideoMode::Off ? hooks.video : sc.run.video;
   const std::unique_ptr<FrameSink> live =
       hooks.live ? hooks.live({sc, env, sensors, world}) : nullptr;
-  const bool filmed = video_mode != VideoMode::Off || live;
+  const std::unique_ptr<FrameSink> drawing_log =
+      sc.run.record_drawing ? std::make_unique<DrawingLog>(sc.run.video_period_cycles) : nullptr;
+  const bool filmed = video_mode != VideoMode::Off || live || drawing_log;
   const std::unique_ptr<Controller> controller = make_controller(sc, world, hooks);
   controller->start(robot_info(sc, infos, config.str(), module_seed(seed, kController), filmed));
   const std::string telemetry_header = controller->telemetry_header();
@@ -179,7 +182,9 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
     // Only for the frames drawn: the drawing is large, and no file records it.
     const bool filmed_now = video && video->draws(cycle);
     const bool shown_now = live && live->draws(cycle);
-    const std::string drawing = filmed_now || shown_now ? controller->drawing() : "";
+    const bool logged_now = drawing_log && drawing_log->draws(cycle);
+    const bool drawn_now = filmed_now || shown_now || logged_now;
+    const std::string drawing = drawn_now ? controller->drawing() : "";
     const CycleRecord record{cycle, pose, &frame, command, telemetry, trace, drawing};
     cells.clear();
     for (CycleObserver* o : observers)
@@ -187,7 +192,7 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
     if (!std::isfinite(command.speed) || !std::isfinite(command.turn)) {
       throw ControllerError(controller->name(), static_cast<uint64_t>(cycle), "non-finite command");
     }
-    if (filmed_now || shown_now) {
+    if (drawn_now) {
       FrameDrawing frame_drawing;
       for (const CycleObserver* o : observers)
         o->draw_frame(frame_drawing);
@@ -195,6 +200,8 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
         video->add(record, world, frame_drawing);
       if (shown_now)
         live->add(record, world, frame_drawing);
+      if (logged_now)
+        drawing_log->add(record, world, frame_drawing);
     }
     if (live) {
       for (ObstacleEvent e : live->take_events()) {
@@ -241,7 +248,7 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
   for (const CycleObserver* o : observers)
     o->add_metrics(m);
   recorder.write(run_dir, sc, seed, controller->name(), m, wall_s, env, world,
-                 config.str() + event_sections(live_events), video.get());
+                 config.str() + event_sections(live_events), {video.get(), drawing_log.get()});
   return m;
 }
 

@@ -3,6 +3,7 @@
 #include <mrpt/math/TPose2D.h>
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -16,7 +17,8 @@
 namespace simrob3d {
 
 // A finished run as its files tell it, to be shown again (hycar view RUN_DIR): the scenario of
-// its config.ini, and per cycle of cycles.csv the time, the robot's true pose and the readings.
+// its config.ini, per cycle of cycles.csv the time, the robot's true pose and the readings, and
+// what the observers drew of it when it was recorded with its drawing (drawing.txt).
 // The obstacles are not in the files: they move by their waypoints and events alone, so a
 // world built from the scenario and stepped with the robot carried along its recorded poses
 // puts them where they were. Seeking back builds that world again from the start.
@@ -39,6 +41,9 @@ class RunReplay {
   const World& world_at(int cycle);
   // The cycle as the simulator handed it to its observers (valid until the next call).
   const CycleRecord& record(int cycle);
+  // What the observers drew at the last drawn cycle up to `cycle`: the estimate, plans and
+  // overlay of the run's controller; nothing for a run recorded without its drawing.
+  const FrameDrawing& drawing(int cycle) const;
 
  private:
   struct Cycle {
@@ -52,6 +57,7 @@ class RunReplay {
   std::vector<RangeSensorSpec> sensors_;
   std::unique_ptr<hycar::maps::Environment> map_;
   std::vector<Cycle> cycles_;
+  std::map<int, FrameDrawing> drawings_;  // by cycle, from drawing.txt
   std::unique_ptr<World> world_;
   int world_cycle_ = 0;  // the cycle world_ stands at
   SR3_SensorFrame frame_{};

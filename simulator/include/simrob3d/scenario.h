@@ -39,6 +39,9 @@ struct RunOptions {
   VideoMode video = VideoMode::Off;
   int video_period_cycles = 10;
   int video_fps = 20;
+  // Also write drawing.txt: what the observers draw, every video_period_cycles cycles, for
+  // hycar view to draw over the finished run.
+  bool record_drawing = false;
   static const hycar::config::SectionSchema<RunOptions>& schema();
 };
 

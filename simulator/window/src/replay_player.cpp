@@ -8,7 +8,7 @@ void play_replay(LiveWindow& window, RunReplay& replay, double start_time) {
   auto scene = std::make_shared<RunScene>(replay.scenario(), replay.world_at(0), replay.sensors());
   window.attach(scene, replay.world_at(0).obstacles());
   const auto show = [&](int cycle) {
-    window.show(replay.record(cycle), replay.world_at(cycle), FrameDrawing{});
+    window.show(replay.record(cycle), replay.world_at(cycle), replay.drawing(cycle));
   };
   int cycle = replay.cycle_at(start_time);
   show(cycle);
