@@ -249,6 +249,30 @@ const SectionSchema<ObstacleEvent>& event_schema() {
   return s;
 }
 
+namespace {
+
+// A relative path belongs to the file that wrote it: a cell or robot file brought in by
+// @include names its map from where it lies, not from where the including file does. Found
+// there, the path is made whole, so that the run's config.ini, written into another directory,
+// still names the same file (hycar run on it repeats the run, hycar view replays it). Not
+// found there, it is left for resolve() (beside the scenario, the working directory, the data
+// directory), as before.
+void anchor(const hycar::config::ConfigFile& file, const char* section, const char* key,
+            std::string& value) {
+  if (value.empty() || std::filesystem::path(value).is_absolute() || !file.value(section, key))
+    return;
+  const std::string declared = file.where(section, key).file;
+  if (declared.empty())
+    return;
+  std::error_code ec;
+  const auto beside =
+      std::filesystem::absolute(std::filesystem::path(declared).parent_path() / value, ec);
+  if (!ec && std::filesystem::exists(beside, ec))
+    value = beside.lexically_normal().string();
+}
+
+}  // namespace
+
 void Scenario::register_sections(hycar::config::SchemaRegistry& registry) {
   hycar::maps::MapsConfig::register_sections(registry);
   registry.add(RunOptions::schema())
@@ -284,6 +308,10 @@ Scenario Scenario::from_file(const hycar::config::ConfigFile& file,
   sc.infrared = InfraredOptions::schema().load(file);
   sc.laser = LaserOptions::schema().load(file);
   sc.controller = ControllerOptions::schema().load(file);
+  anchor(file, "world", "map", sc.world.map);
+  anchor(file, "world", "model", sc.world.model);
+  anchor(file, "world", "world_dxf", sc.world.world_dxf);
+  anchor(file, "controller", "library", sc.controller.library);
   for (const auto& section : file.sections()) {
     if (section.rfind("obstacle.", 0) == 0) {
       const ObstacleOptions o = ObstacleOptions::schema().load(file, section);

@@ -328,3 +328,27 @@ TEST_CASE("a plug-in controller is handed the run's effective configuration", "[
                                        std::string(HYCAR_PLUGIN_DIR) + "/libtest_v2_config.so\n")),
       Contains("configuration starts with \"[dxf]\""));
 }
+
+TEST_CASE("a relative path is the file's that wrote it, and config.ini names it whole",
+          "[simulator][scenario]") {
+  // A cell in cells/ names its map from there (../plans/room.dxf); a study in another folder
+  // includes it. Neither the study's folder nor the working directory holds plans/.
+  hycar::test::TempDir dir;
+  fs::create_directories(dir.file("plans"));
+  fs::create_directories(dir.file("cells"));
+  fs::create_directories(dir.file("study"));
+  fs::copy_file(hycar::test::kSourceDir / "maps/trinity.dxf", dir.file("plans/room.dxf"));
+  std::ofstream(dir.file("cells/cell.ini"))
+      << "@include " << (hycar::test::kSourceDir / "config/defaults/paper-robot.ini").string()
+      << "\n[world]\nmap = ../plans/room.dxf\n[controller]\ntype = trajectory\n"
+      << "waypoints = 2.23 1.60, 2.23 2.23\n[run]\ncycles = 20\n";
+  std::ofstream(dir.file("study/study.ini")) << "@include ../cells/cell.ini\n";
+  const Scenario s = Scenario::load(dir.file("study/study.ini"));
+  CHECK(fs::equivalent(s.world.map, dir.file("plans/room.dxf")));
+  Simulation::run(s, 1, dir.file("run"));
+  // The run's own config.ini, in yet another folder, runs again to the same cycles.
+  const Scenario again = Scenario::load(dir.file("run/config.ini"));
+  CHECK(again.world.map == s.world.map);
+  Simulation::run(again, 1, dir.file("rerun"));
+  CHECK(read_file(dir.file("run/cycles.csv")) == read_file(dir.file("rerun/cycles.csv")));
+}
