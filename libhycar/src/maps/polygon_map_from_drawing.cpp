@@ -17,7 +17,6 @@
 #include "hycar/maps/dxf_options.h"
 #include "hycar/maps/exact_junctions.h"
 #include "hycar/maps/open_sides.h"
-#include "hycar/maps/plane_vector.h"
 #include "hycar/maps/polygon_map.h"
 #include "hycar/maps/room_outlines.h"
 #include "hycar/maps/wall_bodies.h"
@@ -25,6 +24,7 @@
 #include "hycar/maps/wall_joins.h"
 #include "hycar/maps/wall_snapping.h"
 #include "hycar/maps/wall_style.h"
+#include "sealed_pockets.h"
 
 namespace hycar::maps {
 namespace {
@@ -360,32 +360,6 @@ std::vector<mrpt::math::TSegment2D> close_open_sides(const DxfOptions& options, 
   for (const auto& side : sides)
     add_segment(side, segments);
   return sides;
-}
-
-bool ring_runs_along(const mrpt::math::TPolygon2D& ring, const mrpt::math::TSegment2D& side) {
-  const mrpt::math::TPoint2D mid{(side.point1.x + side.point2.x) / 2,
-                                 (side.point1.y + side.point2.y) / 2};
-  const double eps = 1e-6 * std::max(1.0, side.length());
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    if (plane::distance_to_segment(mid, ring[i], ring[(i + 1) % ring.size()]) <= eps)
-      return true;
-  }
-  return false;
-}
-
-// Free space that a closed open side walls in, with no way into the building's main floor
-// (polygons[0]): it lay outside before the side was closed, a planter or a recess of the
-// facade open only to the outside (oliland's 6.6 m2 strip between its south facade and a low
-// wall). A room sealed by walls alone stays: it touches no closing.
-void drop_sealed_pockets(std::vector<PolygonWithHoles>& polygons,
-                         const std::vector<mrpt::math::TSegment2D>& closings) {
-  if (closings.empty() || polygons.size() < 2)
-    return;
-  const auto pocket = [&](const PolygonWithHoles& p) {
-    return std::any_of(closings.begin(), closings.end(),
-                       [&](const auto& side) { return ring_runs_along(p.outer, side); });
-  };
-  polygons.erase(std::remove_if(polygons.begin() + 1, polygons.end(), pocket), polygons.end());
 }
 
 }  // namespace
