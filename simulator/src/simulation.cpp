@@ -179,7 +179,7 @@ Simulation::Metrics Simulation::run(const Scenario& sc, std::uint64_t seed, cons
     const SR3_Command command = controller->step(frame);
     const std::string telemetry = controller->telemetry();
     const std::string trace = controller->trace();
-    // Only for the frames drawn: the drawing is large, and no file records it.
+    // Only for the frames drawn (video, window, drawing.txt): the drawing is large.
     const bool filmed_now = video && video->draws(cycle);
     const bool shown_now = live && live->draws(cycle);
     const bool logged_now = drawing_log && drawing_log->draws(cycle);

@@ -246,11 +246,11 @@ class Expander {
       return {};
     }
     Path p{std::move(*points), curve.closed, {}};
-    const bool meets = p.points.size() >= 2 && p.points.front() == p.points.back();
-    if (meets)
+    // A curve that ends where it starts is closed, whatever its flag, and lists that point once.
+    if (p.points.size() >= 2 && p.points.front() == p.points.back()) {
       p.closed = true;
-    if (p.closed && meets)
       p.points.pop_back();
+    }
     return p;
   }
 

@@ -1,7 +1,10 @@
 #include "dxf_spline.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+
+#include "hycar/maps/plane_vector.h"
 
 namespace hycar::maps::dxf {
 namespace {
@@ -44,7 +47,7 @@ bool consistent(const SplineCurve& s) {
 // de Boor's algorithm in homogeneous coordinates, for u in knot span k.
 TPoint2D evaluate(const SplineCurve& s, std::size_t k, double u) {
   const auto p = static_cast<std::size_t>(s.degree);
-  std::vector<Homogeneous> d(p + 1);
+  std::array<Homogeneous, kMaxDegree + 1> d;  // consistent() caps the degree
   for (std::size_t j = 0; j <= p; ++j) {
     const std::size_t i = j + k - p;
     const double w = s.weights.empty() ? 1.0 : s.weights[i];
@@ -61,11 +64,11 @@ TPoint2D evaluate(const SplineCurve& s, std::size_t k, double u) {
   return {d[p].x / d[p].w, d[p].y / d[p].w};
 }
 
+// Distance from m to the line through a and b (to a itself when they coincide).
 double off_chord(const TPoint2D& a, const TPoint2D& b, const TPoint2D& m) {
-  const double dx = b.x - a.x, dy = b.y - a.y, len = std::hypot(dx, dy);
-  if (len < 1e-15)
-    return std::hypot(m.x - a.x, m.y - a.y);
-  return std::abs(dx * (m.y - a.y) - dy * (m.x - a.x)) / len;
+  const TPoint2D ab = plane::minus(b, a), am = plane::minus(m, a);
+  const double len = plane::norm(ab);
+  return len < 1e-15 ? plane::norm(am) : std::abs(plane::cross(ab, am)) / len;
 }
 
 // Appends the points after a, up to and including b, of the curve on [u0, u1] in span k.
@@ -81,20 +84,13 @@ void refine(const SplineCurve& s, std::size_t k, double u0, double u1, const TPo
   out.push_back(b);
 }
 
-double off_segment(const TPoint2D& a, const TPoint2D& b, const TPoint2D& m) {
-  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
-  const double u =
-      len2 > 0 ? std::clamp(((m.x - a.x) * dx + (m.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-  return std::hypot(a.x + u * dx - m.x, a.y + u * dy - m.y);
-}
-
 // With positive weights a span lies in the convex hull of its p + 1 control points: when they
 // are all within tol of the chord between its ends, so is the span, and the chord stands for it.
 bool flat_span(const SplineCurve& s, std::size_t k, const TPoint2D& a, const TPoint2D& b,
                double tol) {
   const auto p = static_cast<std::size_t>(s.degree);
   for (std::size_t i = k - p; i <= k; ++i) {
-    if (off_segment(a, b, s.control[i]) > tol)
+    if (plane::distance_to_segment(s.control[i], a, b) > tol)
       return false;
   }
   return true;
@@ -108,8 +104,6 @@ std::vector<TPoint2D> curve_points(const SplineCurve& s, double tol) {
     const double u0 = s.knots[k], u1 = s.knots[k + 1];
     if (!(u1 > u0))
       continue;
-    // A span of degree p bends at most p - 1 times: 2p samples before refining, so that an
-    // S-shaped span whose middle lies on its chord is not taken for a straight one.
     TPoint2D a = evaluate(s, k, u0);
     if (out.empty())
       out.push_back(a);
@@ -118,6 +112,8 @@ std::vector<TPoint2D> curve_points(const SplineCurve& s, double tol) {
       out.push_back(end);
       continue;
     }
+    // A span of degree p bends at most p - 1 times: 2p samples before refining, so that an
+    // S-shaped span whose middle lies on its chord is not taken for a straight one.
     const std::size_t samples = 2 * p;
     for (std::size_t i = 1; i <= samples; ++i) {
       const double ua = u0 + (u1 - u0) * static_cast<double>(i - 1) / static_cast<double>(samples);

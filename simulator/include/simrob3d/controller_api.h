@@ -121,7 +121,8 @@ int32_t sr3_controller_finished(void* controller);
  * (what it believes beyond its telemetry, such as its particles), in lines of its own making like
  * the trace's. A separate channel because it is large and only for the eye: a host asks for it
  * only after the steps it draws, of a controller created with SR3_RobotInfo.drawn set, and
- * records it in no file. A NUL-terminated string the controller owns, valid until its next
+ * records it in no file as given (what its observers draw of it may be kept: SimRob3D's
+ * [run] record_drawing). A NUL-terminated string the controller owns, valid until its next
  * call. */
 const char* sr3_controller_drawing(void* controller);
 

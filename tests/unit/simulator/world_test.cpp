@@ -30,6 +30,28 @@ ObstacleSpec square(const std::string& name, double x, double y, double side) {
   return box;
 }
 
+// A 6 cm cart going along y = 2 from cart_x to cart_to, once, and the paper's robot at
+// (robot_x, 2) facing east, driving on at robot_speed (m/s) in a 4 m room.
+struct CartMeeting {
+  double cart_x, cart_to, cart_speed, robot_x, robot_speed;
+};
+
+// Their first contact, within 8 s; the test fails without one.
+Collision first_cart_contact(const CartMeeting& m) {
+  World w;
+  add_room(w);
+  ObstacleSpec cart = square("cart", m.cart_x, 2.0, 0.06);
+  cart.waypoints = {{m.cart_to, 2.0}};
+  cart.speed = m.cart_speed;
+  cart.cyclic = false;
+  w.add_obstacle(cart);
+  w.place_robot(0.08, 0.06, {m.robot_x, 2.0, 0.0});
+  for (int i = 0; i < 80 && w.collisions().empty(); ++i)
+    w.step({m.robot_speed * 0.1, 0.0, 0.0}, 0.1);
+  REQUIRE(!w.collisions().empty());
+  return w.collisions().front();
+}
+
 RangeSensorSpec forward_sensor(SR3_SensorKind kind, double aperture, double noise = 0.0) {
   RangeSensorSpec s;
   s.kind = kind;
@@ -189,18 +211,8 @@ TEST_CASE("driving into a wall is a recorded collision", "[simulator][world]") {
 
 TEST_CASE("a moving obstacle driving into a robot standing still is the obstacle's contact",
           "[simulator][world]") {
-  World w;
-  add_room(w);
-  ObstacleSpec cart = square("cart", 1.0, 2.0, 0.06);
-  cart.waypoints = {{2.0, 2.0}};
-  cart.speed = 0.05;
-  cart.cyclic = false;
-  w.add_obstacle(cart);
-  w.place_robot(0.08, 0.06, {1.3, 2.0, 0.0});
-  for (int i = 0; i < 80 && w.collisions().empty(); ++i)
-    w.step({0.0, 0.0, 0.0}, 0.1);
-  REQUIRE(!w.collisions().empty());
-  const Collision& c = w.collisions().front();
+  const Collision c = first_cart_contact(
+      {.cart_x = 1.0, .cart_to = 2.0, .cart_speed = 0.05, .robot_x = 1.3, .robot_speed = 0.0});
   CHECK(c.with == "cart");
   CHECK(c.cause == ContactCause::Other);
   CHECK(c.other_closing == Approx(0.05).margin(0.005));
@@ -212,18 +224,11 @@ TEST_CASE("at a contact with a moving body, the one that closed the gap faster c
   // A cart coming at 0.3 m/s, and the robot meeting it head on at 0.02 m/s (creeping), then at
   // 0.5 m/s (driving into it).
   for (const double robot_speed : {0.02, 0.5}) {
-    World w;
-    add_room(w);
-    ObstacleSpec cart = square("cart", 2.5, 2.0, 0.06);
-    cart.waypoints = {{0.5, 2.0}};
-    cart.speed = 0.3;
-    cart.cyclic = false;
-    w.add_obstacle(cart);
-    w.place_robot(0.08, 0.06, {1.0, 2.0, 0.0});
-    for (int i = 0; i < 80 && w.collisions().empty(); ++i)
-      w.step({robot_speed * 0.1, 0.0, 0.0}, 0.1);
-    REQUIRE(!w.collisions().empty());
-    const Collision& c = w.collisions().front();
+    const Collision c = first_cart_contact({.cart_x = 2.5,
+                                            .cart_to = 0.5,
+                                            .cart_speed = 0.3,
+                                            .robot_x = 1.0,
+                                            .robot_speed = robot_speed});
     INFO("robot at " << robot_speed << " m/s");
     CHECK(c.other_closing == Approx(0.3).margin(0.02));
     CHECK(c.robot_closing == Approx(robot_speed).margin(0.02));
